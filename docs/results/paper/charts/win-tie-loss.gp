@@ -11,5 +11,5 @@ set yrange [0:*]
 set grid ytics
 set key outside top center horizontal noenhanced
 set xtics rotate by -30 nomirror
-set xtics ('RADES' 0, 'BETACODE' 1, 'DESIM' 2, 'DERAND' 3, 'RBDE' 4, 'DCMAEA' 5, 'OBDE' 6, 'UMS-SHADE' 7) noenhanced
+set xtics ('UMS-SHADE' 0, 'RADES' 1, 'RBDE' 2, 'BETACODE' 3, 'DESIM' 4, 'DERAND' 5, 'OBDE' 6, 'DCMAEA' 7) noenhanced
 plot 'charts/win-tie-loss.dat' using 2 title 'better (+)' lc rgb '#1f4e9c', '' using 3 title 'similar (=)' lc rgb '#3fc1d9', '' using 4 title 'worse (-)' lc rgb '#f5c342'

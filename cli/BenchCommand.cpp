@@ -1,6 +1,11 @@
 // junction bench optimizers: runs optimizers on the analytic suite and writes Markdown tables of
 // medians and IQRs per (problem, dimension, optimizer), each cell compared with random search.
 
+#include "Commands.h"
+#include "Progress.h"
+#include "junction/framework/AtomicFile.h"
+#include "junction/framework/Statistics.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -14,11 +19,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "Commands.h"
-#include "Progress.h"
-#include "junction/framework/AtomicFile.h"
-#include "junction/framework/Statistics.h"
-
 namespace junction::cli
 {
     namespace
@@ -31,7 +31,7 @@ namespace junction::cli
         {
             std::vector<std::size_t> dims{10, 30};
             std::size_t seeds = 25;
-            std::size_t fes = 0;  // 0: evaluationsPerDimension * D
+            std::size_t fes = 0; // 0: evaluationsPerDimension * D
             std::vector<std::string> optimizers;
             std::size_t jobs = 1;
             std::string out;
@@ -103,13 +103,15 @@ namespace junction::cli
         class Bench
         {
         public:
-            Bench(const BenchOptions &o, Context &context) : o_(o), context_(context)
+            Bench(const BenchOptions &o, Context &context)
+              : o_(o)
+              , context_(context)
             {
                 specs_ = o.optimizers.empty() ? registeredNames() : splitSpecs(o.optimizers);
                 if (std::find(specs_.begin(), specs_.end(), baseline) == specs_.end())
                     specs_.insert(specs_.begin(), baseline);
                 for (const auto &spec : specs_)
-                    optimizers_.push_back(context.optimizers.create(spec));  // bad specs fail before any run
+                    optimizers_.push_back(context.optimizers.create(spec)); // bad specs fail before any run
                 for (std::size_t dim : o.dims)
                     for (const char *function : suite)
                         cells_.push_back({function, dim, o.fes != 0 ? o.fes : evaluationsPerDimension * dim});
@@ -125,7 +127,8 @@ namespace junction::cli
                 std::size_t done = 0;
                 std::mutex mutex;
                 std::exception_ptr error;
-                auto worker = [&] {
+                auto worker = [&]
+                {
                     for (std::size_t task = next++; task < total; task = next++)
                     {
                         const std::size_t seed = task % o_.seeds + 1;
@@ -140,11 +143,11 @@ namespace junction::cli
                         {
                             const std::lock_guard<std::mutex> guard(mutex);
                             if (!error)
-                                error = std::make_exception_ptr(std::runtime_error(
-                                    specs_[optimizer] + " on " + cells_[cell].function + " (D = " +
-                                    std::to_string(cells_[cell].dim) + ", run " + std::to_string(seed) +
-                                    "): " + e.what()));
-                            next = total;  // the other workers stop after their current run
+                                error = std::make_exception_ptr(
+                                    std::runtime_error(specs_[optimizer] + " on " + cells_[cell].function +
+                                                       " (D = " + std::to_string(cells_[cell].dim) + ", run " +
+                                                       std::to_string(seed) + "): " + e.what()));
+                            next = total; // the other workers stop after their current run
                             return;
                         }
                         const std::lock_guard<std::mutex> guard(mutex);
@@ -169,8 +172,8 @@ namespace junction::cli
             std::string markdown() const
             {
                 std::ostringstream md;
-                md << "Command: `" << command() << "` (Junction " JUNCTION_VERSION ", wall time " << duration(wallSeconds_)
-                   << ").\n\n"
+                md << "Command: `" << command() << "` (Junction " JUNCTION_VERSION ", wall time "
+                   << duration(wallSeconds_) << ").\n\n"
                    << "Problems: " << suiteList() << " from the analytic suite, shifted and rotated "
                    << "(`shift=true,rotate=true`, box [-5, 5]^D); run k (k = 1.." << o_.seeds
                    << ") uses problem instance k and optimizer seed k, so every optimizer sees the same instances. "
@@ -205,9 +208,9 @@ namespace junction::cli
 
             double runOne(const Cell &cell, const Optimizer &optimizer, std::size_t seed, double &seconds) const
             {
-                const auto problem = context_.problems.create(cell.function + ":dim=" + std::to_string(cell.dim) +
-                                                              ",shift=true,rotate=true,instance=" +
-                                                              std::to_string(seed));
+                const auto problem =
+                    context_.problems.create(cell.function + ":dim=" + std::to_string(cell.dim) +
+                                             ",shift=true,rotate=true,instance=" + std::to_string(seed));
                 problem->setRunSeed(seed);
                 ObservedProblem observed(*problem, cell.budget);
                 Rng rng(seed);
@@ -219,7 +222,8 @@ namespace junction::cli
 
             std::vector<double> sample(std::size_t cell, std::size_t optimizer) const
             {
-                const auto begin = best_.begin() + static_cast<std::ptrdiff_t>((cell * specs_.size() + optimizer) * o_.seeds);
+                const auto begin =
+                    best_.begin() + static_cast<std::ptrdiff_t>((cell * specs_.size() + optimizer) * o_.seeds);
                 return {begin, begin + static_cast<std::ptrdiff_t>(o_.seeds)};
             }
 
@@ -284,7 +288,10 @@ namespace junction::cli
                     const double iqr = stats::quantile(s, 0.75) - stats::quantile(s, 0.25);
                     md << "| " << number(r[k]) << " | " << specs_[k] << " | " << number(m[k]) << " | " << number(iqr)
                        << " | "
-                       << (k == baselineIndex() ? "baseline" : m[k] < m[baselineIndex()] ? "yes" : "no") << " |\n";
+                       << (k == baselineIndex()        ? "baseline"
+                           : m[k] < m[baselineIndex()] ? "yes"
+                                                       : "no")
+                       << " |\n";
                 }
                 md << "\n";
             }
@@ -304,8 +311,8 @@ namespace junction::cli
 
             std::string command() const
             {
-                std::string out = "junction bench optimizers --dims " + joined(o_.dims) + " --seeds " +
-                                  std::to_string(o_.seeds);
+                std::string out =
+                    "junction bench optimizers --dims " + joined(o_.dims) + " --seeds " + std::to_string(o_.seeds);
                 if (o_.fes != 0)
                     out += " --fes " + std::to_string(o_.fes);
                 if (!o_.optimizers.empty())
@@ -326,8 +333,8 @@ namespace junction::cli
             std::vector<std::string> specs_;
             std::vector<OptimizerPtr> optimizers_;
             std::vector<Cell> cells_;
-            std::vector<double> best_;  // [cell][optimizer][seed]
-            std::vector<double> seconds_;  // summed CPU time of the runs per optimizer
+            std::vector<double> best_;    // [cell][optimizer][seed]
+            std::vector<double> seconds_; // summed CPU time of the runs per optimizer
             double wallSeconds_ = 0.0;
         };
 
@@ -342,9 +349,10 @@ namespace junction::cli
                 return;
             }
             writeFileAtomically(o.out, md);
-            std::cout << "wrote " << o.out << " (" << bench.runs() << " runs, " << duration(bench.wallSeconds()) << ")\n";
+            std::cout << "wrote " << o.out << " (" << bench.runs() << " runs, " << duration(bench.wallSeconds())
+                      << ")\n";
         }
-    }  // namespace
+    } // namespace
 
     Command addBenchCommand(CLI::App &app, Context &context)
     {
@@ -369,9 +377,10 @@ namespace junction::cli
             ->capture_default_str()
             ->check(positiveInteger());
         cmd->add_option("--out", o->out, "write the Markdown tables to this file instead of stdout");
-        return [cmd, o, &context] {
+        return [cmd, o, &context]
+        {
             if (*cmd)
                 runBench(*o, context);
         };
     }
-}  // namespace junction::cli
+} // namespace junction::cli

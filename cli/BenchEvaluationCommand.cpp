@@ -1,6 +1,12 @@
 // junction bench-eval: wall time of one f(x) evaluation of the lattice problem (lattices, dRRT*,
 // trajectories and validator included) on each scenario, on one core.
 
+#include "Commands.h"
+#include "Progress.h"
+#include "junction/framework/AtomicFile.h"
+#include "junction/framework/Rng.h"
+#include "junction/planners/LatticeRoadmapProblem.h"
+
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -8,12 +14,6 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-
-#include "Commands.h"
-#include "Progress.h"
-#include "junction/framework/AtomicFile.h"
-#include "junction/framework/Rng.h"
-#include "junction/planners/LatticeRoadmapProblem.h"
 
 namespace junction::cli
 {
@@ -28,7 +28,7 @@ namespace junction::cli
             double base = 3.0;
             double height = 1.5;
             std::uint64_t seed = 1;
-            std::string problem;  // extra lattice parameters, e.g. "iterations=500"
+            std::string problem; // extra lattice parameters, e.g. "iterations=500"
             std::string json;
         };
 
@@ -100,11 +100,10 @@ namespace junction::cli
                 std::cout << std::left << std::setw(14) << name << std::right << std::setw(7) << robots << std::fixed
                           << std::setprecision(2) << std::setw(11) << ms(quantile(cpu, 0.5)) << std::setw(9)
                           << ms(quantile(cpu, 0.9)) << std::setw(9) << ms(quantile(total, 0.5)) << std::setw(10)
-                          << ms(quantile(lattice, 0.5)) << std::setw(9)
-                          << ms(quantile(search, 0.5)) << std::setw(9) << ms(quantile(validation, 0.5))
-                          << std::setw(6) << feasible << "/" << std::left << std::setw(3) << o.evaluations
-                          << std::right << std::setprecision(0) << std::setw(7) << quantile(iterations, 0.5)
-                          << std::setw(9) << rejected << "\n"
+                          << ms(quantile(lattice, 0.5)) << std::setw(9) << ms(quantile(search, 0.5)) << std::setw(9)
+                          << ms(quantile(validation, 0.5)) << std::setw(6) << feasible << "/" << std::left
+                          << std::setw(3) << o.evaluations << std::right << std::setprecision(0) << std::setw(7)
+                          << quantile(iterations, 0.5) << std::setw(9) << rejected << "\n"
                           << std::defaultfloat;
                 rows.push_back({{"scenario", name},
                                 {"robots", robots},
@@ -121,15 +120,15 @@ namespace junction::cli
             }
             if (!o.json.empty())
                 writeFileAtomically(o.json, nlohmann::json{{"points", o.points},
-                                                            {"base", o.base},
-                                                            {"height", o.height},
-                                                            {"seed", o.seed},
-                                                            {"problem", o.problem},
-                                                            {"rows", rows}}
+                                                           {"base", o.base},
+                                                           {"height", o.height},
+                                                           {"seed", o.seed},
+                                                           {"problem", o.problem},
+                                                           {"rows", rows}}
                                                     .dump(2) +
                                                 "\n");
         }
-    }  // namespace
+    } // namespace
 
     Command addBenchEvaluationCommand(CLI::App &app, Context &context)
     {
@@ -147,9 +146,10 @@ namespace junction::cli
         cmd->add_option("--seed", o->seed, "run seed of the problem and of the random points")->capture_default_str();
         cmd->add_option("--problem", o->problem, "further lattice problem parameters, e.g. iterations=500");
         cmd->add_option("--json", o->json, "also write the table to this JSON file");
-        return [cmd, o, &context] {
+        return [cmd, o, &context]
+        {
             if (*cmd)
                 run(*o, context);
         };
     }
-}  // namespace junction::cli
+} // namespace junction::cli

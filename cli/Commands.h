@@ -1,10 +1,10 @@
 #pragma once
 // Each subcommand adds itself to the CLI11 app; the returned function runs it after parsing.
 
+#include "Context.h"
+
 #include <CLI/CLI.hpp>
 #include <functional>
-
-#include "Context.h"
 
 namespace junction::cli
 {
@@ -23,4 +23,4 @@ namespace junction::cli
     Command addBenchEvaluationCommand(CLI::App &app, Context &context);
     Command addCompareCommand(CLI::App &app, Context &context);
     Command addScenarioCommand(CLI::App &app, Context &context);
-}  // namespace junction::cli
+} // namespace junction::cli

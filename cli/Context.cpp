@@ -14,4 +14,4 @@ namespace junction::cli
         for (const auto &path : plugins)
             loadPlugin(path, {optimizers, problems});
     }
-}  // namespace junction::cli
+} // namespace junction::cli

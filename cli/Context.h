@@ -1,13 +1,13 @@
 #pragma once
 // What every subcommand shares: the registries with built-ins and loaded plugins.
 
-#include <string>
-#include <vector>
-
 #include "junction/framework/Optimizer.h"
 #include "junction/framework/Plugin.h"
 #include "junction/framework/Problem.h"
 #include "junction/framework/Registry.h"
+
+#include <string>
+#include <vector>
 
 namespace junction::cli
 {
@@ -22,9 +22,9 @@ namespace junction::cli
     {
         Registry<Optimizer> optimizers{"optimizer"};
         Registry<Problem> problems{"problem"};
-        std::vector<std::string> plugins;  // paths given with --plugin
+        std::vector<std::string> plugins; // paths given with --plugin
 
         /** Registers the built-ins, then loads every plugin in `plugins`. */
         void initialize();
     };
-}  // namespace junction::cli
+} // namespace junction::cli

@@ -1,8 +1,8 @@
-#include <iomanip>
-#include <iostream>
-
 #include "Commands.h"
 #include "junction/planners/Scenario.h"
+
+#include <iomanip>
+#include <iostream>
 
 namespace junction::cli
 {
@@ -18,13 +18,13 @@ namespace junction::cli
             std::cout << "scenarios (" << planners::scenarioDirectory() << "):\n";
             for (const auto &info : infos)
             {
-                std::cout << "  " << std::left << std::setw(static_cast<int>(width) + 2) << info.name << info.description
-                          << "\n";
+                std::cout << "  " << std::left << std::setw(static_cast<int>(width) + 2) << info.name
+                          << info.description << "\n";
                 if (verbose)
                     std::cout << "  " << std::string(width + 2, ' ') << info.path << "\n";
             }
         }
-    }  // namespace
+    } // namespace
 
     Command addListCommand(CLI::App &app, Context &context)
     {
@@ -35,7 +35,8 @@ namespace junction::cli
             ->required()
             ->check(CLI::IsMember({"optimizers", "problems", "scenarios"}));
         cmd->add_flag("-v,--verbose", *verbose, "also show every parameter with its default, range and help");
-        return [cmd, what, verbose, &context] {
+        return [cmd, what, verbose, &context]
+        {
             if (!*cmd)
                 return;
             if (*what == "optimizers")
@@ -46,4 +47,4 @@ namespace junction::cli
                 std::cout << "problems:\n" << listing(context.problems, *verbose);
         };
     }
-}  // namespace junction::cli
+} // namespace junction::cli

@@ -1,11 +1,11 @@
+#include "Commands.h"
+#include "Progress.h"
+#include "junction/framework/AtomicFile.h"
+
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-
-#include "Commands.h"
-#include "Progress.h"
-#include "junction/framework/AtomicFile.h"
 
 namespace junction::cli
 {
@@ -37,11 +37,13 @@ namespace junction::cli
             problem->setRunSeed(o.seed);
             ObservedProblem observed(*problem, o.fes);
             Progress progress("optimize", o.fes);
-            observed.setListener([&](const ObservedProblem &p) {
-                std::ostringstream detail;
-                detail << "best " << std::setprecision(6) << p.bestCost();
-                progress.update(p.evaluations(), detail.str());
-            });
+            observed.setListener(
+                [&](const ObservedProblem &p)
+                {
+                    std::ostringstream detail;
+                    detail << "best " << std::setprecision(6) << p.bestCost();
+                    progress.update(p.evaluations(), detail.str());
+                });
             Rng rng(o.seed);
             const OptimizationResult result = optimizer->minimize(observed, rng);
             progress.finish();
@@ -74,22 +76,22 @@ namespace junction::cli
             out["wall_time"] = seconds;
             writeFileAtomically(o.json, out.dump(2) + "\n");
         }
-    }  // namespace
+    } // namespace
 
     Command addOptimizeCommand(CLI::App &app, Context &context)
     {
         auto *cmd = app.add_subcommand("optimize", "Minimize a registered problem with a registered optimizer");
         auto o = std::make_shared<OptimizeOptions>();
         cmd->add_option("--problem", o->problem, "problem spec, e.g. rosenbrock:dim=10,rotate=true")->required();
-        cmd->add_option("--optimizer", o->optimizer, "optimizer spec, e.g. rades:F=0.7,CR=0.5")
-            ->capture_default_str();
+        cmd->add_option("--optimizer", o->optimizer, "optimizer spec, e.g. rades:F=0.7,CR=0.5")->capture_default_str();
         cmd->add_option("--fes", o->fes, "evaluation budget (MaxFEs)")->capture_default_str()->check(positiveInteger());
         cmd->add_option("--seed", o->seed, "run seed of the optimizer (and of the problem's own randomness)")
             ->capture_default_str();
         cmd->add_option("--json", o->json, "also write the result, with the best-so-far trace, to this JSON file");
-        return [cmd, o, &context] {
+        return [cmd, o, &context]
+        {
             if (*cmd)
                 run(*o, context);
         };
     }
-}  // namespace junction::cli
+} // namespace junction::cli

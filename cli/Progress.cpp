@@ -1,8 +1,7 @@
 #include "Progress.h"
 
-#include <unistd.h>
-
 #include <cstdio>
+#include <unistd.h>
 
 namespace junction::cli
 {
@@ -34,8 +33,7 @@ namespace junction::cli
         constexpr int width = 30;
         const int filled = static_cast<int>(fraction * width);
         std::fprintf(stderr, "\r%s [%.*s%*s] %zu/%zu  %.0fs elapsed, ETA %.0fs  %s\033[K", label_.c_str(), filled,
-                     "##############################", width - filled, "", done, total_, elapsed, eta,
-                     detail.c_str());
+                     "##############################", width - filled, "", done, total_, elapsed, eta, detail.c_str());
         std::fflush(stderr);
     }
 
@@ -45,4 +43,4 @@ namespace junction::cli
             std::fprintf(stderr, "\n");
         finished_ = true;
     }
-}  // namespace junction::cli
+} // namespace junction::cli

@@ -24,4 +24,4 @@ namespace junction::cli
         std::chrono::steady_clock::time_point start_;
         std::chrono::steady_clock::time_point lastDraw_;
     };
-}  // namespace junction::cli
+} // namespace junction::cli

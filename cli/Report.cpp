@@ -1,14 +1,14 @@
 #include "Report.h"
 
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <sstream>
-
 #include "ReportCharts.h"
 #include "ReportLattice.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/ResultsAnalysis.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
 
 namespace junction::cli
 {
@@ -43,7 +43,7 @@ namespace junction::cli
 
         std::string code(const std::string &text)
         {
-            std::string out = "`";  // appending, not "`" + ..., avoids a GCC 12 -Wrestrict false positive
+            std::string out = "`"; // appending, not "`" + ..., avoids a GCC 12 -Wrestrict false positive
             out += cell(text);
             out += '`';
             return out;
@@ -53,12 +53,12 @@ namespace junction::cli
         {
             switch (o)
             {
-                case stats::Outcome::Better:
-                    return "+";
-                case stats::Outcome::Worse:
-                    return "−";
-                case stats::Outcome::Equal:
-                    break;
+            case stats::Outcome::Better:
+                return "+";
+            case stats::Outcome::Worse:
+                return "−";
+            case stats::Outcome::Equal:
+                break;
             }
             return "=";
         }
@@ -107,9 +107,8 @@ namespace junction::cli
                << "Counts of pairwise comparisons over all problems and opponents in which the optimizer is "
                   "significantly better (+, blue), similar (=, cyan) or significantly worse (−, yellow). "
                   "Optimizers are ordered by wins minus losses (then wins).\n\n"
-               << "| rank | optimizer | + | = | − | net |"
-               << (a.friedman ? " Friedman mean rank |" : "") << "\n|---|---|---|---|---|---|"
-               << (a.friedman ? "---|" : "") << "\n";
+               << "| rank | optimizer | + | = | − | net |" << (a.friedman ? " Friedman mean rank |" : "")
+               << "\n|---|---|---|---|---|---|" << (a.friedman ? "---|" : "") << "\n";
             for (std::size_t k = 0; k < a.order.size(); ++k)
             {
                 const std::size_t o = a.order[k];
@@ -130,18 +129,18 @@ namespace junction::cli
             const auto &f = *a.friedman;
             md << "**Friedman test** over " << f.test.blocks << " problems (blocks) and " << f.test.treatments
                << " optimizers, on the median final cost of each (problem, optimizer): χ²_F = "
-               << fmt(f.test.chiSquare, 4) << " with " << f.test.treatments - 1 << " degrees of freedom, p = "
-               << pValue(f.test.pValue) << "; Iman-Davenport F = " << fmt(f.test.imanDavenportF, 4) << ", p = "
-               << pValue(f.test.imanDavenportP) << ". Post-hoc: each optimizer against the best-ranked one ("
-               << cell(r.optimizers[f.control])
+               << fmt(f.test.chiSquare, 4) << " with " << f.test.treatments - 1
+               << " degrees of freedom, p = " << pValue(f.test.pValue)
+               << "; Iman-Davenport F = " << fmt(f.test.imanDavenportF, 4) << ", p = " << pValue(f.test.imanDavenportP)
+               << ". Post-hoc: each optimizer against the best-ranked one (" << cell(r.optimizers[f.control])
                << "), z = (R_j − R_control)/sqrt(k(k+1)/(6N)), two-sided, Holm adjusted.\n\n"
                << "| optimizer | mean rank | z | p | Holm p | differs at " << fmt(a.alpha, 3) << " |\n"
                << "|---|---|---|---|---|---|\n"
                << "| " << cell(r.optimizers[f.control]) << " (control) | " << fmt(f.test.meanRanks[f.control], 4)
                << " | | | | |\n";
             for (const auto &c : f.postHoc)
-                md << "| " << cell(r.optimizers[c.treatment]) << " | " << fmt(f.test.meanRanks[c.treatment], 4)
-                   << " | " << fmt(c.z, 3) << " | " << pValue(c.pValue) << " | " << pValue(c.holmP) << " | "
+                md << "| " << cell(r.optimizers[c.treatment]) << " | " << fmt(f.test.meanRanks[c.treatment], 4) << " | "
+                   << fmt(c.z, 3) << " | " << pValue(c.pValue) << " | " << pValue(c.holmP) << " | "
                    << (c.holmP <= a.alpha ? "yes" : "no") << " |\n";
             md << "\n";
         }
@@ -154,7 +153,7 @@ namespace junction::cli
                << "Row optimizer against column optimizer: `+` (blue) row significantly better, `=` (cyan) no "
                   "significant difference, `−` (yellow) row significantly worse.\n\n"
                << "## Results per problem\n\n";
-            const std::size_t control = 0;  // the study's first optimizer, by convention the proposed method
+            const std::size_t control = 0; // the study's first optimizer, by convention the proposed method
             for (std::size_t p = 0; p < r.problems.size(); ++p)
             {
                 md << "### " << p + 1 << ". " << code(r.problems[p]) << "\n\n"
@@ -173,7 +172,7 @@ namespace junction::cli
                     md << fmt(c.median) << " | " << fmt(c.q1) << " – " << fmt(c.q3) << " | " << fmt(c.best) << " | "
                        << fmt(c.worst) << " | " << fmt(100.0 * c.feasibleRate, 3) << "% | ";
                     if (o == control)
-                        md << " | | ";  // no p-value and no probability against itself
+                        md << " | | "; // no p-value and no probability against itself
                     else
                         md << pValue(a.pairwise[p].pValue[control][o]) << " | "
                            << fmt(a.pairwise[p].pBetter[control][o], 3) << " | ";
@@ -199,7 +198,7 @@ namespace junction::cli
                 md << latticeFigures(folder, r, p, context);
             }
         }
-    }  // namespace
+    } // namespace
 
     std::string writeReport(const ReportOptions &options, const Context &context)
     {
@@ -207,8 +206,9 @@ namespace junction::cli
         if (results.records == 0)
             throw UsageError("'" + options.results + "' holds no finished runs yet");
         const std::string folder =
-            options.out.empty() ? (std::filesystem::path(results.folder.empty() ? "." : results.folder) / "report").string()
-                                : options.out;
+            options.out.empty()
+                ? (std::filesystem::path(results.folder.empty() ? "." : results.folder) / "report").string()
+                : options.out;
         const std::string gnuplot = gnuplotVersion();
         const StudyAnalysis analysis = analyzeResults(results, options.alpha);
         ReportCharts charts(folder, results, analysis);
@@ -219,7 +219,8 @@ namespace junction::cli
             md << results.manifest->description << "\n\n";
         md << "Made with `" << options.command << "` by Junction " << JUNCTION_VERSION << "; charts drawn by "
            << gnuplot << " (svg terminal; data and scripts in `charts/`). Everything here is computed from the "
-           << results.records << " run records of `results.jsonl`; only the wall times depend on the machine "
+           << results.records
+           << " run records of `results.jsonl`; only the wall times depend on the machine "
               "that ran the study.\n\n";
         if (!analysis.incomplete.empty())
         {
@@ -237,4 +238,4 @@ namespace junction::cli
         writeFileAtomically(path, md.str());
         return path;
     }
-}  // namespace junction::cli
+} // namespace junction::cli

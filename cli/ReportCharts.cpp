@@ -1,18 +1,17 @@
 #include "ReportCharts.h"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include "Context.h"
+#include "junction/framework/AtomicFile.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fcntl.h>
 #include <filesystem>
 #include <limits>
 #include <sstream>
-
-#include "Context.h"
-#include "junction/framework/AtomicFile.h"
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace junction::cli
 {
@@ -22,7 +21,7 @@ namespace junction::cli
         constexpr const char *kBetter = "#1f4e9c";
         constexpr const char *kEqual = "#3fc1d9";
         constexpr const char *kWorse = "#f5c342";
-        constexpr const char *kMissingData = "NaN";  // gnuplot skips undefined points
+        constexpr const char *kMissingData = "NaN"; // gnuplot skips undefined points
 
         constexpr const char *kInstall = "install the Debian package gnuplot-nox (bash scripts/setup.sh)";
 
@@ -93,7 +92,7 @@ namespace junction::cli
             }
             std::filesystem::remove(logPath);
         }
-    }  // namespace
+    } // namespace
 
     std::string seriesColour(std::size_t index)
     {
@@ -121,7 +120,9 @@ namespace junction::cli
     }
 
     ReportCharts::ReportCharts(std::string folder, const ResultsSet &results, const StudyAnalysis &analysis)
-      : folder_(std::move(folder)), results_(results), analysis_(analysis)
+      : folder_(std::move(folder))
+      , results_(results)
+      , analysis_(analysis)
     {
         std::filesystem::create_directories(folder_ + "/figures");
         std::filesystem::create_directories(folder_ + "/charts");
@@ -168,8 +169,7 @@ namespace junction::cli
           << "set xtics rotate by -30 nomirror\n"
           << tics("x", results_.optimizers, analysis_.order) << "plot 'charts/win-tie-loss.dat' using 2 title "
           << quote("better (+)") << " lc rgb '" << kBetter << "', '' using 3 title " << quote("similar (=)")
-          << " lc rgb '" << kEqual << "', '' using 4 title " << quote("worse (-)") << " lc rgb '" << kWorse
-          << "'\n";
+          << " lc rgb '" << kEqual << "', '' using 4 title " << quote("worse (-)") << " lc rgb '" << kWorse << "'\n";
         return draw("win-tie-loss", data.str(), s.str());
     }
 
@@ -202,9 +202,8 @@ namespace junction::cli
         }
         const std::size_t cols = std::min<std::size_t>(3, np), rows = (np + cols - 1) / cols;
         const int panel = std::max(300, 34 * int(no) + 150);
-        s << header("pairwise", int(cols) * panel, int(rows) * panel)
-          << "set palette defined (-1 '" << kWorse << "', 0 '" << kEqual << "', 1 '" << kBetter
-          << "', 2 '#dddddd')\n"
+        s << header("pairwise", int(cols) * panel, int(rows) * panel) << "set palette defined (-1 '" << kWorse
+          << "', 0 '" << kEqual << "', 1 '" << kBetter << "', 2 '#dddddd')\n"
           << "set cbrange [-1:2]\nunset colorbox\nset size ratio -1\n"
           << "set xrange [-0.5:" << no - 0.5 << "]\nset yrange [" << no - 0.5 << ":-0.5]\n"
           << "set xtics rotate by 90 right nomirror scale 0 font ',9'\nset ytics nomirror scale 0 font ',9'\n"
@@ -255,9 +254,9 @@ namespace junction::cli
             s << (k ? ", " : "") << "'charts/" << name << ".dat' index " << k
               << " using 1:3:4 with filledcurves lc rgb '" << seriesColour(plotted[k]) << "' notitle";
         for (std::size_t k = 0; k < plotted.size(); ++k)
-            s << ", '' index " << k << " using 1:2 with lines lw 2 lc rgb '" << seriesColour(plotted[k])
-              << "' title " << quote(results_.optimizers[plotted[k]]);
+            s << ", '' index " << k << " using 1:2 with lines lw 2 lc rgb '" << seriesColour(plotted[k]) << "' title "
+              << quote(results_.optimizers[plotted[k]]);
         s << "\n";
         return draw(name, data.str(), s.str());
     }
-}  // namespace junction::cli
+} // namespace junction::cli

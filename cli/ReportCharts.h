@@ -3,10 +3,10 @@
 // <report>/charts/ and runs gnuplot in the report folder, so every figure can be redrawn by hand with
 // `gnuplot charts/<name>.gp`. Colours: one per optimizer in study order, the same in every chart.
 
+#include "junction/framework/ResultsAnalysis.h"
+
 #include <string>
 #include <vector>
-
-#include "junction/framework/ResultsAnalysis.h"
 
 namespace junction::cli
 {
@@ -39,4 +39,4 @@ namespace junction::cli
 
     /** A colour per index (tab10 palette, cycling). */
     std::string seriesColour(std::size_t index);
-}  // namespace junction::cli
+} // namespace junction::cli

@@ -1,7 +1,7 @@
-#include <iostream>
-
 #include "Commands.h"
 #include "Report.h"
+
+#include <iostream>
 
 namespace junction::cli
 {
@@ -17,7 +17,8 @@ namespace junction::cli
         cmd->add_option("--alpha", o->alpha, "significance level of the pairwise tests")
             ->capture_default_str()
             ->check(CLI::Range(1e-6, 0.5));
-        return [cmd, o, &context] {
+        return [cmd, o, &context]
+        {
             if (!*cmd)
                 return;
             o->command = "junction report " + o->results + (o->out.empty() ? "" : " --out " + o->out);
@@ -26,4 +27,4 @@ namespace junction::cli
             std::cout << "report: " << writeReport(*o, context) << "\n";
         };
     }
-}  // namespace junction::cli
+} // namespace junction::cli

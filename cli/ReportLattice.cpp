@@ -1,15 +1,15 @@
 #include "ReportLattice.h"
 
-#include <algorithm>
-#include <cmath>
-#include <iomanip>
-#include <sstream>
-
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Spec.h"
 #include "junction/planners/LatticeRoadmapProblem.h"
 #include "junction/planners/SolutionPictures.h"
 #include "junction/planners/Svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace junction::cli
 {
@@ -32,7 +32,8 @@ namespace junction::cli
             planners::SvgCanvas canvas(s.map.width, s.map.height, scale, 12.0, 24.0);
             canvas.title(title, 13.0);
             planners::drawMap(canvas, s.map);
-            auto paths = [&](const std::vector<RobotTrajectory> &trajectories, double width, double opacity) {
+            auto paths = [&](const std::vector<RobotTrajectory> &trajectories, double width, double opacity)
+            {
                 for (std::size_t i = 0; i < trajectories.size(); ++i)
                 {
                     std::vector<planners::Vec2> points;
@@ -52,7 +53,7 @@ namespace junction::cli
             }
             return canvas.str();
         }
-    }  // namespace
+    } // namespace
 
     std::string latticeFigures(const std::string &reportFolder, const ResultsSet &results, std::size_t problem,
                                const Context &context)
@@ -101,10 +102,10 @@ namespace junction::cli
                << ": no trajectory figures.\n\n";
             return md.str();
         }
-        const auto best = std::size_t(
-            std::min_element(replays.begin(), replays.end(),
-                             [](const Replay &a, const Replay &b) { return a.record->bestCost < b.record->bestCost; }) -
-            replays.begin());
+        const auto best = std::size_t(std::min_element(replays.begin(), replays.end(),
+                                                       [](const Replay &a, const Replay &b)
+                                                       { return a.record->bestCost < b.record->bestCost; }) -
+                                      replays.begin());
 
         std::ostringstream title;
         title << label << ": " << replays.size() << " feasible runs of " << runs << ", best cost " << std::fixed
@@ -134,4 +135,4 @@ namespace junction::cli
               "(Fig. 8).\n\n";
         return md.str();
     }
-}  // namespace junction::cli
+} // namespace junction::cli

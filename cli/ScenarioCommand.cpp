@@ -1,16 +1,16 @@
 // junction scenario: load a scenario (built-in name or file), print a summary, and optionally write
 // its picture (SVG) and its JSON form with every default filled in.
 
-#include <cmath>
-#include <iomanip>
-#include <iostream>
-#include <ompl/util/Console.h>
-
 #include "Commands.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/planners/Scenario.h"
 #include "junction/planners/ScenarioJson.h"
 #include "junction/planners/Svg.h"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <ompl/util/Console.h>
 
 namespace junction::cli
 {
@@ -27,8 +27,8 @@ namespace junction::cli
         void printSummary(const planners::Scenario &s)
         {
             std::cout << s.name << ": " << s.description << "\n  file: " << s.source << "\n  map: " << s.map.width
-                      << " x " << s.map.height << ", " << s.map.obstacles.size() << " obstacles\n  robots: "
-                      << s.robots.size() << "\n";
+                      << " x " << s.map.height << ", " << s.map.obstacles.size()
+                      << " obstacles\n  robots: " << s.robots.size() << "\n";
             std::cout << std::fixed << std::setprecision(2);
             for (const auto &r : s.robots)
                 std::cout << "    " << std::left << std::setw(6) << r.id << std::right << " start (" << r.start.x
@@ -37,11 +37,12 @@ namespace junction::cli
                           << r.reference.size() << " points" << (r.referenceComputed ? " (planned)" : "") << "\n";
             std::cout << std::defaultfloat;
         }
-    }  // namespace
+    } // namespace
 
     Command addScenarioCommand(CLI::App &app, Context &)
     {
-        auto *cmd = app.add_subcommand("scenario", "Load and check a scenario; print it, draw it (SVG), write its JSON");
+        auto *cmd =
+            app.add_subcommand("scenario", "Load and check a scenario; print it, draw it (SVG), write its JSON");
         struct Options
         {
             std::string scenario, svg, json;
@@ -54,10 +55,11 @@ namespace junction::cli
         cmd->add_option("--json", o->json, "write the scenario as JSON with every default filled in");
         cmd->add_option("--pixels", o->pixels, "size of the picture's larger side in pixels")
             ->check(CLI::Range(50.0, 10000.0));
-        return [cmd, o] {
+        return [cmd, o]
+        {
             if (!*cmd)
                 return;
-            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // reference planning would print progress
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN); // reference planning would print progress
             const planners::Scenario s = planners::resolveScenario(o->scenario);
             printSummary(s);
             if (!o->svg.empty())
@@ -72,4 +74,4 @@ namespace junction::cli
             }
         };
     }
-}  // namespace junction::cli
+} // namespace junction::cli

@@ -1,13 +1,6 @@
 // junction solve: optimizes the lattice parameters x of a scenario, then writes the validated
 // solution (solution.json), a summary and pictures to a directory.
 
-#include <filesystem>
-#include <iomanip>
-#include <iostream>
-#include <nlohmann/json.hpp>
-#include <ompl/config.h>
-#include <sstream>
-
 #include "Commands.h"
 #include "Progress.h"
 #include "junction/framework/AtomicFile.h"
@@ -16,6 +9,13 @@
 #include "junction/planners/ScenarioJson.h"
 #include "junction/planners/Solution.h"
 #include "junction/planners/SolutionPictures.h"
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <ompl/config.h>
+#include <sstream>
 
 namespace junction::cli
 {
@@ -28,7 +28,7 @@ namespace junction::cli
             std::size_t fes = 300;
             std::uint64_t seed = 1;
             std::string out;
-            std::string problem;  // further lattice parameters, e.g. "iterations=4000"
+            std::string problem; // further lattice parameters, e.g. "iterations=4000"
             std::size_t snapshots = 8;
         };
 
@@ -52,11 +52,14 @@ namespace junction::cli
 
             ObservedProblem observed(problem, o.fes);
             Progress progress("solve " + scenario.name, o.fes);
-            observed.setListener([&](const ObservedProblem &p) {
-                std::ostringstream detail;
-                detail << "best " << std::setprecision(6) << p.bestCost() << (p.best().feasible ? "" : " (infeasible)");
-                progress.update(p.evaluations(), detail.str());
-            });
+            observed.setListener(
+                [&](const ObservedProblem &p)
+                {
+                    std::ostringstream detail;
+                    detail << "best " << std::setprecision(6) << p.bestCost()
+                           << (p.best().feasible ? "" : " (infeasible)");
+                    progress.update(p.evaluations(), detail.str());
+                });
             Rng rng(o.seed);
             const OptimizationResult result = optimizer->minimize(observed, rng);
             progress.finish();
@@ -144,7 +147,7 @@ namespace junction::cli
                       << "written      " << (dir / "solution.json").string() << ", summary.json, lattices.svg, "
                       << "trajectories.svg, snapshots.svg\n";
         }
-    }  // namespace
+    } // namespace
 
     Command addSolveCommand(CLI::App &app, Context &context)
     {
@@ -159,9 +162,10 @@ namespace junction::cli
         cmd->add_option("--snapshots", o->snapshots, "panels in snapshots.svg")
             ->capture_default_str()
             ->check(CLI::Range(std::size_t(2), std::size_t(64)));
-        return [cmd, o, &context] {
+        return [cmd, o, &context]
+        {
             if (*cmd)
                 run(*o, context);
         };
     }
-}  // namespace junction::cli
+} // namespace junction::cli

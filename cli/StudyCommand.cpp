@@ -1,13 +1,13 @@
+#include "Commands.h"
+#include "Progress.h"
+#include "junction/framework/StudyRunner.h"
+#include "junction/planners/Scenario.h"
+
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <set>
 #include <sstream>
-
-#include "Commands.h"
-#include "Progress.h"
-#include "junction/framework/StudyRunner.h"
-#include "junction/planners/Scenario.h"
 
 namespace junction::cli
 {
@@ -48,15 +48,15 @@ namespace junction::cli
             const StudyDefinition study = loadStudy(o.file, builtinSuite);
             const std::string folder = o.output.empty() ? study.output : o.output;
             std::cout << "study " << study.name << ": " << study.problems.size() << " problems x "
-                      << study.optimizers.size() << " optimizers x " << study.runs << " runs, budget "
-                      << study.budget << ", seed " << study.seed << ", " << o.jobs << " job"
-                      << (o.jobs == 1 ? "" : "s") << std::endl;
+                      << study.optimizers.size() << " optimizers x " << study.runs << " runs, budget " << study.budget
+                      << ", seed " << study.seed << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s") << std::endl;
 
-            std::unique_ptr<Progress> progress;  // made at the first report, when the work left is known
+            std::unique_ptr<Progress> progress; // made at the first report, when the work left is known
             StudyRunOptions options;
             options.jobs = o.jobs;
             options.output = folder;
-            options.progress = [&](const StudyProgress &p) {
+            options.progress = [&](const StudyProgress &p)
+            {
                 if (!progress)
                     progress = std::make_unique<Progress>("study", p.evaluationsTotal);
                 std::ostringstream detail;
@@ -66,15 +66,15 @@ namespace junction::cli
             const StudySummary summary = runStudy(study, context.problems, context.optimizers, options);
             if (progress)
                 progress->finish();
-            std::cout << std::fixed << std::setprecision(1) << summary.completed << " runs done in "
-                      << summary.seconds << " s";
+            std::cout << std::fixed << std::setprecision(1) << summary.completed << " runs done in " << summary.seconds
+                      << " s";
             if (summary.skipped > 0)
                 std::cout << ", " << summary.skipped << " were already in the results";
             if (summary.repaired)
                 std::cout << " (a run cut by an earlier stop was dropped and redone)";
             std::cout << "\nresults: " << summary.resultsPath << "\nreport:  junction report " << folder << "\n";
         }
-    }  // namespace
+    } // namespace
 
     Command addStudyCommand(CLI::App &app, Context &context)
     {
@@ -86,9 +86,10 @@ namespace junction::cli
             ->capture_default_str()
             ->check(CLI::PositiveNumber);
         cmd->add_option("-o,--output", o->output, "results folder (default: the study's `output`)");
-        return [cmd, o, &context] {
+        return [cmd, o, &context]
+        {
             if (*cmd)
                 run(*o, context);
         };
     }
-}  // namespace junction::cli
+} // namespace junction::cli

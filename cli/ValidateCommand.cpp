@@ -1,10 +1,10 @@
 // junction validate: re-checks a solution.json with the independent validator.
 
-#include <iomanip>
-#include <iostream>
-
 #include "Commands.h"
 #include "junction/planners/Solution.h"
+
+#include <iomanip>
+#include <iostream>
 
 namespace junction::cli
 {
@@ -21,7 +21,7 @@ namespace junction::cli
                       << report.totalLength << ", makespan " << report.makespan << ", min clearance "
                       << report.minClearance << "\n";
         }
-    }  // namespace
+    } // namespace
 
     Command addValidateCommand(CLI::App &app, Context &)
     {
@@ -29,9 +29,10 @@ namespace junction::cli
             app.add_subcommand("validate", "Re-validate a solution.json (exit 0 valid, 1 invalid with the reason)");
         auto path = std::make_shared<std::string>();
         cmd->add_option("solution", *path, "the solution.json file")->required();
-        return [cmd, path] {
+        return [cmd, path]
+        {
             if (*cmd)
                 run(*path);
         };
     }
-}  // namespace junction::cli
+} // namespace junction::cli

@@ -5,7 +5,8 @@ namespace junction::cli
     CLI::Validator positiveInteger()
     {
         return CLI::Validator(
-            [](std::string &value) -> std::string {
+            [](std::string &value) -> std::string
+            {
                 std::size_t used = 0;
                 long long v = 0;
                 try
@@ -22,4 +23,4 @@ namespace junction::cli
             },
             "POSITIVE");
     }
-}  // namespace junction::cli
+} // namespace junction::cli

@@ -1,8 +1,8 @@
 // junction: the command-line tool. Subcommands live in *Command.cpp files.
 
-#include <iostream>
-
 #include "Commands.h"
+
+#include <iostream>
 
 int main(int argc, char **argv)
 {
@@ -13,12 +13,11 @@ int main(int argc, char **argv)
     app.require_subcommand(1);
     app.add_option("--plugin", context.plugins, "load optimizers/problems from this shared library (repeatable)")
         ->check(CLI::ExistingFile);
-    const std::vector<Command> commands = {addListCommand(app, context), addOptimizeCommand(app, context),
-                                           addBenchCommand(app, context),
-                                           addStudyCommand(app, context), addReportCommand(app, context),
-                                           addSolveCommand(app, context), addValidateCommand(app, context),
-                                           addBenchEvaluationCommand(app, context), addScenarioCommand(app, context),
-                                           addCompareCommand(app, context)};
+    const std::vector<Command> commands = {addListCommand(app, context),     addOptimizeCommand(app, context),
+                                           addBenchCommand(app, context),    addStudyCommand(app, context),
+                                           addReportCommand(app, context),   addSolveCommand(app, context),
+                                           addValidateCommand(app, context), addBenchEvaluationCommand(app, context),
+                                           addScenarioCommand(app, context), addCompareCommand(app, context)};
     try
     {
         app.parse(argc, argv);

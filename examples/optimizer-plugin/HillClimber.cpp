@@ -1,9 +1,8 @@
 // A (1+1) hill climber with a fixed Gaussian step, registered from a plugin as
 // "example.hill-climber". Rechenberg's (1+1)-ES without step adaptation (Evolutionsstrategie, 1973).
 
-#include <junction/framework/Plugin.h>
-
 #include <algorithm>
+#include <junction/framework/Plugin.h>
 
 namespace
 {
@@ -17,7 +16,9 @@ namespace
             return p;
         }
 
-        explicit HillClimber(const junction::ParamSet &params) : Optimizer(params), step_(params.real("step"))
+        explicit HillClimber(const junction::ParamSet &params)
+          : Optimizer(params)
+          , step_(params.real("step"))
         {
         }
 
@@ -33,8 +34,8 @@ namespace
             while (!problem.exhausted())
             {
                 for (std::size_t j = 0; j < x.size(); ++j)
-                    y[j] = std::clamp(x[j] + rng.normal(0.0, step_ * (b.upper[j] - b.lower[j])), b.lower[j],
-                                      b.upper[j]);
+                    y[j] =
+                        std::clamp(x[j] + rng.normal(0.0, step_ * (b.upper[j] - b.lower[j])), b.lower[j], b.upper[j]);
                 const double fy = problem.evaluate(y);
                 if (fy <= fx)
                 {
@@ -47,7 +48,7 @@ namespace
     private:
         double step_;
     };
-}  // namespace
+} // namespace
 
 JUNCTION_PLUGIN(registries)
 {

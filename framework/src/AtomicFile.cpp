@@ -1,15 +1,14 @@
 #include "junction/framework/AtomicFile.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace junction
 {
@@ -41,7 +40,7 @@ namespace junction
             if (!parent.empty())
                 std::filesystem::create_directories(parent);
         }
-    }  // namespace
+    } // namespace
 
     void writeFileAtomically(const std::string &path, std::string_view content)
     {
@@ -103,4 +102,4 @@ namespace junction
         out << in.rdbuf();
         return out.str();
     }
-}  // namespace junction
+} // namespace junction

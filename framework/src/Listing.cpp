@@ -1,6 +1,6 @@
-#include <algorithm>
-
 #include "junction/framework/Registry.h"
+
+#include <algorithm>
 
 namespace junction
 {
@@ -22,4 +22,4 @@ namespace junction
         }
         return out;
     }
-}  // namespace junction
+} // namespace junction

@@ -16,20 +16,22 @@ namespace junction
             const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
             return std::string(buffer, result.ptr);
         }
-    }  // namespace
+    } // namespace
 
     bool Bounds::contains(std::span<const double> x) const
     {
         if (x.size() != lower.size())
             return false;
         for (std::size_t i = 0; i < x.size(); ++i)
-            if (!(x[i] >= lower[i] && x[i] <= upper[i]))  // also false for NaN
+            if (!(x[i] >= lower[i] && x[i] <= upper[i])) // also false for NaN
                 return false;
         return true;
     }
 
     ObservedProblem::ObservedProblem(const Problem &problem, std::size_t budget)
-      : problem_(problem), budget_(budget), start_(std::chrono::steady_clock::now())
+      : problem_(problem)
+      , budget_(budget)
+      , start_(std::chrono::steady_clock::now())
     {
         trace_.reserve(budget);
     }
@@ -56,8 +58,7 @@ namespace junction
     double ObservedProblem::evaluate(std::span<const double> x)
     {
         if (exhausted())
-            throw BudgetExhausted(problem_.name() + ": evaluation budget of " + std::to_string(budget_) +
-                                  " is spent");
+            throw BudgetExhausted(problem_.name() + ": evaluation budget of " + std::to_string(budget_) + " is spent");
         checkPoint(x);
         Evaluation e = problem_.evaluate(x);
         if (!std::isfinite(e.cost))
@@ -80,4 +81,4 @@ namespace junction
     {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     }
-}  // namespace junction
+} // namespace junction

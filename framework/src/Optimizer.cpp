@@ -19,4 +19,4 @@ namespace junction
         result.evaluations = problem.evaluations();
         return result;
     }
-}  // namespace junction
+} // namespace junction

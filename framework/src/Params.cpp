@@ -32,20 +32,20 @@ namespace junction
                 out += (out.empty() ? "" : sep) + item;
             return out;
         }
-    }  // namespace
+    } // namespace
 
     std::string ParamSpec::allowed() const
     {
         switch (type)
         {
-            case ParamType::Real:
-                return "a real number in [" + formatNumber(lower) + ", " + formatNumber(upper) + "]";
-            case ParamType::Integer:
-                return "an integer in [" + formatNumber(lower) + ", " + formatNumber(upper) + "]";
-            case ParamType::Boolean:
-                return "true or false";
-            case ParamType::Choice:
-                return "one of " + joined(choices, "|");
+        case ParamType::Real:
+            return "a real number in [" + formatNumber(lower) + ", " + formatNumber(upper) + "]";
+        case ParamType::Integer:
+            return "an integer in [" + formatNumber(lower) + ", " + formatNumber(upper) + "]";
+        case ParamType::Boolean:
+            return "true or false";
+        case ParamType::Choice:
+            return "one of " + joined(choices, "|");
         }
         return {};
     }
@@ -55,7 +55,7 @@ namespace junction
         for (const auto &s : specs_)
             if (s.name == spec.name)
                 throw ParamError(owner_ + ": parameter '" + spec.name + "' declared twice");
-        const std::string value = canonical(spec, spec.defaultValue);  // validates the default itself
+        const std::string value = canonical(spec, spec.defaultValue); // validates the default itself
         spec.defaultValue = value;
         specs_.push_back(std::move(spec));
         values_.push_back(value);
@@ -69,8 +69,13 @@ namespace junction
     void ParamSet::declareInteger(const std::string &name, std::int64_t def, std::int64_t lower, std::int64_t upper,
                                   std::string help)
     {
-        declare({name, ParamType::Integer, std::to_string(def), static_cast<double>(lower),
-                 static_cast<double>(upper), {}, std::move(help)});
+        declare({name,
+                 ParamType::Integer,
+                 std::to_string(def),
+                 static_cast<double>(lower),
+                 static_cast<double>(upper),
+                 {},
+                 std::move(help)});
     }
 
     void ParamSet::declareBoolean(const std::string &name, bool def, std::string help)
@@ -92,30 +97,30 @@ namespace junction
         };
         switch (spec.type)
         {
-            case ParamType::Real:
-            case ParamType::Integer:
-            {
-                double v = 0.0;
-                if (!parseDouble(value, v) || !std::isfinite(v) || v < spec.lower || v > spec.upper)
-                    throw reject();
-                if (spec.type == ParamType::Integer)
-                {
-                    if (v != std::floor(v))
-                        throw reject();
-                    return std::to_string(static_cast<std::int64_t>(v));
-                }
-                return formatNumber(v);
-            }
-            case ParamType::Boolean:
-                if (value == "true" || value == "1" || value == "yes" || value == "on")
-                    return "true";
-                if (value == "false" || value == "0" || value == "no" || value == "off")
-                    return "false";
+        case ParamType::Real:
+        case ParamType::Integer:
+        {
+            double v = 0.0;
+            if (!parseDouble(value, v) || !std::isfinite(v) || v < spec.lower || v > spec.upper)
                 throw reject();
-            case ParamType::Choice:
-                if (std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end())
+            if (spec.type == ParamType::Integer)
+            {
+                if (v != std::floor(v))
                     throw reject();
-                return value;
+                return std::to_string(static_cast<std::int64_t>(v));
+            }
+            return formatNumber(v);
+        }
+        case ParamType::Boolean:
+            if (value == "true" || value == "1" || value == "yes" || value == "on")
+                return "true";
+            if (value == "false" || value == "0" || value == "no" || value == "off")
+                return "false";
+            throw reject();
+        case ParamType::Choice:
+            if (std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end())
+                throw reject();
+            return value;
         }
         throw reject();
     }
@@ -136,9 +141,9 @@ namespace junction
             std::vector<std::string> names;
             for (const auto &s : specs_)
                 names.push_back(s.name);
-            throw ParamError(owner_ + ": unknown parameter '" + name + "'; " +
-                             (names.empty() ? std::string("it takes no parameters") :
-                                              "allowed: " + joined(names, ", ")));
+            throw ParamError(
+                owner_ + ": unknown parameter '" + name + "'; " +
+                (names.empty() ? std::string("it takes no parameters") : "allowed: " + joined(names, ", ")));
         }
         return i;
     }
@@ -204,4 +209,4 @@ namespace junction
             out += (out.empty() ? "" : ",") + name + "=" + value;
         return out;
     }
-}  // namespace junction
+} // namespace junction

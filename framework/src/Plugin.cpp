@@ -1,7 +1,6 @@
 #include "junction/framework/Plugin.h"
 
 #include <dlfcn.h>
-
 #include <filesystem>
 
 namespace junction
@@ -15,7 +14,7 @@ namespace junction
             const char *e = dlerror();
             return e != nullptr ? e : "unknown error";
         }
-    }  // namespace
+    } // namespace
 
     void loadPlugin(const std::string &path, PluginRegistries registries)
     {
@@ -31,9 +30,9 @@ namespace junction
         dlerror();
         auto entry = reinterpret_cast<EntryPoint>(dlsym(raw, JUNCTION_PLUGIN_ENTRY_NAME));
         if (entry == nullptr)
-            throw PluginError(where + ": no entry point '" JUNCTION_PLUGIN_ENTRY_NAME
-                                      "' (define it with JUNCTION_PLUGIN): " +
-                              dlError());
+            throw PluginError(
+                where +
+                ": no entry point '" JUNCTION_PLUGIN_ENTRY_NAME "' (define it with JUNCTION_PLUGIN): " + dlError());
 
         // Register into staging registries first, so a failing plugin changes nothing.
         Registry<Optimizer> optimizers(registries.optimizers.kind());
@@ -75,4 +74,4 @@ namespace junction
             throw PluginError(where + ": " + e.what());
         }
     }
-}  // namespace junction
+} // namespace junction

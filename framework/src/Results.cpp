@@ -1,8 +1,5 @@
 #include "junction/framework/Results.h"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -10,13 +7,15 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace junction
 {
     namespace
     {
         using nlohmann::json;
-        using ordered = nlohmann::ordered_json;  // written files keep the documented field order
+        using ordered = nlohmann::ordered_json; // written files keep the documented field order
 
         constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -34,8 +33,7 @@ namespace junction
             return j.is_null() ? kInf : j.get<double>();
         }
 
-        template <class T>
-        T field(const json &j, const char *key, const std::string &where)
+        template <class T> T field(const json &j, const char *key, const std::string &where)
         {
             const auto it = j.find(key);
             if (it == j.end())
@@ -49,7 +47,7 @@ namespace junction
                 throw ResultsError(where + ": field '" + key + "': " + e.what());
             }
         }
-    }  // namespace
+    } // namespace
 
     double RunRecord::bestAt(std::size_t k) const
     {
@@ -93,19 +91,19 @@ namespace junction
         for (const auto &[k, value] : r.improvements)
             trace.push_back(ordered::array({ordered(k), number(value)}));
         const ordered j = {{"problem", r.problem},
-                        {"optimizer", r.optimizer},
-                        {"spec", r.spec},
-                        {"run", r.run},
-                        {"seed", r.seed},
-                        {"problem_seed", r.problemSeed},
-                        {"budget", r.budget},
-                        {"evaluations", r.evaluations},
-                        {"best_cost", number(r.bestCost)},
-                        {"feasible", r.feasible},
-                        {"best_x", r.bestX},
-                        {"wall_time", r.wallTime},
-                        {"metrics", metrics},
-                        {"trace", trace}};
+                           {"optimizer", r.optimizer},
+                           {"spec", r.spec},
+                           {"run", r.run},
+                           {"seed", r.seed},
+                           {"problem_seed", r.problemSeed},
+                           {"budget", r.budget},
+                           {"evaluations", r.evaluations},
+                           {"best_cost", number(r.bestCost)},
+                           {"feasible", r.feasible},
+                           {"best_x", r.bestX},
+                           {"wall_time", r.wallTime},
+                           {"metrics", metrics},
+                           {"trace", trace}};
         return j.dump();
     }
 
@@ -114,9 +112,10 @@ namespace junction
         ordered optimizers = ordered::array();
         for (const auto &o : m.optimizers)
             optimizers.push_back(ordered{{"label", o.label}, {"spec", o.spec}, {"canonical", o.canonical}});
-        const ordered j = {{"name", m.name},         {"description", m.description}, {"source", m.source},
-                        {"problems", m.problems}, {"optimizers", optimizers},       {"runs", m.runs},
-                        {"budget", m.budget},     {"seed", m.seed}};
+        const ordered j = {{"name", m.name},           {"description", m.description},
+                           {"source", m.source},       {"problems", m.problems},
+                           {"optimizers", optimizers}, {"runs", m.runs},
+                           {"budget", m.budget},       {"seed", m.seed}};
         return j.dump(2) + "\n";
     }
 
@@ -219,7 +218,7 @@ namespace junction
             const auto end = text.find('\n', start);
             if (end == std::string::npos)
             {
-                out.truncatedTail = true;  // the write of this line was cut: the run did not finish
+                out.truncatedTail = true; // the write of this line was cut: the run did not finish
                 break;
             }
             const std::string line = text.substr(start, end - start);
@@ -240,4 +239,4 @@ namespace junction
             throw ResultsError("cannot truncate '" + path + "': " + std::strerror(errno));
         return true;
     }
-}  // namespace junction
+} // namespace junction

@@ -1,5 +1,7 @@
 #include "junction/framework/ResultsAnalysis.h"
 
+#include "junction/framework/StudyRunner.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -7,8 +9,6 @@
 #include <map>
 #include <numeric>
 #include <set>
-
-#include "junction/framework/StudyRunner.h"
 
 namespace junction
 {
@@ -103,7 +103,7 @@ namespace junction
                 }
             return t;
         }
-    }  // namespace
+    } // namespace
 
     ResultsSet loadResultsSet(const std::string &folderOrFile)
     {
@@ -136,8 +136,8 @@ namespace junction
         std::set<std::tuple<std::string, std::string, std::size_t>> seen;
         for (RunRecord &r : readResults(resultsPath).records)
         {
-            const std::string what = resultsPath + ": record (problem '" + r.problem + "', optimizer '" +
-                                     r.optimizer + "', run " + std::to_string(r.run) + ")";
+            const std::string what = resultsPath + ": record (problem '" + r.problem + "', optimizer '" + r.optimizer +
+                                     "', run " + std::to_string(r.run) + ")";
             if (!seen.insert({r.problem, r.optimizer, r.run}).second)
                 throw ResultsError(what + " appears twice");
             const std::size_t p = indexOf(set.problems, r.problem);
@@ -196,15 +196,15 @@ namespace junction
                         continue;
                     switch (table.outcome[i][j])
                     {
-                        case stats::Outcome::Better:
-                            ++a.totals[i].wins;
-                            break;
-                        case stats::Outcome::Equal:
-                            ++a.totals[i].ties;
-                            break;
-                        case stats::Outcome::Worse:
-                            ++a.totals[i].losses;
-                            break;
+                    case stats::Outcome::Better:
+                        ++a.totals[i].wins;
+                        break;
+                    case stats::Outcome::Equal:
+                        ++a.totals[i].ties;
+                        break;
+                    case stats::Outcome::Worse:
+                        ++a.totals[i].losses;
+                        break;
                     }
                 }
             a.cells.push_back(std::move(row));
@@ -214,12 +214,15 @@ namespace junction
 
         a.order.resize(no);
         std::iota(a.order.begin(), a.order.end(), std::size_t{0});
-        std::stable_sort(a.order.begin(), a.order.end(), [&](std::size_t x, std::size_t y) {
-            const auto net = [&](std::size_t i) { return long(a.totals[i].wins) - long(a.totals[i].losses); };
-            if (net(x) != net(y))
-                return net(x) > net(y);
-            return a.totals[x].wins > a.totals[y].wins;
-        });
+        std::stable_sort(a.order.begin(), a.order.end(),
+                         [&](std::size_t x, std::size_t y)
+                         {
+                             const auto net = [&](std::size_t i)
+                             { return long(a.totals[i].wins) - long(a.totals[i].losses); };
+                             if (net(x) != net(y))
+                                 return net(x) > net(y);
+                             return a.totals[x].wins > a.totals[y].wins;
+                         });
 
         // Friedman over the problems on which every optimizer has runs.
         std::vector<std::vector<double>> table;
@@ -243,4 +246,4 @@ namespace junction
         }
         return a;
     }
-}  // namespace junction
+} // namespace junction

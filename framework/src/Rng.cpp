@@ -63,4 +63,4 @@ namespace junction
         }
         return h;
     }
-}  // namespace junction
+} // namespace junction

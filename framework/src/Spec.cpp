@@ -26,7 +26,7 @@ namespace junction
                 throw ParamError(location(node, where) + ": parameter '" + key + "' must be a scalar value");
             return node.Scalar();
         }
-    }  // namespace
+    } // namespace
 
     Spec parseSpec(const std::string &text)
     {
@@ -42,7 +42,8 @@ namespace junction
         while (pos <= rest.size())
         {
             const auto comma = rest.find(',', pos);
-            const std::string item = trim(rest.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+            const std::string item =
+                trim(rest.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
             const auto eq = item.find('=');
             if (item.empty() || eq == std::string::npos || trim(item.substr(0, eq)).empty())
                 throw ParamError("specification '" + text + "': expected key=value, got '" + item + "'");
@@ -95,4 +96,4 @@ namespace junction
             out += (i == 0 ? ":" : ",") + spec.params[i].first + "=" + spec.params[i].second;
         return out;
     }
-}  // namespace junction
+} // namespace junction

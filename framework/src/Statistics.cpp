@@ -63,7 +63,7 @@ namespace junction::stats
                 sum += pmf[k];
             return std::min(1.0, sum);
         }
-    }  // namespace
+    } // namespace
 
     std::vector<double> midRanks(std::span<const double> values)
     {
@@ -75,7 +75,7 @@ namespace junction::stats
             std::size_t j = i;
             while (j + 1 < order.size() && values[order[j + 1]] == values[order[i]])
                 ++j;
-            const double rank = 0.5 * static_cast<double>(i + j) + 1.0;  // mean of ranks i+1 .. j+1
+            const double rank = 0.5 * static_cast<double>(i + j) + 1.0; // mean of ranks i+1 .. j+1
             for (std::size_t k = i; k <= j; ++k)
                 ranks[order[k]] = rank;
             i = j + 1;
@@ -113,7 +113,7 @@ namespace junction::stats
         const auto lo = static_cast<std::size_t>(std::floor(h));
         const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
         if (h == static_cast<double>(lo) || sorted[lo] == sorted[hi])
-            return sorted[lo];  // also avoids inf - inf
+            return sorted[lo]; // also avoids inf - inf
         return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
     }
 
@@ -127,7 +127,7 @@ namespace junction::stats
         // P_{m,n}(u) = m/(m+n) P_{m-1,n}(u-n) + n/(m+n) P_{m,n-1}(u): the largest pooled value is an
         // x (beating all n values of y) with probability m/(m+n). Probabilities stay in [0, 1], so
         // the recursion is stable where counting C(m+n, m) arrangements would overflow.
-        std::vector<std::vector<double>> previous(n2 + 1, std::vector<double>{1.0});  // m = 0
+        std::vector<std::vector<double>> previous(n2 + 1, std::vector<double>{1.0}); // m = 0
         for (std::size_t m = 1; m <= n1; ++m)
         {
             std::vector<std::vector<double>> current(n2 + 1);
@@ -136,10 +136,10 @@ namespace junction::stats
             {
                 std::vector<double> pmf(m * n + 1, 0.0);
                 const double px = double(m) / double(m + n);
-                const auto &withX = previous[n];  // sizes (m-1, n), shifted by n
+                const auto &withX = previous[n]; // sizes (m-1, n), shifted by n
                 for (std::size_t k = 0; k < withX.size(); ++k)
                     pmf[k + n] += px * withX[k];
-                const auto &withY = current[n - 1];  // sizes (m, n-1)
+                const auto &withY = current[n - 1]; // sizes (m, n-1)
                 for (std::size_t k = 0; k < withY.size(); ++k)
                     pmf[k] += (1.0 - px) * withY[k];
                 current[n] = std::move(pmf);
@@ -167,8 +167,8 @@ namespace junction::stats
 
         const double ties = tieTerm(pooled);
         const bool exactPossible = ties == 0.0;
-        const bool exact = method == PValueMethod::Exact || (method == PValueMethod::Auto && exactPossible &&
-                                                             x.size() * y.size() <= 2500);
+        const bool exact = method == PValueMethod::Exact ||
+                           (method == PValueMethod::Auto && exactPossible && x.size() * y.size() <= 2500);
         if (exact)
         {
             if (!exactPossible)
@@ -213,7 +213,7 @@ namespace junction::stats
         SignedRankResult r;
         r.n = diffs.size();
         if (r.n == 0)
-            return r;  // no evidence either way: p = 1
+            return r; // no evidence either way: p = 1
         std::vector<double> magnitudes(diffs.size());
         std::transform(diffs.begin(), diffs.end(), magnitudes.begin(), [](double d) { return std::fabs(d); });
         const std::vector<double> ranks = midRanks(magnitudes);
@@ -291,7 +291,7 @@ namespace junction::stats
         }
         else
         {
-            r.imanDavenportF = std::numeric_limits<double>::infinity();  // complete agreement of all blocks
+            r.imanDavenportF = std::numeric_limits<double>::infinity(); // complete agreement of all blocks
             r.imanDavenportP = 0.0;
         }
         return r;
@@ -340,4 +340,4 @@ namespace junction::stats
             return Outcome::Equal;
         return r.direction < 0 ? Outcome::Better : Outcome::Worse;
     }
-}  // namespace junction::stats
+} // namespace junction::stats

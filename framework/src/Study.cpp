@@ -1,20 +1,19 @@
 #include "junction/framework/Study.h"
 
-#include <yaml-cpp/yaml.h>
+#include "junction/framework/AtomicFile.h"
+#include "junction/framework/Rng.h"
 
 #include <filesystem>
 #include <map>
 #include <set>
-
-#include "junction/framework/AtomicFile.h"
-#include "junction/framework/Rng.h"
+#include <yaml-cpp/yaml.h>
 
 namespace junction
 {
     namespace
     {
-        const std::set<std::string> kFields = {"name",   "description", "problems", "suite",
-                                               "optimizers", "runs",    "budget",   "seed", "output"};
+        const std::set<std::string> kFields = {"name", "description", "problems", "suite", "optimizers",
+                                               "runs", "budget",      "seed",     "output"};
 
         std::string at(const std::string &source, const YAML::Node &node)
         {
@@ -52,8 +51,7 @@ namespace junction
                 used = 0;
             }
             if (used != text.size() || used == 0 || value < minimum)
-                fail(source, node, field,
-                     "expected an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
+                fail(source, node, field, "expected an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
             return value;
         }
 
@@ -130,7 +128,7 @@ namespace junction
                                      "' is used twice; give each entry a distinct 'label'");
             }
         }
-    }  // namespace
+    } // namespace
 
     StudyDefinition parseStudy(const std::string &text, const std::string &source, const SuiteResolver &suites)
     {
@@ -157,8 +155,8 @@ namespace junction
 
         StudyDefinition study;
         study.source = source;
-        study.name = root["name"] ? scalar(source, root["name"], "name")
-                                  : std::filesystem::path(source).stem().string();
+        study.name =
+            root["name"] ? scalar(source, root["name"], "name") : std::filesystem::path(source).stem().string();
         if (root["description"])
             study.description = scalar(source, root["description"], "description");
 
@@ -270,4 +268,4 @@ namespace junction
                 }
         return cells;
     }
-}  // namespace junction
+} // namespace junction

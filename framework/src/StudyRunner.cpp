@@ -1,8 +1,7 @@
 #include "junction/framework/StudyRunner.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
+#include "junction/framework/AtomicFile.h"
+#include "junction/framework/Results.h"
 
 #include <atomic>
 #include <cerrno>
@@ -10,21 +9,21 @@
 #include <condition_variable>
 #include <cstring>
 #include <exception>
+#include <fcntl.h>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <mutex>
+#include <sys/file.h>
 #include <thread>
 #include <tuple>
-
-#include "junction/framework/AtomicFile.h"
-#include "junction/framework/Results.h"
+#include <unistd.h>
 
 namespace junction
 {
     namespace
     {
-        using CellKey = std::tuple<std::string, std::string, std::size_t>;  // problem, optimizer label, run
+        using CellKey = std::tuple<std::string, std::string, std::size_t>; // problem, optimizer label, run
 
         /** An exclusive lock on <folder>/.lock for the lifetime of the object; the kernel drops it
             when the process dies, so a killed study never leaves a stale lock. */
@@ -73,8 +72,8 @@ namespace junction
             const std::string advice = "; run it with another 'output' folder, or remove the folder to start over";
             for (const auto &r : records)
             {
-                const std::string what = "record (problem '" + r.problem + "', optimizer '" + r.optimizer +
-                                         "', run " + std::to_string(r.run) + ")";
+                const std::string what = "record (problem '" + r.problem + "', optimizer '" + r.optimizer + "', run " +
+                                         std::to_string(r.run) + ")";
                 const auto it = index.find({r.problem, r.optimizer, r.run});
                 if (it == index.end())
                     throw StudyError(path + ": " + what + " is not a cell of " + study.source + advice);
@@ -104,8 +103,7 @@ namespace junction
             for (const auto &p : study.problems)
                 m.problems.push_back(p.key);
             for (std::size_t i = 0; i < study.optimizers.size(); ++i)
-                m.optimizers.push_back(
-                    {study.optimizers[i].label, toString(study.optimizers[i].spec), canonical[i]});
+                m.optimizers.push_back({study.optimizers[i].label, toString(study.optimizers[i].spec), canonical[i]});
             m.runs = study.runs;
             m.budget = study.budget;
             m.seed = study.seed;
@@ -132,7 +130,7 @@ namespace junction
             r.improvements = RunRecord::compress(observed.trace());
             return r;
         }
-    }  // namespace
+    } // namespace
 
     std::string resultsFilePath(const std::string &folder)
     {
@@ -154,7 +152,7 @@ namespace junction
         const FolderLock lock(folder);
 
         std::vector<std::string> canonical;
-        std::vector<OptimizerPtr> optimizerObjects;  // minimize() is const and thread-safe: one per entry
+        std::vector<OptimizerPtr> optimizerObjects; // minimize() is const and thread-safe: one per entry
         for (const auto &o : study.optimizers)
         {
             canonical.push_back(canonicalSpec(optimizers, o.spec));
@@ -173,13 +171,14 @@ namespace junction
 
         std::atomic<std::size_t> next{0}, evaluations{0};
         std::atomic<bool> stop{false};
-        std::mutex mutex;  // guards the results file, runsDone and failure
+        std::mutex mutex; // guards the results file, runsDone and failure
         std::condition_variable changed;
         std::size_t runsDone = 0, workersLeft = 0;
         std::exception_ptr failure;
         std::string failedCell;
 
-        auto worker = [&] {
+        auto worker = [&]
+        {
             // Problem::setRunSeed changes an instance, so every worker has its own instances (this also
             // meets ThreadSafety::None and Basic); created on first use, reused across runs.
             std::map<std::size_t, ProblemPtr> instances;
@@ -197,7 +196,7 @@ namespace junction
                     Rng rng(cell.seed);
                     optimizerObjects[cell.optimizer]->minimize(observed, rng);
                     const std::string line = toJsonLine(recordOf(study, cell, canonical[cell.optimizer], observed));
-                    evaluations += study.budget - observed.evaluations();  // an optimizer that stopped early
+                    evaluations += study.budget - observed.evaluations(); // an optimizer that stopped early
                     std::lock_guard<std::mutex> guard(mutex);
                     appendLineDurably(summary.resultsPath, line);
                     ++runsDone;
@@ -225,7 +224,8 @@ namespace junction
         for (std::size_t j = 0; j < workersLeft; ++j)
             threads.emplace_back(worker);
 
-        auto report = [&](std::size_t done) {
+        auto report = [&](std::size_t done)
+        {
             if (options.progress)
                 options.progress({cells.size(), summary.skipped, done, pending.size() * study.budget,
                                   std::min(evaluations.load(), pending.size() * study.budget)});
@@ -259,4 +259,4 @@ namespace junction
             }
         return summary;
     }
-}  // namespace junction
+} // namespace junction

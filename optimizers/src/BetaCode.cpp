@@ -38,9 +38,9 @@ namespace junction::optimizers
             if (!(rng.uniform() < jumpingRate_))
                 continue;
             const de::Interval range = de::extent(pop.x);
-            const de::OppositionMode mode = de::populationDiversity(pop.x, bounds) >= threshold_ ?
-                                                de::OppositionMode::Far :
-                                                de::OppositionMode::Near;
+            const de::OppositionMode mode = de::populationDiversity(pop.x, bounds) >= threshold_
+                                                ? de::OppositionMode::Far
+                                                : de::OppositionMode::Near;
             std::vector<de::Point> opposites;
             for (const de::Point &x : pop.x)
                 opposites.push_back(de::betaOpposite(x, range, mode, kappa_, dimensionRate_, rng));
@@ -48,4 +48,4 @@ namespace junction::optimizers
             de::selectGreedy(pop, std::move(opposites), costs, settings_.acceptance);
         }
     }
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -29,4 +29,4 @@ namespace junction
         registry.add<UmsShade>("ums-shade", "SHADE evaluating the best of three trials by a Lipschitz underestimate");
         registerNloptOptimizers(registry);
     }
-}  // namespace junction
+} // namespace junction

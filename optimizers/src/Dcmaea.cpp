@@ -41,7 +41,7 @@ namespace junction::optimizers
                     mean_[j] = 0.5 * (bounds.lower[std::size_t(j)] + bounds.upper[std::size_t(j)]);
                     widest = std::max(widest, bounds.upper[std::size_t(j)] - bounds.lower[std::size_t(j)]);
                 }
-                const double scale = widest > 0.0 ? widest : 1.0;  // a point box: sigma is irrelevant
+                const double scale = widest > 0.0 ? widest : 1.0; // a point box: sigma is irrelevant
                 sigma_ = scale / 4.0;
                 sigmaMin_ = 1e-12 * scale;
                 sigmaMax_ = 1e12 * scale;
@@ -128,16 +128,15 @@ namespace junction::optimizers
                 z[j] = rng.normal();
             return z;
         }
-    }  // namespace
+    } // namespace
 
     double dcmaeaMixingWeight(std::size_t evaluations, std::size_t budget)
     {
         return 0.5 * (1.0 + std::min(1.0, static_cast<double>(evaluations) / static_cast<double>(budget)));
     }
 
-    de::Point dcmaeaMutant(double P, std::span<const double> mean, std::span<const double> x,
-                           std::span<const double> a, std::span<const double> b, double F,
-                           std::span<const double> step)
+    de::Point dcmaeaMutant(double P, std::span<const double> mean, std::span<const double> x, std::span<const double> a,
+                           std::span<const double> b, double F, std::span<const double> step)
     {
         de::Point v(x.size());
         for (std::size_t j = 0; j < v.size(); ++j)
@@ -179,16 +178,20 @@ namespace junction::optimizers
             const Eigen::VectorXd &m = model.mean();
             const std::span<const double> mean(m.data(), static_cast<std::size_t>(m.size()));
             std::vector<Eigen::VectorXd> trialZ(settings_.np);
-            de::evolveGeneration(problem, pop, settings_.acceptance, [&](std::size_t i) {
-                const double F = rng.uniform(0.5, 1.0);
-                const double cr = std::clamp(rng.normal(settings_.cr, 0.1), 0.0, 1.0);
-                const auto [r1, r2] = de::drawDistinct<2>([&] { return rng.index(settings_.np); }, {i});
-                trialZ[i] = standardNormal(n, rng);
-                return de::makeTrial(dcmaeaMutant(P, mean, pop.x[i], pop.x[r1], pop.x[r2], F, model.step(trialZ[i])),
-                                     pop.x[i], cr, bounds, settings_.repair, rng);
-            });
+            de::evolveGeneration(problem, pop, settings_.acceptance,
+                                 [&](std::size_t i)
+                                 {
+                                     const double F = rng.uniform(0.5, 1.0);
+                                     const double cr = std::clamp(rng.normal(settings_.cr, 0.1), 0.0, 1.0);
+                                     const auto [r1, r2] =
+                                         de::drawDistinct<2>([&] { return rng.index(settings_.np); }, {i});
+                                     trialZ[i] = standardNormal(n, rng);
+                                     return de::makeTrial(dcmaeaMutant(P, mean, pop.x[i], pop.x[r1], pop.x[r2], F,
+                                                                       model.step(trialZ[i])),
+                                                          pop.x[i], cr, bounds, settings_.repair, rng);
+                                 });
             z = std::move(trialZ);
             de::permute(z, de::sortByCost(pop));
         }
     }
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -5,7 +5,8 @@
 namespace junction::optimizers::de
 {
     BoundedArchive::BoundedArchive(std::size_t capacity, ArchiveDeletion deletion)
-      : capacity_(capacity), deletion_(deletion)
+      : capacity_(capacity)
+      , deletion_(deletion)
     {
         if (capacity == 0)
             throw std::invalid_argument("archive: capacity must be at least 1");
@@ -47,4 +48,4 @@ namespace junction::optimizers::de
                 ++failures[i];
         }
     }
-}  // namespace junction::optimizers::de
+} // namespace junction::optimizers::de

@@ -38,7 +38,7 @@ namespace junction::optimizers::de
                 return BoundRepair::Resample;
             return BoundRepair::Midpoint;
         }
-    }  // namespace
+    } // namespace
 
     Settings::Settings(const ParamSet &params)
       : np(static_cast<std::size_t>(params.integer("NP")))
@@ -63,8 +63,7 @@ namespace junction::optimizers::de
             {
                 std::ostringstream msg;
                 msg << owner << ": problem '" << problem.problem().name() << "' has bounds [" << b.lower[j] << ", "
-                    << b.upper[j] << "] in dimension " << j
-                    << "; a finite interval with lower <= upper is required";
+                    << b.upper[j] << "] in dimension " << j << "; a finite interval with lower <= upper is required";
                 throw std::invalid_argument(msg.str());
             }
     }
@@ -154,7 +153,8 @@ namespace junction::optimizers::de
     }
 
     RankSampler::RankSampler(std::size_t n, double beta, RankFormula formula, const std::string &owner)
-      : n_(n), beta_(beta)
+      : n_(n)
+      , beta_(beta)
     {
         if (!(beta > 1.0))
         {
@@ -183,7 +183,8 @@ namespace junction::optimizers::de
     std::vector<double> RankSampler::probabilities() const
     {
         // x has CDF G(x) = beta x - (beta - 1) x^2 on [0, xmax]; rank k covers x in [k, k+1) * scale / n.
-        auto cdf = [&](double x) {
+        auto cdf = [&](double x)
+        {
             x = std::min(x, xmax_);
             return beta_ * x - (beta_ - 1.0) * x * x;
         };
@@ -211,8 +212,7 @@ namespace junction::optimizers::de
         return ranks;
     }
 
-    Point differenceMutant(std::span<const double> base, std::span<const double> a, std::span<const double> b,
-                           double F)
+    Point differenceMutant(std::span<const double> base, std::span<const double> a, std::span<const double> b, double F)
     {
         Point v(base.size());
         for (std::size_t j = 0; j < v.size(); ++j)
@@ -228,8 +228,7 @@ namespace junction::optimizers::de
                 mutant[j] = reference[j];
     }
 
-    void repairBounds(Point &u, std::span<const double> reference, const Bounds &bounds, BoundRepair repair,
-                      Rng &rng)
+    void repairBounds(Point &u, std::span<const double> reference, const Bounds &bounds, BoundRepair repair, Rng &rng)
     {
         for (std::size_t j = 0; j < u.size(); ++j)
         {
@@ -269,9 +268,9 @@ namespace junction::optimizers::de
     std::vector<Outcome> randOneBinGeneration(ObservedProblem &problem, Population &pop, const Settings &settings,
                                               Rng &rng)
     {
-        return evolveGeneration(problem, pop, settings.acceptance, [&](std::size_t i) {
-            return randOneBinTrial(pop, i, settings, problem.bounds(), rng);
-        });
+        return evolveGeneration(problem, pop, settings.acceptance,
+                                [&](std::size_t i)
+                                { return randOneBinTrial(pop, i, settings, problem.bounds(), rng); });
     }
 
     std::vector<Outcome> selectGreedy(Population &pop, std::vector<Point> trials, std::span<const double> costs,
@@ -294,4 +293,4 @@ namespace junction::optimizers::de
         }
         return outcomes;
     }
-}  // namespace junction::optimizers::de
+} // namespace junction::optimizers::de

@@ -22,4 +22,4 @@ namespace junction::optimizers
         while (!problem.exhausted())
             de::randOneBinGeneration(problem, pop, settings_, rng);
     }
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -5,8 +5,7 @@
 
 namespace junction::optimizers
 {
-    std::vector<std::size_t> similarityOrder(const std::vector<de::Point> &points, std::size_t i,
-                                             const Bounds &bounds)
+    std::vector<std::size_t> similarityOrder(const std::vector<de::Point> &points, std::size_t i, const Bounds &bounds)
     {
         std::vector<std::size_t> others;
         std::vector<double> distance;
@@ -54,15 +53,17 @@ namespace junction::optimizers
         de::Population pop = de::randomPopulation(problem, rng, settings_.np);
         while (!problem.exhausted())
         {
-            const double progress =
-                static_cast<double>(problem.evaluations()) / static_cast<double>(problem.budget());
+            const double progress = static_cast<double>(problem.evaluations()) / static_cast<double>(problem.budget());
             const std::size_t start = similarityWindowStart(progress, candidates, width);
-            de::evolveGeneration(problem, pop, settings_.acceptance, [&](std::size_t i) {
-                const std::vector<std::size_t> order = similarityOrder(pop.x, i, problem.bounds());
-                const auto [a, b, c] = de::drawDistinct<3>([&] { return order[start + rng.index(width)]; }, {});
-                const de::Point v = de::differenceMutant(pop.x[a], pop.x[b], pop.x[c], settings_.f);
-                return de::makeTrial(v, pop.x[i], settings_.cr, problem.bounds(), settings_.repair, rng);
-            });
+            de::evolveGeneration(
+                problem, pop, settings_.acceptance,
+                [&](std::size_t i)
+                {
+                    const std::vector<std::size_t> order = similarityOrder(pop.x, i, problem.bounds());
+                    const auto [a, b, c] = de::drawDistinct<3>([&] { return order[start + rng.index(width)]; }, {});
+                    const de::Point v = de::differenceMutant(pop.x[a], pop.x[b], pop.x[c], settings_.f);
+                    return de::makeTrial(v, pop.x[i], settings_.cr, problem.bounds(), settings_.repair, rng);
+                });
         }
     }
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -31,15 +31,18 @@ namespace junction::optimizers
 
         while (!problem.exhausted())
         {
-            const auto outcomes = de::evolveGeneration(problem, pop, settings_.acceptance, [&](std::size_t i) {
-                if (failures[i] <= stagnationLimit_)
-                    return de::randOneBinTrial(pop, i, settings_, problem.bounds(), rng);
-                const auto [r1, r2, r3] = de::drawDistinct<3>([&] { return rng.index(settings_.np); }, {i});
-                const de::Point v = de::differenceMutant(archive[r1], archive[r2], archive[r3], settings_.f);
-                return de::makeTrial(v, archive[i], settings_.cr, problem.bounds(), settings_.repair, rng);
-            });
+            const auto outcomes = de::evolveGeneration(
+                problem, pop, settings_.acceptance,
+                [&](std::size_t i)
+                {
+                    if (failures[i] <= stagnationLimit_)
+                        return de::randOneBinTrial(pop, i, settings_, problem.bounds(), rng);
+                    const auto [r1, r2, r3] = de::drawDistinct<3>([&] { return rng.index(settings_.np); }, {i});
+                    const de::Point v = de::differenceMutant(archive[r1], archive[r2], archive[r3], settings_.f);
+                    return de::makeTrial(v, archive[i], settings_.cr, problem.bounds(), settings_.repair, rng);
+                });
             de::recordOutcomes(outcomes, pop, archive, failures, rng);
             de::permute(failures, de::sortByCost(pop));
         }
     }
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

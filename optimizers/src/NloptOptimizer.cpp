@@ -1,7 +1,5 @@
 #include "junction/optimizers/NloptOptimizer.h"
 
-#include <nlopt.h>
-
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <nlopt.h>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -22,12 +21,12 @@ namespace junction::optimizers
         struct AlgorithmInfo
         {
             Algorithm algorithm;
-            const char *name;  // registry name without the "nlopt." prefix
+            const char *name; // registry name without the "nlopt." prefix
             nlopt_algorithm code;
             const char *description;
-            bool local;         // converges to one local optimum; has tolerances
-            bool usesStart;     // NLopt reads the initial point x0
-            bool drawsRandom;   // draws from NLopt's random generator
+            bool local;       // converges to one local optimum; has tolerances
+            bool usesStart;   // NLopt reads the initial point x0
+            bool drawsRandom; // draws from NLopt's random generator
             bool hasPopulation;
             std::size_t minDimension;
         };
@@ -40,8 +39,8 @@ namespace junction::optimizers
              "DIRECT-L, locally biased dividing rectangles (Gablonsky & Kelley 2001); deterministic", false, false,
              false, false, 1},
             {Algorithm::DirectLRand, "direct-l-rand", NLOPT_GN_DIRECT_L_RAND,
-             "DIRECT-L with random tie-breaking among the longest sides (Gablonsky & Kelley 2001)", false, false,
-             true, false, 1},
+             "DIRECT-L with random tie-breaking among the longest sides (Gablonsky & Kelley 2001)", false, false, true,
+             false, 1},
             {Algorithm::Crs2Lm, "crs2-lm", NLOPT_GN_CRS2_LM,
              "controlled random search with local mutation (Kaelo & Ali 2006)", false, true, true, true, 1},
             {Algorithm::Isres, "isres", NLOPT_GN_ISRES,
@@ -49,15 +48,15 @@ namespace junction::optimizers
             {Algorithm::Esch, "esch", NLOPT_GN_ESCH,
              "evolution strategy with Cauchy mutation (da Silva Santos et al. 2010)", false, true, true, true, 1},
             {Algorithm::MlslLds, "mlsl-lds", NLOPT_G_MLSL_LDS,
-             "multi-level single-linkage multistart on Sobol points (Kan & Timmer 1987) with a local optimizer",
-             false, true, false, true, 1},
+             "multi-level single-linkage multistart on Sobol points (Kan & Timmer 1987) with a local optimizer", false,
+             true, false, true, 1},
             {Algorithm::Cobyla, "cobyla", NLOPT_LN_COBYLA,
              "COBYLA, linear approximations on a simplex (Powell 1994); local", true, true, false, false, 1},
             {Algorithm::Bobyqa, "bobyqa", NLOPT_LN_BOBYQA,
              "BOBYQA, bound-constrained quadratic models (Powell 2009); local", true, true, false, false, 1},
             {Algorithm::NewuoaBound, "newuoa-bound", NLOPT_LN_NEWUOA_BOUND,
-             "NEWUOA quadratic models, bounds by MMA subproblems (Powell 2004); local, needs n >= 2", true, true,
-             false, false, 2},
+             "NEWUOA quadratic models, bounds by MMA subproblems (Powell 2004); local, needs n >= 2", true, true, false,
+             false, 2},
             {Algorithm::Praxis, "praxis", NLOPT_LN_PRAXIS, "PRAXIS principal-axis method (Brent 1972); local", true,
              true, true, false, 1},
             {Algorithm::NelderMead, "neldermead", NLOPT_LN_NELDERMEAD,
@@ -103,10 +102,12 @@ namespace junction::optimizers
         void seedNloptOnce()
         {
             static std::once_flag once;
-            std::call_once(once, [] {
-                const std::lock_guard<std::mutex> guard(nloptRngMutex());
-                nlopt_srand(0);
-            });
+            std::call_once(once,
+                           []
+                           {
+                               const std::lock_guard<std::mutex> guard(nloptRngMutex());
+                               nlopt_srand(0);
+                           });
         }
 
         struct OptDeleter
@@ -135,7 +136,7 @@ namespace junction::optimizers
         {
             ObservedProblem &problem;
             nlopt_opt opt;
-            double &worstFinite;  // over the whole search, restarts included; NaN until one is seen
+            double &worstFinite; // over the whole search, restarts included; NaN until one is seen
             std::vector<double> point;
             std::exception_ptr error;
         };
@@ -197,7 +198,7 @@ namespace junction::optimizers
                 x[j] = rng.uniform(b.lower[j], b.upper[j]);
             return x;
         }
-    }  // namespace
+    } // namespace
 
     ParamSet NloptOptimizer::parameters(Algorithm algorithm)
     {
@@ -228,7 +229,8 @@ namespace junction::optimizers
     }
 
     NloptOptimizer::NloptOptimizer(Algorithm algorithm, const ParamSet &params)
-      : Optimizer(params), algorithm_(algorithm)
+      : Optimizer(params)
+      , algorithm_(algorithm)
     {
     }
 
@@ -309,7 +311,7 @@ namespace junction::optimizers
             const std::size_t before = problem.evaluations();
             runOnce(problem, x0, worstFinite);
             if (problem.evaluations() == before)
-                break;  // NLopt stopped without evaluating: a restart would do the same
+                break; // NLopt stopped without evaluating: a restart would do the same
         }
     }
 
@@ -328,8 +330,8 @@ namespace junction::optimizers
         const int maxeval = static_cast<int>(std::min<std::size_t>(problem.remaining(), INT_MAX));
         check(nlopt_set_maxeval(opt.get(), maxeval), opt.get(), owner, "maxeval");
         if (a.hasPopulation && params().integer("population") > 0)
-            check(nlopt_set_population(opt.get(), static_cast<unsigned>(params().integer("population"))),
-                  opt.get(), owner, "the population");
+            check(nlopt_set_population(opt.get(), static_cast<unsigned>(params().integer("population"))), opt.get(),
+                  owner, "the population");
         if (a.local)
         {
             check(nlopt_set_xtol_rel(opt.get(), params().real("xtol_rel")), opt.get(), owner, "xtol_rel");
@@ -360,8 +362,9 @@ namespace junction::optimizers
         {
             const Algorithm algorithm = a.algorithm;
             registry.add(
-                std::string("nlopt.") + a.name, a.description, [algorithm] { return NloptOptimizer::parameters(algorithm); },
+                std::string("nlopt.") + a.name, a.description,
+                [algorithm] { return NloptOptimizer::parameters(algorithm); },
                 [algorithm](const ParamSet &params) { return std::make_unique<NloptOptimizer>(algorithm, params); });
         }
     }
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

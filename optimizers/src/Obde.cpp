@@ -16,7 +16,7 @@ namespace junction::optimizers
             const std::size_t np = pop.size();
             de::keepBest(pop, std::move(opposites), np);
         }
-    }  // namespace
+    } // namespace
 
     ParamSet Obde::parameters()
     {
@@ -45,4 +45,4 @@ namespace junction::optimizers
                 keepBestWithOpposites(problem, pop, de::extent(pop.x));
         }
     }
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

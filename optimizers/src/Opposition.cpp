@@ -25,7 +25,7 @@ namespace junction::optimizers::de
                     return d * v;
             }
         }
-    }  // namespace
+    } // namespace
 
     Interval extent(const std::vector<Point> &points)
     {
@@ -92,4 +92,4 @@ namespace junction::optimizers::de
         }
         return o;
     }
-}  // namespace junction::optimizers::de
+} // namespace junction::optimizers::de

@@ -8,8 +8,9 @@ namespace junction::optimizers
     {
         ParamSet p("rades");
         de::Settings::declare(p, 3, "r1, r2 and the target must be distinct");
-        p.declareInteger("Q", 128, 0, 1000000000, "stagnation threshold: a target that failed more than Q times in "
-                                                  "a row samples from the archive");
+        p.declareInteger("Q", 128, 0, 1000000000,
+                         "stagnation threshold: a target that failed more than Q times in "
+                         "a row samples from the archive");
         de::declareRanking(p);
         p.declareChoice("archiveInit", "copy", {"copy", "empty"},
                         "the archive starts as a copy of the initial population, or empty");
@@ -54,22 +55,25 @@ namespace junction::optimizers
                 archiveRanks.emplace(archive.size(), beta_, formula_, name());
             const bool archiveUsable = archiveRanks && archiveRanks->reachable() >= 2;
 
-            const auto outcomes = de::evolveGeneration(problem, pop, settings_.acceptance, [&](std::size_t i) {
-                if (stagnation[i] <= stagnationLimit_ || !archiveUsable)
+            const auto outcomes = de::evolveGeneration(
+                problem, pop, settings_.acceptance,
+                [&](std::size_t i)
                 {
-                    const auto [r1, r2] = de::drawDistinct<2>([&] { return populationRanks_(rng); }, {i});
-                    const de::Point v = de::differenceMutant(pop.x[0], pop.x[r1], pop.x[r2], settings_.f);
-                    return de::makeTrial(v, pop.x[i], settings_.cr, bounds, settings_.repair, rng);
-                }
-                const auto [a1, a2] = de::drawDistinct<2>([&] { return (*archiveRanks)(rng); }, {});
-                const std::size_t reference = slotReference_ ? i % archive.size() : rng.index(archive.size());
-                const de::Point v =
-                    de::differenceMutant(archive[ranked[0]], archive[ranked[a1]], archive[ranked[a2]], settings_.f);
-                return de::makeTrial(v, archive[reference], settings_.cr, bounds, settings_.repair, rng);
-            });
+                    if (stagnation[i] <= stagnationLimit_ || !archiveUsable)
+                    {
+                        const auto [r1, r2] = de::drawDistinct<2>([&] { return populationRanks_(rng); }, {i});
+                        const de::Point v = de::differenceMutant(pop.x[0], pop.x[r1], pop.x[r2], settings_.f);
+                        return de::makeTrial(v, pop.x[i], settings_.cr, bounds, settings_.repair, rng);
+                    }
+                    const auto [a1, a2] = de::drawDistinct<2>([&] { return (*archiveRanks)(rng); }, {});
+                    const std::size_t reference = slotReference_ ? i % archive.size() : rng.index(archive.size());
+                    const de::Point v =
+                        de::differenceMutant(archive[ranked[0]], archive[ranked[a1]], archive[ranked[a2]], settings_.f);
+                    return de::makeTrial(v, archive[reference], settings_.cr, bounds, settings_.repair, rng);
+                });
 
             de::recordOutcomes(outcomes, pop, archive, stagnation, rng);
             de::permute(stagnation, de::sortByCost(pop));
         }
     }
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -7,7 +7,8 @@ namespace junction::optimizers
         return ParamSet("random-search");
     }
 
-    RandomSearch::RandomSearch(const ParamSet &params) : Optimizer(params)
+    RandomSearch::RandomSearch(const ParamSet &params)
+      : Optimizer(params)
     {
     }
 
@@ -22,4 +23,4 @@ namespace junction::optimizers
             problem.evaluate(x);
         }
     }
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

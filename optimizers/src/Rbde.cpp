@@ -24,12 +24,15 @@ namespace junction::optimizers
         de::sortByCost(pop);
         while (!problem.exhausted())
         {
-            de::evolveGeneration(problem, pop, settings_.acceptance, [&](std::size_t i) {
-                const auto [r1, r2, r3] = de::drawDistinct<3>([&] { return ranks_(rng); }, {i});
-                const de::Point v = de::differenceMutant(pop.x[r1], pop.x[r2], pop.x[r3], settings_.f);
-                return de::makeTrial(v, pop.x[i], settings_.cr, problem.bounds(), settings_.repair, rng);
-            });
+            de::evolveGeneration(
+                problem, pop, settings_.acceptance,
+                [&](std::size_t i)
+                {
+                    const auto [r1, r2, r3] = de::drawDistinct<3>([&] { return ranks_(rng); }, {i});
+                    const de::Point v = de::differenceMutant(pop.x[r1], pop.x[r2], pop.x[r3], settings_.f);
+                    return de::makeTrial(v, pop.x[i], settings_.cr, problem.bounds(), settings_.repair, rng);
+                });
             de::sortByCost(pop);
         }
     }
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -1,10 +1,10 @@
 #include "junction/optimizers/UmsShade.h"
 
+#include "junction/optimizers/DeArchive.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include "junction/optimizers/DeArchive.h"
 
 namespace junction::optimizers
 {
@@ -38,7 +38,9 @@ namespace junction::optimizers
         return num / den;
     }
 
-    ShadeMemory::ShadeMemory(std::size_t size, double cr, double f) : cr_(size, cr), f_(size, f)
+    ShadeMemory::ShadeMemory(std::size_t size, double cr, double f)
+      : cr_(size, cr)
+      , f_(size, f)
     {
     }
 
@@ -66,7 +68,8 @@ namespace junction::optimizers
         position_ = (position_ + 1) % cr_.size();
     }
 
-    LipschitzUnderestimate::LipschitzUnderestimate(const de::Population &pop, const Bounds &bounds) : bounds_(bounds)
+    LipschitzUnderestimate::LipschitzUnderestimate(const de::Population &pop, const Bounds &bounds)
+      : bounds_(bounds)
     {
         for (std::size_t k = 0; k < pop.size(); ++k)
             if (std::isfinite(pop.f[k]))
@@ -149,29 +152,33 @@ namespace junction::optimizers
             const de::Population parents = pop;
             const LipschitzUnderestimate model(parents, bounds);
             std::vector<ShadeMemory::Sample> samples(np);
-            const auto outcomes = de::evolveGeneration(problem, pop, settings_.acceptance, [&](std::size_t i) {
-                samples[i] = memory.sample(rng);
-                const double cr = samples[i].cr;
-                const double F = samples[i].f;
-                const auto &x = parents.x;
-                // current-to-pbest/1 with archive: r1 from P, r2 from P and the archive.
-                const std::size_t pbest = rng.index(pbestCount);
-                const std::size_t r1 = de::drawDistinct<1>([&] { return rng.index(np); }, {i})[0];
-                const std::size_t r2 = de::drawDistinct<1>([&] { return rng.index(np + archive.size()); }, {i, r1})[0];
-                const de::Point &x2 = r2 < np ? x[r2] : archive[r2 - np];
-                de::Point toPbest(x[i].size());
-                for (std::size_t j = 0; j < toPbest.size(); ++j)
-                    toPbest[j] = x[i][j] + F * (x[pbest][j] - x[i][j]) + F * (x[r1][j] - x2[j]);
-                const auto [a, b, c] = de::drawDistinct<3>([&] { return rng.index(np); }, {i});
-                const auto [d, e] = de::drawDistinct<2>([&] { return rng.index(np); }, {i});
-                std::vector<de::Point> candidates;
-                candidates.push_back(de::makeTrial(std::move(toPbest), x[i], cr, bounds, settings_.repair, rng));
-                candidates.push_back(de::makeTrial(de::differenceMutant(x[a], x[b], x[c], F), x[i], cr, bounds,
-                                                   settings_.repair, rng));
-                candidates.push_back(de::makeTrial(de::differenceMutant(x[0], x[d], x[e], F), x[i], cr, bounds,
-                                                   settings_.repair, rng));
-                return std::move(candidates[model.mostPromising(candidates)]);
-            });
+            const auto outcomes = de::evolveGeneration(
+                problem, pop, settings_.acceptance,
+                [&](std::size_t i)
+                {
+                    samples[i] = memory.sample(rng);
+                    const double cr = samples[i].cr;
+                    const double F = samples[i].f;
+                    const auto &x = parents.x;
+                    // current-to-pbest/1 with archive: r1 from P, r2 from P and the archive.
+                    const std::size_t pbest = rng.index(pbestCount);
+                    const std::size_t r1 = de::drawDistinct<1>([&] { return rng.index(np); }, {i})[0];
+                    const std::size_t r2 =
+                        de::drawDistinct<1>([&] { return rng.index(np + archive.size()); }, {i, r1})[0];
+                    const de::Point &x2 = r2 < np ? x[r2] : archive[r2 - np];
+                    de::Point toPbest(x[i].size());
+                    for (std::size_t j = 0; j < toPbest.size(); ++j)
+                        toPbest[j] = x[i][j] + F * (x[pbest][j] - x[i][j]) + F * (x[r1][j] - x2[j]);
+                    const auto [a, b, c] = de::drawDistinct<3>([&] { return rng.index(np); }, {i});
+                    const auto [d, e] = de::drawDistinct<2>([&] { return rng.index(np); }, {i});
+                    std::vector<de::Point> candidates;
+                    candidates.push_back(de::makeTrial(std::move(toPbest), x[i], cr, bounds, settings_.repair, rng));
+                    candidates.push_back(de::makeTrial(de::differenceMutant(x[a], x[b], x[c], F), x[i], cr, bounds,
+                                                       settings_.repair, rng));
+                    candidates.push_back(de::makeTrial(de::differenceMutant(x[0], x[d], x[e], F), x[i], cr, bounds,
+                                                       settings_.repair, rng));
+                    return std::move(candidates[model.mostPromising(candidates)]);
+                });
 
             std::vector<double> successCr, successF, improvements;
             for (std::size_t i = 0; i < np; ++i)
@@ -186,4 +193,4 @@ namespace junction::optimizers
             de::sortByCost(pop);
         }
     }
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

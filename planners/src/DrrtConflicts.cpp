@@ -23,10 +23,11 @@ namespace junction::planners
             const double ex = d0x + t * vx, ey = d0y + t * vy;
             return ex * ex + ey * ey >= r * r;
         }
-    }  // namespace
+    } // namespace
 
     CompositeConflicts::CompositeConflicts(std::vector<RobotMotionTable> robots, double maxStep)
-      : robots_(std::move(robots)), maxStep_(maxStep)
+      : robots_(std::move(robots))
+      , maxStep_(maxStep)
     {
         if (!(maxStep > 0.0))
             throw std::invalid_argument("composite conflicts: maxStep must be positive");
@@ -106,4 +107,4 @@ namespace junction::planners
         store(k, result);
         return result;
     }
-}  // namespace junction::planners
+} // namespace junction::planners

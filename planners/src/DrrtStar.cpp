@@ -37,7 +37,7 @@ namespace junction::planners
                 h = (h ^ v[i]) * 0x100000001b3ULL;
             return h;
         }
-    }  // namespace
+    } // namespace
 
     DrrtStar::DrrtStar(const ob::SpaceInformationPtr &si, std::vector<const LatticeRoadmap *> roadmaps,
                        std::vector<RobotSpec> robots)
@@ -61,11 +61,13 @@ namespace junction::planners
         declareParam<double>("goal_bias", this, &DrrtStar::setGoalBias, &DrrtStar::getGoalBias, "0.:.05:1.");
         declareParam<bool>("fast_waiting", this, &DrrtStar::setFastWaiting, &DrrtStar::getFastWaiting, "0,1");
         declareParam<double>("max_step", this, &DrrtStar::setMaxStep, &DrrtStar::getMaxStep, "0.001:0.01:1.");
-        addPlannerProgressProperty("best cost REAL", [this] {
-            std::ostringstream out;
-            out << bestCost();
-            return out.str();
-        });
+        addPlannerProgressProperty("best cost REAL",
+                                   [this]
+                                   {
+                                       std::ostringstream out;
+                                       out << bestCost();
+                                       return out.str();
+                                   });
         addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterationsDone()); });
     }
 
@@ -165,8 +167,7 @@ namespace junction::planners
                 for (const auto &e : boost::make_iterator_range(boost::out_edges(v, g)))
                 {
                     const auto w = boost::target(e, g);
-                    rg.out.push_back({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(g[e].id),
-                                      g[e].length});
+                    rg.out.push_back({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(g[e].id), g[e].length});
                     table.motions[g[e].id] = {lv.pose, g[w].pose, length, width};
                 }
                 table.motions[roadmap.numEdges() + v] = {lv.pose, lv.pose, length, width};
@@ -263,7 +264,7 @@ namespace junction::planners
             at[i] = graphs_[i].start;
             while (at[i] != graphs_[i].goal)
             {
-                greedyTargets(at.data(), next);  // only robot i's entry is used
+                greedyTargets(at.data(), next); // only robot i's entry is used
                 std::uint32_t motion;
                 double length;
                 if (next[i] == at[i] || !motionBetween(i, at[i], next[i], motion, length))
@@ -287,12 +288,12 @@ namespace junction::planners
         // A random order that ranks every robot above the robots whose goals it must pass
         // (Kahn's algorithm with random choices; robots on a cycle of the digraph are ranked at random).
         priority_.assign(robotCount_, 0);
-        std::vector<std::uint32_t> blocking(robotCount_, 0);  // robots j still to rank below i
+        std::vector<std::uint32_t> blocking(robotCount_, 0); // robots j still to rank below i
         std::vector<std::vector<std::uint32_t>> below(robotCount_);
         for (std::size_t j = 0; j < robotCount_; ++j)
             for (std::uint32_t i : mustPrecede_[j])
             {
-                below[j].push_back(i);  // ranking j frees i
+                below[j].push_back(i); // ranking j frees i
                 ++blocking[i];
             }
         std::vector<bool> ranked(robotCount_, false);
@@ -303,13 +304,13 @@ namespace junction::planners
             for (std::uint32_t r = 0; r < robotCount_; ++r)
                 if (!ranked[r] && blocking[r] == 0)
                     ready.push_back(r);
-            if (ready.empty())  // a cycle: take any unranked robot
+            if (ready.empty()) // a cycle: take any unranked robot
                 for (std::uint32_t r = 0; r < robotCount_; ++r)
                     if (!ranked[r])
                         ready.push_back(r);
             const std::uint32_t r = ready[rng_->index(ready.size())];
             ranked[r] = true;
-            priority_[r] = rank;  // low ranks lose conflicts
+            priority_[r] = rank; // low ranks lose conflicts
             for (std::uint32_t i : below[r])
                 if (blocking[i] > 0)
                     --blocking[i];
@@ -337,7 +338,7 @@ namespace junction::planners
                     const bool iMoves = to[i] != from[i];
                     const bool jMoves = to[j] != from[j];
                     if (!iMoves && !jMoves)
-                        return false;  // two robots standing still cannot be separated by waiting
+                        return false; // two robots standing still cannot be separated by waiting
                     loser = !jMoves ? i : !iMoves ? j : (priority_[i] < priority_[j] ? i : j);
                     break;
                 }
@@ -352,7 +353,7 @@ namespace junction::planners
                 for (std::uint32_t k = rg.firstOut[u]; k < rg.firstOut[u + 1]; ++k)
                     if (rg.out[k].target != to[loser] && rg.costToGo[rg.out[k].target] < LatticeRoadmap::unreachable)
                         options.emplace_back(rg.out[k].length + rg.costToGo[rg.out[k].target], k);
-                std::sort(options.begin(), options.end(), std::greater<>());  // best at the back
+                std::sort(options.begin(), options.end(), std::greater<>()); // best at the back
             }
             if (!options.empty())
             {
@@ -405,7 +406,7 @@ namespace junction::planners
             const std::uint32_t u = from[i];
             const Vec2 p = rg.position[u];
             const Vec2 d{sample[i].x - p.x, sample[i].y - p.y};
-            to[i] = u;  // wait when every neighbour leads away from the sample
+            to[i] = u; // wait when every neighbour leads away from the sample
             double bestCos = 0.0;
             const double dn = std::sqrt(d.x * d.x + d.y * d.y);
             if (dn == 0.0)
@@ -470,7 +471,7 @@ namespace junction::planners
     {
         const std::size_t n = parent_.size();
         vertices_.insert(vertices_.end(), v, v + robotCount_);
-        double toGoal = 0.0;  // squared composite distance to the goal, as nearest() measures it
+        double toGoal = 0.0; // squared composite distance to the goal, as nearest() measures it
         for (std::size_t i = 0; i < robotCount_; ++i)
         {
             const Vec2 p = graphs_[i].position[v[i]];
@@ -530,8 +531,7 @@ namespace junction::planners
         }
     }
 
-    template <class Visit>
-    void DrrtStar::forNeighbours(const std::uint32_t *v, bool predecessors, Visit visit) const
+    template <class Visit> void DrrtStar::forNeighbours(const std::uint32_t *v, bool predecessors, Visit visit) const
     {
         // Tree nodes that may be one step from (or to) v: those whose robot-r vertex is v_r or one of
         // its predecessors (successors), for the robot r with the fewest such nodes.
@@ -575,13 +575,15 @@ namespace junction::planners
         double newCost = cost_[source] + stepCost(node(source), to.data(), motions_);
         std::size_t bestParent = source;
         candidates_.clear();
-        forNeighbours(to.data(), true, [&](std::uint32_t n) {
-            if (n == source || static_cast<int>(n) == existing || !adjacent(node(n), to.data()))
-                return;
-            const double c = cost_[n] + stepCost(node(n), to.data(), motions_);
-            if (c < newCost - costTolerance)
-                candidates_.emplace_back(c, n);
-        });
+        forNeighbours(to.data(), true,
+                      [&](std::uint32_t n)
+                      {
+                          if (n == source || static_cast<int>(n) == existing || !adjacent(node(n), to.data()))
+                              return;
+                          const double c = cost_[n] + stepCost(node(n), to.data(), motions_);
+                          if (c < newCost - costTolerance)
+                              candidates_.emplace_back(c, n);
+                      });
         std::sort(candidates_.begin(), candidates_.end());
         for (const auto &[c, n] : candidates_)
         {
@@ -605,16 +607,18 @@ namespace junction::planners
         else
         {
             if (newCost + h >= bestCost_.load() - costTolerance)
-                return -1;  // cannot improve on the incumbent
+                return -1; // cannot improve on the incumbent
             added = addNode(to.data(), static_cast<int>(bestParent), newCost);
         }
 
         // Rewire: tree neighbours reachable from the new node more cheaply through it.
         candidates_.clear();
-        forNeighbours(node(added), false, [&](std::uint32_t n) {
-            if (n != added && adjacent(node(added), node(n)))
-                candidates_.emplace_back(0.0, n);
-        });
+        forNeighbours(node(added), false,
+                      [&](std::uint32_t n)
+                      {
+                          if (n != added && adjacent(node(added), node(n)))
+                              candidates_.emplace_back(0.0, n);
+                      });
         for (const auto &[unused, n] : candidates_)
         {
             const double c = cost_[added] + stepCost(node(added), node(n), motions_);
@@ -664,7 +668,7 @@ namespace junction::planners
         if (!(lowerBound_ < LatticeRoadmap::unreachable))
         {
             rng_ = nullptr;
-            return ob::PlannerStatus::ABORT;  // some robot's lattice does not connect start and goal
+            return ob::PlannerStatus::ABORT; // some robot's lattice does not connect start and goal
         }
 
         std::vector<std::uint32_t> to(robotCount_);
@@ -734,7 +738,7 @@ namespace junction::planners
             if (bestCost_.load() <= lowerBound_ + costTolerance)
             {
                 ++it;
-                break;  // the lower bound is reached: optimal on these roadmaps
+                break; // the lower bound is reached: optimal on these roadmaps
             }
         }
         iterationsDone_ = it;
@@ -802,4 +806,4 @@ namespace junction::planners
         for (std::size_t n = 1; n < parent_.size(); ++n)
             data.addEdge(ob::PlannerDataVertex(dataStates_[parent_[n]]), ob::PlannerDataVertex(dataStates_[n]));
     }
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -79,7 +79,7 @@ namespace junction::planners
             }
             return best;
         }
-    }  // namespace
+    } // namespace
 
     std::array<Vec2, 4> corners(const OrientedBox &box)
     {
@@ -87,8 +87,8 @@ namespace junction::planners
         const double s = std::sin(box.pose.theta);
         const double hl = 0.5 * box.length;
         const double hw = 0.5 * box.width;
-        const Vec2 u{c * hl, s * hl};    // half extent along the heading
-        const Vec2 v{-s * hw, c * hw};   // half extent along the left normal
+        const Vec2 u{c * hl, s * hl};  // half extent along the heading
+        const Vec2 v{-s * hw, c * hw}; // half extent along the left normal
         const Vec2 o{box.pose.x, box.pose.y};
         return {Vec2{o.x - u.x - v.x, o.y - u.y - v.y}, Vec2{o.x + u.x - v.x, o.y + u.y - v.y},
                 Vec2{o.x + u.x + v.x, o.y + u.y + v.y}, Vec2{o.x - u.x + v.x, o.y - u.y + v.y}};
@@ -122,7 +122,7 @@ namespace junction::planners
 
     double normalizeAngle(double a)
     {
-        a = std::remainder(a, 2.0 * std::numbers::pi);  // in [-pi, pi]
+        a = std::remainder(a, 2.0 * std::numbers::pi); // in [-pi, pi]
         return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
     }
 
@@ -130,4 +130,4 @@ namespace junction::planners
     {
         return normalizeAngle(b - a);
     }
-}  // namespace junction::planners
+} // namespace junction::planners

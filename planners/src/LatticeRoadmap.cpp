@@ -1,13 +1,13 @@
 #include "junction/planners/LatticeRoadmap.h"
 
+#include "junction/planners/MotionChecks.h"
+
 #include <algorithm>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/graph/reverse_graph.hpp>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
-
-#include "junction/planners/MotionChecks.h"
 
 namespace junction::planners
 {
@@ -17,9 +17,10 @@ namespace junction::planners
         {
             return {-std::sin(heading), std::cos(heading)};
         }
-    }  // namespace
+    } // namespace
 
-    ReferencePath::ReferencePath(std::vector<Vec2> points) : points_(std::move(points))
+    ReferencePath::ReferencePath(std::vector<Vec2> points)
+      : points_(std::move(points))
     {
         if (points_.size() < 2)
             throw std::invalid_argument("reference path: needs at least two points");
@@ -65,8 +66,7 @@ namespace junction::planners
                                    const MapChecker &map, double maxStep)
     {
         if (!(base > 0.0) || !(height > 0.0) || !(maxStep > 0.0))
-            throw std::invalid_argument("lattice of robot " + robot.id +
-                                        ": base, height and maxStep must be positive");
+            throw std::invalid_argument("lattice of robot " + robot.id + ": base, height and maxStep must be positive");
         const double reach = halfDiagonal(robot.length, robot.width);
         pathLength_ = path.length();
         // R = 1 + ceil(L / b); the tolerance keeps L / b = 3 from becoming 4 by rounding.
@@ -74,7 +74,8 @@ namespace junction::planners
         points_ = segments + 1;
         spacing_ = pathLength_ / segments;
 
-        auto stationPose = [&](double arc, double offset) {
+        auto stationPose = [&](double arc, double offset)
+        {
             const Vec2 p = path.point(arc);
             const double heading = path.heading(arc);
             const Vec2 n = leftNormal(heading);
@@ -82,8 +83,9 @@ namespace junction::planners
         };
         // Vertex ids by row and index; empty when the point is not valid on the map.
         std::vector<std::optional<LatticeVertexId>> on(points_), above(segments), below(segments);
-        std::vector<double> clearance;  // of each added vertex's footprint
-        auto addVertex = [&](LatticeRow row, int j, double arc, const Pose &pose) -> std::optional<LatticeVertexId> {
+        std::vector<double> clearance; // of each added vertex's footprint
+        auto addVertex = [&](LatticeRow row, int j, double arc, const Pose &pose) -> std::optional<LatticeVertexId>
+        {
             if (!map.isValid(robot.footprint(pose)))
             {
                 ++droppedVertices_;
@@ -99,8 +101,8 @@ namespace junction::planners
             const Pose pose = j == 0 ? robot.start : j == segments ? robot.goal : stationPose(arc, 0.0);
             on[j] = addVertex(LatticeRow::On, j, arc, pose);
             if ((j == 0 || j == segments) && !on[j])
-                throw std::invalid_argument("lattice of robot " + robot.id + ": its " +
-                                            (j == 0 ? "start" : "goal") + " pose is not valid on the map");
+                throw std::invalid_argument("lattice of robot " + robot.id + ": its " + (j == 0 ? "start" : "goal") +
+                                            " pose is not valid on the map");
             if (j == segments)
                 break;
             const double mid = (j + 0.5) * spacing_;
@@ -111,8 +113,9 @@ namespace junction::planners
         goal_ = *on.back();
 
         std::size_t nextId = 0;
-        auto addEdge = [&](const std::optional<LatticeVertexId> &u, const std::optional<LatticeVertexId> &v,
-                           LatticeEdgeKind kind) {
+        auto addEdge =
+            [&](const std::optional<LatticeVertexId> &u, const std::optional<LatticeVertexId> &v, LatticeEdgeKind kind)
+        {
             if (!u || !v)
                 return;
             const Pose &from = graph_[*u].pose;
@@ -126,7 +129,7 @@ namespace junction::planners
         using K = LatticeEdgeKind;
         for (int j = 0; j < segments; ++j)
         {
-            const bool hasNext = j + 1 < segments;  // p^{j+1} and r^{j+1} exist
+            const bool hasNext = j + 1 < segments; // p^{j+1} and r^{j+1} exist
             addEdge(on[j], on[j + 1], K::OnOn);
             addEdge(on[j], above[j], K::OnAbove);
             addEdge(on[j], below[j], K::OnBelow);
@@ -150,11 +153,10 @@ namespace junction::planners
     {
         const auto reversed = boost::make_reverse_graph(graph_);
         costToGo_.assign(numVertices(), unreachable);
-        boost::dijkstra_shortest_paths(
-            reversed, goal_,
-            boost::weight_map(boost::get(&LatticeEdge::length, reversed))
-                .distance_map(boost::make_iterator_property_map(costToGo_.begin(),
-                                                                boost::get(boost::vertex_index, reversed)))
-                .distance_inf(unreachable));
+        boost::dijkstra_shortest_paths(reversed, goal_,
+                                       boost::weight_map(boost::get(&LatticeEdge::length, reversed))
+                                           .distance_map(boost::make_iterator_property_map(
+                                               costToGo_.begin(), boost::get(boost::vertex_index, reversed)))
+                                           .distance_inf(unreachable));
     }
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -1,5 +1,8 @@
 #include "junction/planners/LatticeRoadmapProblem.h"
 
+#include "junction/framework/Rng.h"
+#include "junction/planners/StateSpaces.h"
+
 #include <algorithm>
 #include <bit>
 #include <chrono>
@@ -9,9 +12,6 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <stdexcept>
-
-#include "junction/framework/Rng.h"
-#include "junction/planners/StateSpaces.h"
 
 namespace junction::planners
 {
@@ -36,10 +36,11 @@ namespace junction::planners
                 return robot.reference;
             return {{robot.start.x, robot.start.y}, {robot.goal.x, robot.goal.y}};
         }
-    }  // namespace
+    } // namespace
 
     LatticePlanner::LatticePlanner(Scenario scenario, LatticePlannerSettings settings)
-      : scenario_(std::move(scenario)), settings_(settings)
+      : scenario_(std::move(scenario))
+      , settings_(settings)
     {
         if (scenario_.robots.empty())
             throw std::invalid_argument("lattice planner: scenario " + scenario_.name + " has no robots");
@@ -71,7 +72,8 @@ namespace junction::planners
             out.connected = out.connected && r.costToGo()[r.start()] < LatticeRoadmap::unreachable;
         }
         out.latticeSeconds = since(started);
-        auto finish = [&] {
+        auto finish = [&]
+        {
             out.seconds = since(started);
             return std::move(out);
         };
@@ -132,7 +134,7 @@ namespace junction::planners
         ParamSet p;
         std::vector<std::string> names = builtinScenarioNames();
         if (names.empty())
-            names.push_back("paper-1");  // resolveScenario then reports where it looked
+            names.push_back("paper-1"); // resolveScenario then reports where it looked
         const std::string def = std::find(names.begin(), names.end(), "paper-1") != names.end() ? "paper-1" : names[0];
         p.declareChoice("scenario", def, names, "built-in scenario (junction list scenarios)");
         p.declareInteger("iterations", 500, 1, 100000000, "dRRT* iteration budget of one evaluation");
@@ -232,7 +234,7 @@ namespace junction::planners
                     e.cost += r->pathLength();
         }
         else if (!plan.trajectories.empty())
-            e.cost = penaltyBase_ + referenceTotal_;  // the validator rejected the planner's path
+            e.cost = penaltyBase_ + referenceTotal_; // the validator rejected the planner's path
         else
             e.cost = penaltyBase_ + std::min(plan.progress.remainingArc, referenceTotal_);
         e.metrics = {
@@ -266,4 +268,4 @@ namespace junction::planners
             "lattice", "Parque's lattice-roadmap planning cost: x = (b_1, h_1, ..., b_N, h_N), f = sum of path lengths "
                        "found by dRRT*, a graded penalty when infeasible");
     }
-}  // namespace junction::planners
+} // namespace junction::planners

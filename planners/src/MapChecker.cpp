@@ -17,8 +17,7 @@ namespace junction::planners
         using BgBox = bg::model::box<BgPoint>;
         using Entry = std::pair<BgBox, std::size_t>;
 
-        template <typename Points>
-        BgBox boundingBox(const Points &points)
+        template <typename Points> BgBox boundingBox(const Points &points)
         {
             double xlo = std::numeric_limits<double>::infinity(), ylo = xlo;
             double xhi = -xlo, yhi = -xlo;
@@ -31,20 +30,22 @@ namespace junction::planners
             }
             return {BgPoint(xlo, ylo), BgPoint(xhi, yhi)};
         }
-    }  // namespace
+    } // namespace
 
     struct MapChecker::Index
     {
         bgi::rtree<Entry, bgi::quadratic<16>> tree;
     };
 
-    MapChecker::MapChecker(const MapSpec &map) : map_(map), index_(std::make_unique<Index>())
+    MapChecker::MapChecker(const MapSpec &map)
+      : map_(map)
+      , index_(std::make_unique<Index>())
     {
         std::vector<Entry> entries;
         entries.reserve(map_.obstacles.size());
         for (std::size_t i = 0; i < map_.obstacles.size(); ++i)
             entries.emplace_back(boundingBox(map_.obstacles[i]), i);
-        index_->tree = bgi::rtree<Entry, bgi::quadratic<16>>(entries.begin(), entries.end());  // bulk load
+        index_->tree = bgi::rtree<Entry, bgi::quadratic<16>>(entries.begin(), entries.end()); // bulk load
     }
 
     MapChecker::~MapChecker() = default;
@@ -78,7 +79,7 @@ namespace junction::planners
             return 0.0;
         const auto c = corners(box);
         double best = std::numeric_limits<double>::infinity();
-        for (const Vec2 &p : c)  // the box is convex, so its corners are nearest to the border
+        for (const Vec2 &p : c) // the box is convex, so its corners are nearest to the border
             best = std::min({best, p.x, p.y, map_.width - p.x, map_.height - p.y});
         // Obstacles by increasing bounding-box distance; a box distance is a lower bound of the
         // true distance, so the search stops once it exceeds the best found.
@@ -92,4 +93,4 @@ namespace junction::planners
         }
         return best;
     }
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -1,9 +1,9 @@
 #include "junction/planners/MotionChecks.h"
 
+#include "junction/planners/MapChecker.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "junction/planners/MapChecker.h"
 
 namespace junction::planners
 {
@@ -35,7 +35,7 @@ namespace junction::planners
         {
             return {poseOnMotion(m.from, m.to, t), m.length + 2.0 * grow, m.width + 2.0 * grow};
         }
-    }  // namespace
+    } // namespace
 
     unsigned sampleSteps(const std::vector<FootprintMotion> &motions, double maxStep)
     {
@@ -72,7 +72,7 @@ namespace junction::planners
     bool motionsMayCollide(const FootprintMotion &a, const FootprintMotion &b, double maxStep)
     {
         if (closestCentreApproach(a, b) >= halfDiagonal(a.length, a.width) + halfDiagonal(b.length, b.width))
-            return false;  // the bounding circles never meet
+            return false; // the bounding circles never meet
         const unsigned n = sampleSteps({a, b}, maxStep);
         const double growA = 0.5 * bound(a) / n;
         const double growB = 0.5 * bound(b) / n;
@@ -84,10 +84,10 @@ namespace junction::planners
             const OrientedBox boxA = grownBox(a, t, growA);
             const OrientedBox boxB = grownBox(b, t, growB);
             if (std::hypot(boxA.pose.x - boxB.pose.x, boxA.pose.y - boxB.pose.y) >= reach)
-                continue;  // bounding circles apart
+                continue; // bounding circles apart
             if (overlaps(boxA, boxB))
                 return true;
         }
         return false;
     }
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -1,10 +1,10 @@
 #include "junction/planners/MotionValidator.h"
 
-#include <cmath>
-
 #include "junction/planners/MapChecker.h"
 #include "junction/planners/MotionChecks.h"
 #include "junction/planners/StateSpaces.h"
+
+#include <cmath>
 
 namespace junction::planners
 {
@@ -20,11 +20,14 @@ namespace junction::planners
                 si->getStateSpace()->interpolate(s1, s2, t, lastValid.first);
             lastValid.second = t;
         }
-    }  // namespace
+    } // namespace
 
     RobotMapMotionValidator::RobotMapMotionValidator(ob::SpaceInformation *si, std::shared_ptr<const MapChecker> map,
                                                      Footprint footprint, double maxStep)
-      : ob::MotionValidator(si), map_(std::move(map)), footprint_(footprint), maxStep_(maxStep)
+      : ob::MotionValidator(si)
+      , map_(std::move(map))
+      , footprint_(footprint)
+      , maxStep_(maxStep)
     {
     }
 
@@ -58,7 +61,10 @@ namespace junction::planners
 
     CompositeMotionValidator::CompositeMotionValidator(ob::SpaceInformation *si, std::shared_ptr<const MapChecker> map,
                                                        std::vector<Footprint> robots, double maxStep)
-      : ob::MotionValidator(si), map_(std::move(map)), robots_(std::move(robots)), maxStep_(maxStep)
+      : ob::MotionValidator(si)
+      , map_(std::move(map))
+      , robots_(std::move(robots))
+      , maxStep_(maxStep)
     {
     }
 
@@ -82,7 +88,8 @@ namespace junction::planners
         for (std::size_t i = 0; i < count; ++i)
             for (std::size_t j = i + 1; j < count; ++j)
                 if (closestCentreApproach(motions[i], motions[j]) <
-                    halfDiagonal(motions[i].length, motions[i].width) + halfDiagonal(motions[j].length, motions[j].width))
+                    halfDiagonal(motions[i].length, motions[i].width) +
+                        halfDiagonal(motions[j].length, motions[j].width))
                     pairs.emplace_back(i, j);
 
         std::vector<OrientedBox> boxes(count);
@@ -99,7 +106,8 @@ namespace junction::planners
             for (std::size_t p = 0; p < pairs.size() && ok; ++p)
             {
                 const auto [i, j] = pairs[p];
-                if (std::hypot(boxes[i].pose.x - boxes[j].pose.x, boxes[i].pose.y - boxes[j].pose.y) < reach[i] + reach[j])
+                if (std::hypot(boxes[i].pose.x - boxes[j].pose.x, boxes[i].pose.y - boxes[j].pose.y) <
+                    reach[i] + reach[j])
                     ok = !overlaps(boxes[i], boxes[j]);
             }
             if (!ok)
@@ -133,4 +141,4 @@ namespace junction::planners
         ++invalid_;
         return false;
     }
-}  // namespace junction::planners
+} // namespace junction::planners

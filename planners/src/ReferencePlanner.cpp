@@ -1,5 +1,9 @@
 #include "junction/planners/ReferencePlanner.h"
 
+#include "junction/framework/Rng.h"
+#include "junction/planners/MapChecker.h"
+#include "junction/planners/MotionChecks.h"
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -11,10 +15,6 @@
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
-
-#include "junction/framework/Rng.h"
-#include "junction/planners/MapChecker.h"
-#include "junction/planners/MotionChecks.h"
 
 namespace junction::planners
 {
@@ -53,7 +53,9 @@ namespace junction::planners
         {
         public:
             PolylineChecker(const MapChecker &map, double length, double width)
-              : map_(map), length_(length), width_(width)
+              : map_(map)
+              , length_(length)
+              , width_(width)
             {
             }
 
@@ -93,7 +95,8 @@ namespace junction::planners
         class SeededPlaneSampler : public ob::StateSampler
         {
         public:
-            SeededPlaneSampler(const ob::StateSpace *space, std::uint32_t seed) : ob::StateSampler(space)
+            SeededPlaneSampler(const ob::StateSpace *space, std::uint32_t seed)
+              : ob::StateSampler(space)
             {
                 rng_.setLocalSeed(seed);
             }
@@ -130,7 +133,8 @@ namespace junction::planners
         class SeededRRTConnect : public og::RRTConnect
         {
         public:
-            SeededRRTConnect(const ob::SpaceInformationPtr &si, std::uint32_t seed) : og::RRTConnect(si)
+            SeededRRTConnect(const ob::SpaceInformationPtr &si, std::uint32_t seed)
+              : og::RRTConnect(si)
             {
                 rng_.setLocalSeed(seed);
                 setNearestNeighbors<ompl::NearestNeighborsLinear>();
@@ -148,7 +152,8 @@ namespace junction::planners
         {
         public:
             AlignedSweepValidator(const ob::SpaceInformationPtr &si, const PolylineChecker &checker)
-              : ob::MotionValidator(si), checker_(checker)
+              : ob::MotionValidator(si)
+              , checker_(checker)
             {
             }
 
@@ -188,8 +193,8 @@ namespace junction::planners
         /** Greedy shortcut: from each kept vertex jump to the farthest later vertex reachable by one
             valid segment (turn included). Deterministic, unlike OMPL's randomized PathSimplifier.
             Empty when even the next vertex is unreachable. */
-        std::vector<Vec2> shortcut(const PolylineChecker &checker, const std::vector<Vec2> &points,
-                                   double startHeading, double goalHeading)
+        std::vector<Vec2> shortcut(const PolylineChecker &checker, const std::vector<Vec2> &points, double startHeading,
+                                   double goalHeading)
         {
             std::vector<Vec2> kept{points.front()};
             double heading = startHeading;
@@ -198,7 +203,8 @@ namespace junction::planners
             while (i < last)
             {
                 std::size_t j = last;
-                auto reachable = [&](std::size_t k) {
+                auto reachable = [&](std::size_t k)
+                {
                     const double h = direction(points[i], points[k]);
                     return checker.turnValid(points[i], heading, h) && checker.segmentValid(points[i], points[k]) &&
                            (k != last || checker.turnValid(points[k], h, goalHeading));
@@ -233,7 +239,7 @@ namespace junction::planners
                     if (tangent > 0.5 * dist(p0, p1) || tangent > 0.5 * dist(p1, p2))
                         continue;
                     const Vec2 t0{p1.x - tangent * std::cos(a0), p1.y - tangent * std::sin(a0)};
-                    const double side = turn > 0.0 ? 1.0 : -1.0;  // centre left of a left turn
+                    const double side = turn > 0.0 ? 1.0 : -1.0; // centre left of a left turn
                     const Vec2 c{t0.x - side * r * std::sin(a0), t0.y + side * r * std::cos(a0)};
                     const double begin = std::atan2(t0.y - c.y, t0.x - c.x);
                     const auto n = std::max(1, static_cast<int>(std::ceil(r * std::abs(turn) / spacing)));
@@ -274,20 +280,25 @@ namespace junction::planners
             bounds.setHigh(1, map.map().height);
             space->setBounds(bounds);
             auto samplerCount = std::make_shared<std::uint64_t>(0);
-            space->setStateSamplerAllocator([seed, samplerCount](const ob::StateSpace *s) {
-                return std::make_shared<SeededPlaneSampler>(s, toOmplSeed(deriveSeed(seed, {1, (*samplerCount)++})));
-            });
+            space->setStateSamplerAllocator(
+                [seed, samplerCount](const ob::StateSpace *s) {
+                    return std::make_shared<SeededPlaneSampler>(s,
+                                                                toOmplSeed(deriveSeed(seed, {1, (*samplerCount)++})));
+                });
             auto si = std::make_shared<ob::SpaceInformation>(space);
             // A vertex needs a free square of the footprint's width: necessary for any heading.
             const double side = robot.width + 2.0 * margin;
             si->setStateValidityChecker(
-                [&map, side](const ob::State *s) { return map.isValid({{pointOf(s).x, pointOf(s).y, 0.0}, side, side}); });
+                [&map, side](const ob::State *s) {
+                    return map.isValid({{pointOf(s).x, pointOf(s).y, 0.0}, side, side});
+                });
             si->setMotionValidator(std::make_shared<AlignedSweepValidator>(si, checker));
             si->setup();
 
             // Leave the start and reach the goal straight along their headings, so that the corners
             // at both ends can be rounded like the others.
-            auto lead = [&](Vec2 p, double heading, double sign) {
+            auto lead = [&](Vec2 p, double heading, double sign)
+            {
                 for (double d : {robot.length, 0.5 * robot.length})
                 {
                     const Vec2 q{p.x + sign * d * std::cos(heading), p.y + sign * d * std::sin(heading)};
@@ -358,7 +369,7 @@ namespace junction::planners
                                     (positive ? "positive" : "non-negative") + " number, got '" + it->second + "'");
             return value;
         }
-    }  // namespace
+    } // namespace
 
     ReferencePlannerSettings referencePlannerSettings(const Scenario &scenario)
     {
@@ -405,4 +416,4 @@ namespace junction::planners
         unique.back() = {robot.goal.x, robot.goal.y};
         return unique;
     }
-}  // namespace junction::planners
+} // namespace junction::planners

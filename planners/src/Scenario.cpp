@@ -3,6 +3,11 @@
 
 #include "junction/planners/Scenario.h"
 
+#include "junction/framework/AtomicFile.h"
+#include "junction/framework/Rng.h"
+#include "junction/planners/MapChecker.h"
+#include "junction/planners/ReferencePlanner.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -12,11 +17,6 @@
 #include <set>
 #include <sstream>
 #include <yaml-cpp/yaml.h>
-
-#include "junction/framework/AtomicFile.h"
-#include "junction/framework/Rng.h"
-#include "junction/planners/MapChecker.h"
-#include "junction/planners/ReferencePlanner.h"
 
 namespace junction::planners
 {
@@ -42,7 +42,8 @@ namespace junction::planners
         class Parser
         {
         public:
-            explicit Parser(std::string source) : source_(std::move(source))
+            explicit Parser(std::string source)
+              : source_(std::move(source))
             {
             }
 
@@ -160,7 +161,7 @@ namespace junction::planners
             for (std::size_t i = 0; i < node.size(); ++i)
                 poly.push_back(p.point(node[i], field + "[" + std::to_string(i) + "]"));
             if (poly.size() > 3 && samePoint(poly.front(), poly.back(), samePointTolerance))
-                poly.pop_back();  // an explicitly closed ring
+                poly.pop_back(); // an explicitly closed ring
             if (poly.size() < 3)
                 p.fail(node.Mark(), field, "a polygon needs at least 3 vertices, got " + std::to_string(poly.size()));
             for (std::size_t i = 0; i < poly.size(); ++i)
@@ -212,7 +213,7 @@ namespace junction::planners
             if (!samePoint(points.back(), goal, endpointTolerance))
                 p.fail(node[node.size() - 1].Mark(), field + "[" + std::to_string(node.size() - 1) + "]",
                        "last point " + formatPoint(points.back()) + " is not at the goal " + formatPoint(goal));
-            points.front() = start;  // exact, so lattice point q^1 is the start and q^R the goal
+            points.front() = start; // exact, so lattice point q^1 is the start and q^R the goal
             points.back() = goal;
             return points;
         }
@@ -291,7 +292,7 @@ namespace junction::planners
         {
             return std::filesystem::path(source).stem().string();
         }
-    }  // namespace
+    } // namespace
 
     Scenario parseScenario(const std::string &text, const std::string &source)
     {
@@ -333,8 +334,7 @@ namespace junction::planners
         {
             p.expectSequence(obstacles, "map.obstacles", "a list of convex polygons");
             for (std::size_t i = 0; i < obstacles.size(); ++i)
-                s.map.obstacles.push_back(
-                    parseObstacle(p, obstacles[i], "map.obstacles[" + std::to_string(i) + "]"));
+                s.map.obstacles.push_back(parseObstacle(p, obstacles[i], "map.obstacles[" + std::to_string(i) + "]"));
         }
 
         const RobotDefaults defaults = parseDefaults(p, root["robot_defaults"]);
@@ -391,8 +391,8 @@ namespace junction::planners
             r.reference = planReference(checker, r, seed, settings);
             if (r.reference.empty())
                 p.fail(robotNodes[i].Mark(), "robots[" + std::to_string(i) + "].reference",
-                       "no reference given and the reference planner found no path for robot '" + r.id +
-                           "' within " + std::to_string(settings.iterations) +
+                       "no reference given and the reference planner found no path for robot '" + r.id + "' within " +
+                           std::to_string(settings.iterations) +
                            " iterations (give one, or raise planner.reference_iterations)");
             r.referenceComputed = true;
         }
@@ -472,8 +472,9 @@ namespace junction::planners
             for (const auto &entry : fs::directory_iterator(dir))
                 if (entry.is_regular_file() && isScenarioFile(entry.path()))
                     files.emplace_back(entry.path().stem().string(), entry.path().string());
-            std::sort(files.begin(), files.end(), [](const auto &a, const auto &b) { return naturalLess(a.first, b.first); });
-            std::vector<std::string> order;  // suite.txt: one name a line, '#' starts a comment
+            std::sort(files.begin(), files.end(),
+                      [](const auto &a, const auto &b) { return naturalLess(a.first, b.first); });
+            std::vector<std::string> order; // suite.txt: one name a line, '#' starts a comment
             if (std::ifstream in(dir / "suite.txt"); in)
                 for (std::string line; std::getline(in, line);)
                 {
@@ -483,14 +484,13 @@ namespace junction::planners
                     if (!line.empty())
                         order.push_back(line);
                 }
-            auto rank = [&](const std::string &name) {
-                return static_cast<std::size_t>(std::find(order.begin(), order.end(), name) - order.begin());
-            };
+            auto rank = [&](const std::string &name)
+            { return static_cast<std::size_t>(std::find(order.begin(), order.end(), name) - order.begin()); };
             std::stable_sort(files.begin(), files.end(),
                              [&](const auto &a, const auto &b) { return rank(a.first) < rank(b.first); });
             return files;
         }
-    }  // namespace
+    } // namespace
 
     std::vector<std::string> builtinScenarioNames()
     {
@@ -535,4 +535,4 @@ namespace junction::planners
         throw ScenarioError("'" + nameOrPath + "' is neither a scenario file nor a built-in scenario (built-ins in " +
                             scenarioDirectory() + ": " + (known.empty() ? "none" : known) + ")");
     }
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -37,7 +37,7 @@ namespace junction::planners
             }
             return text;
         }
-    }  // namespace
+    } // namespace
 
     nlohmann::json scenarioToJson(const Scenario &s)
     {
@@ -55,8 +55,12 @@ namespace junction::planners
             nlohmann::json reference = nlohmann::json::array();
             for (const Vec2 &p : r.reference)
                 reference.push_back(point(p));
-            nlohmann::json robot = {{"id", r.id},         {"length", r.length}, {"width", r.width},
-                                    {"max_speed", r.maxSpeed}, {"start", pose(r.start)}, {"goal", pose(r.goal)},
+            nlohmann::json robot = {{"id", r.id},
+                                    {"length", r.length},
+                                    {"width", r.width},
+                                    {"max_speed", r.maxSpeed},
+                                    {"start", pose(r.start)},
+                                    {"goal", pose(r.goal)},
                                     {"reference", std::move(reference)}};
             if (r.referenceComputed)
                 robot["reference_computed"] = true;
@@ -71,4 +75,4 @@ namespace junction::planners
                 {"robots", std::move(robots)},
                 {"planner", std::move(planner)}};
     }
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -1,9 +1,9 @@
 #include "junction/planners/Solution.h"
 
-#include <cmath>
-
 #include "junction/framework/AtomicFile.h"
 #include "junction/planners/ScenarioJson.h"
+
+#include <cmath>
 
 namespace junction::planners
 {
@@ -29,7 +29,7 @@ namespace junction::planners
                 fail(source, field, "expected a number");
             return j.get<double>();
         }
-    }  // namespace
+    } // namespace
 
     json solutionToJson(const Solution &s)
     {
@@ -113,8 +113,8 @@ namespace junction::planners
                 const json &w = trajectory[k];
                 if (!w.is_array() || w.size() != 4)
                     fail(source, wf, "expected [t, x, y, theta]");
-                t.waypoints.push_back({number(w[0], source, wf), {number(w[1], source, wf), number(w[2], source, wf),
-                                                                  number(w[3], source, wf)}});
+                t.waypoints.push_back({number(w[0], source, wf),
+                                       {number(w[1], source, wf), number(w[2], source, wf), number(w[3], source, wf)}});
             }
             s.robots.push_back(std::move(t));
         }
@@ -174,4 +174,4 @@ namespace junction::planners
         }
         return report;
     }
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -1,12 +1,12 @@
 #include "junction/planners/SolutionPictures.h"
 
+#include "junction/planners/Svg.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
-
-#include "junction/planners/Svg.h"
 
 namespace junction::planners
 {
@@ -50,7 +50,7 @@ namespace junction::planners
             at << "<svg x=\"" << x << "\" y=\"" << y << "\" ";
             return at.str() + text.substr(std::string("<svg ").size());
         }
-    }  // namespace
+    } // namespace
 
     std::string latticePicture(const Scenario &s, const std::vector<const LatticeRoadmap *> &roadmaps,
                                const std::string &title, double pixels)
@@ -91,8 +91,8 @@ namespace junction::planners
         return canvas.str();
     }
 
-    std::string snapshotPicture(const Scenario &s, const std::vector<RobotTrajectory> &trajectories,
-                                std::size_t count, std::size_t columns, double panelPixels)
+    std::string snapshotPicture(const Scenario &s, const std::vector<RobotTrajectory> &trajectories, std::size_t count,
+                                std::size_t columns, double panelPixels)
     {
         if (count < 2 || columns == 0)
             throw std::invalid_argument("snapshot picture: needs at least two panels and one column");
@@ -107,8 +107,10 @@ namespace junction::planners
             const double time = makespan * double(k) / double(count - 1);
             SvgCanvas canvas(s.map.width, s.map.height, scale, 8.0, 20.0);
             std::ostringstream title;
-            title << (k == 0 ? "start" : k + 1 == count ? "end" : std::to_string(k + 1)) << ", t = " << std::fixed
-                  << std::setprecision(1) << time;
+            title << (k == 0           ? "start"
+                      : k + 1 == count ? "end"
+                                       : std::to_string(k + 1))
+                  << ", t = " << std::fixed << std::setprecision(1) << time;
             canvas.title(title.str(), 11.0);
             drawMap(canvas, s.map);
             for (std::size_t i = 0; i < trajectories.size(); ++i)
@@ -130,4 +132,4 @@ namespace junction::planners
         out << "</svg>\n";
         return out.str();
     }
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -8,8 +8,7 @@ namespace junction::planners
 {
     namespace ob = ompl::base;
 
-    std::shared_ptr<ob::SE2StateSpace> makeRobotSpace(const MapSpec &map, const std::string &name,
-                                                      double headingWeight)
+    std::shared_ptr<ob::SE2StateSpace> makeRobotSpace(const MapSpec &map, const std::string &name, double headingWeight)
     {
         auto space = std::make_shared<ob::SE2StateSpace>();
         ob::RealVectorBounds bounds(2);
@@ -85,7 +84,8 @@ namespace junction::planners
     {
         auto si = std::make_shared<ob::SpaceInformation>(makeCompositeSpace(scenario, headingWeight));
         si->setStateValidityChecker(std::make_shared<CompositeValidityChecker>(si.get(), map, footprints(scenario)));
-        si->setMotionValidator(std::make_shared<CompositeMotionValidator>(si.get(), map, footprints(scenario), maxStep));
+        si->setMotionValidator(
+            std::make_shared<CompositeMotionValidator>(si.get(), map, footprints(scenario), maxStep));
         si->setup();
         return si;
     }
@@ -101,4 +101,4 @@ namespace junction::planners
         for (std::size_t i = 0; i < scenario.robots.size(); ++i)
             setRobotPose(composite, i, scenario.robots[i].goal);
     }
-}  // namespace junction::planners
+} // namespace junction::planners

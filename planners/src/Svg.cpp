@@ -1,11 +1,11 @@
 #include "junction/planners/Svg.h"
 
+#include "junction/framework/AtomicFile.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
-
-#include "junction/framework/AtomicFile.h"
 
 namespace junction::planners
 {
@@ -21,7 +21,7 @@ namespace junction::planners
                 s.pop_back();
             return s == "-0" ? "0" : s;
         }
-    }  // namespace
+    } // namespace
 
     std::string xmlEscape(const std::string &text)
     {
@@ -29,29 +29,33 @@ namespace junction::planners
         for (char c : text)
             switch (c)
             {
-                case '&':
-                    out += "&amp;";
-                    break;
-                case '<':
-                    out += "&lt;";
-                    break;
-                case '>':
-                    out += "&gt;";
-                    break;
-                case '"':
-                    out += "&quot;";
-                    break;
-                case '\'':
-                    out += "&apos;";
-                    break;
-                default:
-                    out += c;
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            case '\'':
+                out += "&apos;";
+                break;
+            default:
+                out += c;
             }
         return out;
     }
 
     SvgCanvas::SvgCanvas(double width, double height, double scale, double margin, double titleHeight)
-      : width_(width), height_(height), scale_(scale), margin_(margin), titleHeight_(titleHeight)
+      : width_(width)
+      , height_(height)
+      , scale_(scale)
+      , margin_(margin)
+      , titleHeight_(titleHeight)
     {
     }
 
@@ -121,10 +125,10 @@ namespace junction::planners
                          const std::string &anchor)
     {
         std::ostringstream e;
-        e << "<text x=\"" << fmt(margin_ + at.x * scale_) << "\" y=\"" << fmt(titleHeight_ + margin_ + (height_ - at.y) * scale_)
-          << "\" font-family=\"sans-serif\" font-size=\"" << fmt(size) << "\" fill=\"" << xmlEscape(colour)
-          << "\" text-anchor=\"" << xmlEscape(anchor) << "\" dominant-baseline=\"middle\">" << xmlEscape(content)
-          << "</text>";
+        e << "<text x=\"" << fmt(margin_ + at.x * scale_) << "\" y=\""
+          << fmt(titleHeight_ + margin_ + (height_ - at.y) * scale_) << "\" font-family=\"sans-serif\" font-size=\""
+          << fmt(size) << "\" fill=\"" << xmlEscape(colour) << "\" text-anchor=\"" << xmlEscape(anchor)
+          << "\" dominant-baseline=\"middle\">" << xmlEscape(content) << "</text>";
         elements_.push_back(e.str());
     }
 
@@ -142,8 +146,8 @@ namespace junction::planners
         const double w = width_ * scale_ + 2.0 * margin_;
         const double h = height_ * scale_ + 2.0 * margin_ + titleHeight_;
         std::ostringstream out;
-        out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(w)
-            << "\" height=\"" << fmt(h) << "\" viewBox=\"0 0 " << fmt(w) << ' ' << fmt(h) << "\">\n"
+        out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
+            << fmt(w) << "\" height=\"" << fmt(h) << "\" viewBox=\"0 0 " << fmt(w) << ' ' << fmt(h) << "\">\n"
             << "<rect x=\"0\" y=\"0\" width=\"" << fmt(w) << "\" height=\"" << fmt(h) << "\" fill=\"#ffffff\"/>\n";
         for (const std::string &e : elements_)
             out << e << '\n';
@@ -203,4 +207,4 @@ namespace junction::planners
         }
         return canvas;
     }
-}  // namespace junction::planners
+} // namespace junction::planners

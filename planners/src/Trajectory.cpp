@@ -12,7 +12,7 @@ namespace junction::planners
         {
             return a.x == b.x && a.y == b.y && a.theta == b.theta;
         }
-    }  // namespace
+    } // namespace
 
     double RobotTrajectory::pathLength() const
     {
@@ -88,4 +88,4 @@ namespace junction::planners
             waits += samePose(w[k].pose, w[k - 1].pose) ? 1 : 0;
         return waits;
     }
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -40,7 +40,7 @@ namespace junction::planners
         {
             Pose from;
             Pose to;
-            double rate = 0.0;  // largest speed of any footprint point
+            double rate = 0.0; // largest speed of any footprint point
 
             Pose pose(double s) const
             {
@@ -94,13 +94,14 @@ namespace junction::planners
         {
             return a.xhi < b.xlo || b.xhi < a.xlo || a.yhi < b.ylo || b.yhi < a.ylo;
         }
-    }  // namespace
+    } // namespace
 
     ValidationReport validateTrajectories(const Scenario &scenario, const std::vector<RobotTrajectory> &trajectories,
                                           const ValidationSettings &settings)
     {
         ValidationReport report;
-        auto fail = [&](std::string reason) {
+        auto fail = [&](std::string reason)
+        {
             report.valid = false;
             report.reason = std::move(reason);
             return report;
@@ -144,7 +145,8 @@ namespace junction::planners
                     std::abs(angleDifference(w[k - 1].pose.theta, w[k].pose.theta)) > settings.poseTolerance)
                     return fail(who + "turns in zero time at t=" + at(w[k].t));
             }
-            auto matches = [&](const Pose &p, const Pose &q) {
+            auto matches = [&](const Pose &p, const Pose &q)
+            {
                 return std::hypot(p.x - q.x, p.y - q.y) <= settings.poseTolerance &&
                        std::abs(angleDifference(p.theta, q.theta)) <= settings.poseTolerance;
             };
@@ -161,7 +163,7 @@ namespace junction::planners
         std::sort(times.begin(), times.end());
         times.erase(std::unique(times.begin(), times.end()), times.end());
         if (times.size() == 1)
-            times.push_back(times.front());  // a static scene: one interval of zero length
+            times.push_back(times.front()); // a static scene: one interval of zero length
 
         std::vector<Box2> obstacleBoxes;
         for (const Polygon &poly : scenario.map.obstacles)
@@ -202,13 +204,16 @@ namespace junction::planners
                                  std::max(leg.from.x, leg.to.x) + r, std::max(leg.from.y, leg.to.y) + r};
                 if (swept.xlo < 0.0 || swept.ylo < 0.0 || swept.xhi > width || swept.yhi > height)
                 {
-                    const double bad = advance(t0, t1, leg.rate, settings.minTimeStep, report.samples, [&](double t) {
-                        double gap = INFINITY;
-                        for (const Vec2 &c : corners(spec.footprint(poseAtTime(i, t))))
-                            gap = std::min({gap, c.x, c.y, width - c.x, height - c.y});
-                        report.minMapClearance = std::min(report.minMapClearance, std::max(gap, 0.0));
-                        return gap < -contactTolerance ? -1.0 : std::max(gap, 0.0);
-                    });
+                    const double bad = advance(t0, t1, leg.rate, settings.minTimeStep, report.samples,
+                                               [&](double t)
+                                               {
+                                                   double gap = INFINITY;
+                                                   for (const Vec2 &c : corners(spec.footprint(poseAtTime(i, t))))
+                                                       gap = std::min({gap, c.x, c.y, width - c.x, height - c.y});
+                                                   report.minMapClearance =
+                                                       std::min(report.minMapClearance, std::max(gap, 0.0));
+                                                   return gap < -contactTolerance ? -1.0 : std::max(gap, 0.0);
+                                               });
                     if (!std::isnan(bad))
                         return fail("robot " + spec.id + " leaves the map at t=" + at(bad));
                 }
@@ -217,14 +222,16 @@ namespace junction::planners
                     if (apart(swept, obstacleBoxes[o]))
                         continue;
                     const Polygon &poly = scenario.map.obstacles[o];
-                    const double bad = advance(t0, t1, leg.rate, settings.minTimeStep, report.samples, [&](double t) {
-                        const OrientedBox box = spec.footprint(poseAtTime(i, t));
-                        if (overlaps(box, poly))
-                            return -1.0;
-                        const double gap = distance(box, poly);
-                        report.minMapClearance = std::min(report.minMapClearance, gap);
-                        return gap;
-                    });
+                    const double bad = advance(t0, t1, leg.rate, settings.minTimeStep, report.samples,
+                                               [&](double t)
+                                               {
+                                                   const OrientedBox box = spec.footprint(poseAtTime(i, t));
+                                                   if (overlaps(box, poly))
+                                                       return -1.0;
+                                                   const double gap = distance(box, poly);
+                                                   report.minMapClearance = std::min(report.minMapClearance, gap);
+                                                   return gap;
+                                               });
                     if (!std::isnan(bad))
                         return fail("robot " + spec.id + " overlaps obstacle " + std::to_string(o) +
                                     " at t=" + at(bad));
@@ -237,20 +244,22 @@ namespace junction::planners
                         continue;
                     const RobotSpec &a = *robots[i].spec;
                     const RobotSpec &b = *robots[j].spec;
-                    const double bad = advance(t0, t1, legs[i].rate + legs[j].rate, settings.minTimeStep,
-                                               report.samples, [&](double t) {
-                                                   const OrientedBox boxA = a.footprint(poseAtTime(i, t));
-                                                   const OrientedBox boxB = b.footprint(poseAtTime(j, t));
-                                                   if (overlaps(boxA, boxB))
-                                                       return -1.0;
-                                                   const double gap = distance(boxA, boxB);
-                                                   report.minClearance = std::min(report.minClearance, gap);
-                                                   return gap;
-                                               });
+                    const double bad =
+                        advance(t0, t1, legs[i].rate + legs[j].rate, settings.minTimeStep, report.samples,
+                                [&](double t)
+                                {
+                                    const OrientedBox boxA = a.footprint(poseAtTime(i, t));
+                                    const OrientedBox boxB = b.footprint(poseAtTime(j, t));
+                                    if (overlaps(boxA, boxB))
+                                        return -1.0;
+                                    const double gap = distance(boxA, boxB);
+                                    report.minClearance = std::min(report.minClearance, gap);
+                                    return gap;
+                                });
                     if (!std::isnan(bad))
                         return fail("robots " + a.id + " and " + b.id + " overlap at t=" + at(bad));
                 }
         }
         return report;
     }
-}  // namespace junction::planners
+} // namespace junction::planners

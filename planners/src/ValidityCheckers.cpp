@@ -1,11 +1,11 @@
 #include "junction/planners/ValidityCheckers.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "junction/planners/MapChecker.h"
 #include "junction/planners/MotionChecks.h"
 #include "junction/planners/StateSpaces.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace junction::planners
 {
@@ -19,7 +19,9 @@ namespace junction::planners
 
     RobotMapValidityChecker::RobotMapValidityChecker(ompl::base::SpaceInformation *si,
                                                      std::shared_ptr<const MapChecker> map, Footprint footprint)
-      : ompl::base::StateValidityChecker(si), map_(std::move(map)), footprint_(footprint)
+      : ompl::base::StateValidityChecker(si)
+      , map_(std::move(map))
+      , footprint_(footprint)
     {
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
     }
@@ -37,7 +39,9 @@ namespace junction::planners
     CompositeValidityChecker::CompositeValidityChecker(ompl::base::SpaceInformation *si,
                                                        std::shared_ptr<const MapChecker> map,
                                                        std::vector<Footprint> robots)
-      : ompl::base::StateValidityChecker(si), map_(std::move(map)), robots_(std::move(robots))
+      : ompl::base::StateValidityChecker(si)
+      , map_(std::move(map))
+      , robots_(std::move(robots))
     {
         for (const Footprint &f : robots_)
             reach_.push_back(halfDiagonal(f.length, f.width));
@@ -54,7 +58,7 @@ namespace junction::planners
             for (std::size_t j = i + 1; j < poses.size(); ++j)
             {
                 if (std::hypot(poses[i].x - poses[j].x, poses[i].y - poses[j].y) >= reach_[i] + reach_[j])
-                    continue;  // bounding circles apart
+                    continue; // bounding circles apart
                 if (overlaps(OrientedBox{poses[i], robots_[i].length, robots_[i].width},
                              OrientedBox{poses[j], robots_[j].length, robots_[j].width}))
                     return false;
@@ -77,4 +81,4 @@ namespace junction::planners
         }
         return best;
     }
-}  // namespace junction::planners
+} // namespace junction::planners

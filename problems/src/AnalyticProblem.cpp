@@ -1,9 +1,9 @@
 #include "junction/problems/AnalyticProblem.h"
 
+#include "junction/framework/Rng.h"
+
 #include <cmath>
 #include <numbers>
-
-#include "junction/framework/Rng.h"
 
 namespace junction::problems
 {
@@ -19,7 +19,8 @@ namespace junction::problems
     }
 
     AnalyticProblem::AnalyticProblem(Function function, const ParamSet &params)
-      : function_(function), rotated_(params.boolean("rotate"))
+      : function_(function)
+      , rotated_(params.boolean("rotate"))
     {
         const auto dim = static_cast<Eigen::Index>(params.integer("dim"));
         const double bound = params.real("bound");
@@ -49,35 +50,34 @@ namespace junction::problems
         const Eigen::Index n = z.size();
         switch (function_)
         {
-            case Function::Sphere:
-                return z.squaredNorm();
-            case Function::Ellipsoid:
-            {
-                double s = 0.0;
-                for (Eigen::Index i = 0; i < n; ++i)
-                    s += std::pow(1e6, n > 1 ? double(i) / double(n - 1) : 0.0) * z[i] * z[i];
-                return s;
-            }
-            case Function::Rosenbrock:
-            {
-                double s = 0.0;
-                for (Eigen::Index i = 0; i + 1 < n; ++i)
-                    s += 100.0 * std::pow(z[i + 1] - z[i] * z[i], 2) + std::pow(1.0 - z[i], 2);
-                return s;
-            }
-            case Function::Rastrigin:
-                return 10.0 * double(n) +
-                       (z.array().square() - 10.0 * (2.0 * std::numbers::pi * z.array()).cos()).sum();
-            case Function::Ackley:
-                return -20.0 * std::exp(-0.2 * std::sqrt(z.squaredNorm() / double(n))) -
-                       std::exp((2.0 * std::numbers::pi * z.array()).cos().sum() / double(n)) + 20.0 + std::numbers::e;
-            case Function::Griewank:
-            {
-                double prod = 1.0;
-                for (Eigen::Index i = 0; i < n; ++i)
-                    prod *= std::cos(z[i] / std::sqrt(double(i + 1)));
-                return 1.0 + z.squaredNorm() / 4000.0 - prod;
-            }
+        case Function::Sphere:
+            return z.squaredNorm();
+        case Function::Ellipsoid:
+        {
+            double s = 0.0;
+            for (Eigen::Index i = 0; i < n; ++i)
+                s += std::pow(1e6, n > 1 ? double(i) / double(n - 1) : 0.0) * z[i] * z[i];
+            return s;
+        }
+        case Function::Rosenbrock:
+        {
+            double s = 0.0;
+            for (Eigen::Index i = 0; i + 1 < n; ++i)
+                s += 100.0 * std::pow(z[i + 1] - z[i] * z[i], 2) + std::pow(1.0 - z[i], 2);
+            return s;
+        }
+        case Function::Rastrigin:
+            return 10.0 * double(n) + (z.array().square() - 10.0 * (2.0 * std::numbers::pi * z.array()).cos()).sum();
+        case Function::Ackley:
+            return -20.0 * std::exp(-0.2 * std::sqrt(z.squaredNorm() / double(n))) -
+                   std::exp((2.0 * std::numbers::pi * z.array()).cos().sum() / double(n)) + 20.0 + std::numbers::e;
+        case Function::Griewank:
+        {
+            double prod = 1.0;
+            for (Eigen::Index i = 0; i < n; ++i)
+                prod *= std::cos(z[i] / std::sqrt(double(i + 1)));
+            return 1.0 + z.squaredNorm() / 4000.0 - prod;
+        }
         }
         return 0.0;
     }
@@ -90,7 +90,7 @@ namespace junction::problems
             z = rotation_ * z;
         z += canonical_;
         Evaluation e;
-        e.cost = std::max(0.0, raw(z));  // rounding can leave Ackley a hair below zero at the optimum
+        e.cost = std::max(0.0, raw(z)); // rounding can leave Ackley a hair below zero at the optimum
         return e;
     }
-}  // namespace junction::problems
+} // namespace junction::problems

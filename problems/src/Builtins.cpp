@@ -1,8 +1,8 @@
 #include "junction/problems/Builtins.h"
 
-#include <tuple>
-
 #include "junction/problems/AnalyticProblem.h"
+
+#include <tuple>
 
 namespace junction
 {
@@ -18,8 +18,8 @@ namespace junction
             {"ackley", F::Ackley, "nearly flat outer region around a deep hole; multimodal"},
             {"griewank", F::Griewank, "product of cosines on a wide quadratic; multimodal"}};
         for (const auto &[name, function, description] : functions)
-            registry.add(name, description, AnalyticProblem::parameters, [function](const ParamSet &params) {
-                return std::make_unique<AnalyticProblem>(function, params);
-            });
+            registry.add(name, description, AnalyticProblem::parameters,
+                         [function](const ParamSet &params)
+                         { return std::make_unique<AnalyticProblem>(function, params); });
     }
-}  // namespace junction
+} // namespace junction

@@ -1,12 +1,11 @@
 #pragma once
 // Runs the built junction binary in a shell and captures exit code, stdout and stderr.
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 
 namespace junction::test
 {
@@ -31,8 +30,8 @@ namespace junction::test
         static int counter = 0;
         const std::string base = std::string(JUNCTION_BINARY_DIR) + "/tests/cli-run-" + std::to_string(::getpid()) +
                                  "-" + std::to_string(counter++);
-        const std::string cmd = std::string(JUNCTION_BINARY_DIR) + "/cli/junction " + args + " >" + base + ".out 2>" +
-                                base + ".err";
+        const std::string cmd =
+            std::string(JUNCTION_BINARY_DIR) + "/cli/junction " + args + " >" + base + ".out 2>" + base + ".err";
         CommandResult r;
         const int status = std::system(cmd.c_str());
         r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -42,4 +41,4 @@ namespace junction::test
         std::remove((base + ".err").c_str());
         return r;
     }
-}  // namespace junction::test
+} // namespace junction::test

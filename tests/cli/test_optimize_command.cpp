@@ -1,9 +1,8 @@
-#include <catch2/catch.hpp>
+#include "CommandRunner.h"
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-
-#include "CommandRunner.h"
 
 using junction::test::runJunction;
 

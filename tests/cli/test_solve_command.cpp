@@ -1,8 +1,8 @@
+#include "CommandRunner.h"
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-
-#include "CommandRunner.h"
 
 using junction::test::runJunction;
 using junction::test::slurp;
@@ -45,7 +45,7 @@ TEST_CASE("junction solve writes a validated solution with its summary and pictu
     auto broken = solution;
     auto &trajectory = broken["robots"][1]["trajectory"];
     trajectory = nlohmann::json::array({trajectory.front(), trajectory.back()});
-    trajectory[1][0] = 1.0;  // reaches its goal in one time unit
+    trajectory[1][0] = 1.0; // reaches its goal in one time unit
     std::ofstream(dir + "/broken.json") << broken.dump();
     const auto bad = runJunction("validate " + dir + "/broken.json");
     CHECK(bad.exitCode == 1);

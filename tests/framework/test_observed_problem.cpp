@@ -1,10 +1,9 @@
-#include <catch2/catch.hpp>
-
-#include <cmath>
-#include <limits>
-
 #include "junction/framework/ObservedProblem.h"
 #include "junction/framework/Optimizer.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
 
 using namespace junction;
 
@@ -14,7 +13,8 @@ namespace
     class CountingProblem : public Problem
     {
     public:
-        CountingProblem() : bounds_{{0.0, 0.0}, {1.0, 1.0}}
+        CountingProblem()
+          : bounds_{{0.0, 0.0}, {1.0, 1.0}}
         {
         }
         std::string name() const override
@@ -43,7 +43,8 @@ namespace
     class Greedy : public Optimizer
     {
     public:
-        Greedy() : Optimizer(ParamSet("greedy"))
+        Greedy()
+          : Optimizer(ParamSet("greedy"))
         {
         }
 
@@ -57,7 +58,7 @@ namespace
             }
         }
     };
-}  // namespace
+} // namespace
 
 TEST_CASE("the budget is enforced exactly: evaluations past it are refused, never run", "[observer]")
 {
@@ -92,7 +93,7 @@ TEST_CASE("points outside the bounds or of the wrong size are rejected before ev
     CHECK_THROWS_AS(observed.evaluate(shortPoint), OutOfBounds);
     CHECK(problem.calls == 0);
     CHECK(observed.evaluations() == 0);
-    const double corner[2] = {1.0, 0.0};  // bounds are inclusive
+    const double corner[2] = {1.0, 0.0}; // bounds are inclusive
     observed.evaluate(corner);
     CHECK(observed.evaluations() == 1);
 }

@@ -1,8 +1,7 @@
-#include <catch2/catch.hpp>
-
 #include "junction/framework/Params.h"
 #include "junction/framework/Spec.h"
 
+#include <catch2/catch.hpp>
 #include <yaml-cpp/yaml.h>
 
 using namespace junction;
@@ -31,7 +30,7 @@ namespace
         }
         return "";
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("declared defaults are readable and typed", "[params]")
 {
@@ -57,7 +56,7 @@ TEST_CASE("values are validated with messages that say what is allowed", "[param
     CHECK(errorOf([&] { p.set("archive", "maybe"); }).find("true or false") != std::string::npos);
     CHECK(errorOf([&] { p.set("G", "1"); }) == "demo: unknown parameter 'G'; allowed: F, NP, archive, ties");
     CHECK(errorOf([&] { p.set("F", "nan"); }).find("invalid") != std::string::npos);
-    CHECK(p.real("F") == 1.5);  // rejected values change nothing
+    CHECK(p.real("F") == 1.5); // rejected values change nothing
 }
 
 TEST_CASE("setAll is all or nothing", "[params]")
@@ -97,8 +96,8 @@ TEST_CASE("specs parse from YAML in three shapes", "[spec]")
     CHECK(toString(specFromYaml(YAML::Load("{name: rades, F: 0.6, NP: 12}"), "s.yaml")) == "rades:F=0.6,NP=12");
     CHECK(toString(specFromYaml(YAML::Load("{rades: {F: 0.6}}"), "s.yaml")) == "rades:F=0.6");
     CHECK(toString(specFromYaml(YAML::Load("{rades: }"), "s.yaml")) == "rades");
-    const std::string error =
-        errorOf([] { specFromYaml(YAML::Load("optimizers:\n  - name: rades\n    F: [1, 2]\n")["optimizers"][0], "s.yaml"); });
+    const std::string error = errorOf(
+        [] { specFromYaml(YAML::Load("optimizers:\n  - name: rades\n    F: [1, 2]\n")["optimizers"][0], "s.yaml"); });
     CHECK(error.find("s.yaml (line 3)") != std::string::npos);
     CHECK(error.find("'F'") != std::string::npos);
 }

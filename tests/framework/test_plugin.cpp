@@ -1,7 +1,7 @@
-#include <catch2/catch.hpp>
-
 #include "junction/framework/Plugin.h"
 #include "junction/optimizers/Builtins.h"
+
+#include <catch2/catch.hpp>
 
 using namespace junction;
 
@@ -53,7 +53,7 @@ namespace
         }
         return "";
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("a plugin registers optimizers that run and keep their library loaded", "[plugin]")
 {
@@ -63,7 +63,7 @@ TEST_CASE("a plugin registers optimizers that run and keep their library loaded"
         loadPlugin(TEST_PLUGIN_GOOD, r.view());
         REQUIRE(r.optimizers.contains("test.centre"));
         optimizer = r.optimizers.create("test.centre:repeats=3");
-    }  // the registry, and its handle on the library, are gone; the object keeps the library open
+    } // the registry, and its handle on the library, are gone; the object keeps the library open
     Square problem;
     ObservedProblem observed(problem, 10);
     Rng rng(1);
@@ -79,9 +79,9 @@ TEST_CASE("plugin failures are clear errors and change nothing", "[plugin]")
     const std::string before = r.optimizers.names();
 
     CHECK(loadError("/nonexistent/plugin.so", r) == "plugin '/nonexistent/plugin.so': no such file");
-    CHECK(loadError(TEST_PLUGIN_ABI, r).find("was built for plugin ABI " + std::to_string(kPluginAbiVersion + 41) +
-                                             " but this Junction has ABI " + std::to_string(kPluginAbiVersion)) !=
-          std::string::npos);
+    CHECK(loadError(TEST_PLUGIN_ABI, r)
+              .find("was built for plugin ABI " + std::to_string(kPluginAbiVersion + 41) +
+                    " but this Junction has ABI " + std::to_string(kPluginAbiVersion)) != std::string::npos);
     CHECK(loadError(TEST_PLUGIN_THROWS, r).find("registration failed: the plugin's configuration is broken") !=
           std::string::npos);
     CHECK(loadError(TEST_PLUGIN_DUPLICATE, r).find("optimizer 'random-search' is already registered") !=
@@ -89,12 +89,12 @@ TEST_CASE("plugin failures are clear errors and change nothing", "[plugin]")
     CHECK(loadError(TEST_PLUGIN_NOENTRY, r).find("no entry point 'junction_plugin_register'") != std::string::npos);
     CHECK(loadError(JUNCTION_SOURCE_DIR "/CMakeLists.txt", r).find("cannot load") != std::string::npos);
 
-    CHECK(r.optimizers.names() == before);  // nothing half-registered
+    CHECK(r.optimizers.names() == before); // nothing half-registered
 }
 
 TEST_CASE("a registry holding plugin entries unloads the library only after its entries", "[plugin]")
 {
-    for (int k = 0; k < 3; ++k)  // each round loads, uses and destroys; a wrong order crashes here
+    for (int k = 0; k < 3; ++k) // each round loads, uses and destroys; a wrong order crashes here
     {
         Registries r;
         loadPlugin(TEST_PLUGIN_GOOD, r.view());

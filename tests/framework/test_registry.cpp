@@ -1,7 +1,7 @@
-#include <catch2/catch.hpp>
-
 #include "junction/framework/Registry.h"
 #include "junction/optimizers/Builtins.h"
+
+#include <catch2/catch.hpp>
 
 using namespace junction;
 
@@ -10,7 +10,8 @@ namespace
     class Shape
     {
     public:
-        explicit Shape(const ParamSet &params) : params_(params)
+        explicit Shape(const ParamSet &params)
+          : params_(params)
         {
         }
         virtual ~Shape() = default;
@@ -29,7 +30,7 @@ namespace
     private:
         ParamSet params_;
     };
-}  // namespace
+} // namespace
 
 TEST_CASE("create applies preset then user parameters and names the object", "[registry]")
 {

@@ -1,8 +1,7 @@
-#include <catch2/catch.hpp>
-
-#include <set>
-
 #include "junction/framework/Rng.h"
+
+#include <catch2/catch.hpp>
+#include <set>
 
 using namespace junction;
 
@@ -30,7 +29,7 @@ TEST_CASE("index is unbiased and in range", "[rng]")
     double chi2 = 0.0;
     for (int c : counts)
         chi2 += (c - n / 7.0) * (c - n / 7.0) / (n / 7.0);
-    CHECK(chi2 < 22.46);  // chi-square(6) at p = 0.001
+    CHECK(chi2 < 22.46); // chi-square(6) at p = 0.001
 }
 
 TEST_CASE("normal draws have the right mean and variance", "[rng]")
@@ -45,7 +44,7 @@ TEST_CASE("normal draws have the right mean and variance", "[rng]")
         sum2 += z * z;
     }
     const double mean = sum / n;
-    CHECK(mean == Approx(2.0).margin(0.03));  // 4.5 standard errors
+    CHECK(mean == Approx(2.0).margin(0.03)); // 4.5 standard errors
     CHECK(sum2 / n - mean * mean == Approx(9.0).margin(0.15));
 }
 

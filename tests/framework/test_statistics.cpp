@@ -1,11 +1,10 @@
 // Worked values: each case is derived by hand (or from a textbook table) in docs/statistics.md.
-#include <catch2/catch.hpp>
-
-#include <cmath>
-#include <limits>
-
 #include "junction/framework/Rng.h"
 #include "junction/framework/Statistics.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
 
 using namespace junction;
 using namespace junction::stats;
@@ -138,7 +137,7 @@ TEST_CASE("Holm adjusts step-down and keeps the input order", "[statistics][holm
     CHECK(adjusted[1] == Approx(0.06));
     CHECK(adjusted[2] == Approx(0.06));
     CHECK(adjusted[3] == Approx(0.02));
-    CHECK(holmAdjust(V{0.6, 0.9})[0] == 1.0);  // capped at 1
+    CHECK(holmAdjust(V{0.6, 0.9})[0] == 1.0); // capped at 1
 }
 
 TEST_CASE("Friedman test on a hand-ranked 4 x 3 table", "[statistics][friedman]")

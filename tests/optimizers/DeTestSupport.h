@@ -2,16 +2,16 @@
 // Helpers for the differential-evolution family's mechanism tests: a problem that records every
 // point and answers with scripted costs, and runs of a registered optimizer on it.
 
+#include "junction/framework/ObservedProblem.h"
+#include "junction/framework/Optimizer.h"
+#include "junction/framework/Registry.h"
+#include "junction/optimizers/Builtins.h"
+
 #include <functional>
 #include <limits>
 #include <span>
 #include <string>
 #include <vector>
-
-#include "junction/framework/ObservedProblem.h"
-#include "junction/framework/Optimizer.h"
-#include "junction/framework/Registry.h"
-#include "junction/optimizers/Builtins.h"
 
 namespace junction::detest
 {
@@ -25,7 +25,8 @@ namespace junction::detest
     {
     public:
         ScriptedProblem(std::size_t dim, double lower, double upper, Script script)
-          : bounds_{std::vector<double>(dim, lower), std::vector<double>(dim, upper)}, script_(std::move(script))
+          : bounds_{std::vector<double>(dim, lower), std::vector<double>(dim, upper)}
+          , script_(std::move(script))
         {
         }
         std::string name() const override
@@ -58,9 +59,8 @@ namespace junction::detest
     /** Costs `initial[k]` for the first evaluations, then +inf: no trial ever succeeds after that. */
     inline Script initialThenInfinite(std::vector<double> initial)
     {
-        return [initial = std::move(initial)](std::size_t k, std::span<const double>) {
-            return k < initial.size() ? initial[k] : inf;
-        };
+        return [initial = std::move(initial)](std::size_t k, std::span<const double>)
+        { return k < initial.size() ? initial[k] : inf; };
     }
 
     inline double sphere(std::span<const double> x)
@@ -74,25 +74,27 @@ namespace junction::detest
     /** sum_j (x_j - centre)^2 on [-5, 5]^dim. */
     inline ScriptedProblem sphereProblem(std::size_t dim, double centre = 0.0)
     {
-        return ScriptedProblem(dim, -5.0, 5.0, [centre](std::size_t, std::span<const double> x) {
-            double s = 0.0;
-            for (double v : x)
-                s += (v - centre) * (v - centre);
-            return s;
-        });
+        return ScriptedProblem(dim, -5.0, 5.0,
+                               [centre](std::size_t, std::span<const double> x)
+                               {
+                                   double s = 0.0;
+                                   for (double v : x)
+                                       s += (v - centre) * (v - centre);
+                                   return s;
+                               });
     }
 
     /** The sphere on [-5, 5]^dim, +inf where x_0 < 0. */
     inline ScriptedProblem halfInfiniteSphere(std::size_t dim)
     {
-        return ScriptedProblem(dim, -5.0, 5.0, [](std::size_t, std::span<const double> x) {
-            return x[0] < 0.0 ? inf : sphere(x);
-        });
+        return ScriptedProblem(dim, -5.0, 5.0,
+                               [](std::size_t, std::span<const double> x) { return x[0] < 0.0 ? inf : sphere(x); });
     }
 
     inline const Registry<Optimizer> &optimizers()
     {
-        static const Registry<Optimizer> registry = [] {
+        static const Registry<Optimizer> registry = []
+        {
             Registry<Optimizer> r("optimizer");
             registerBuiltinOptimizers(r);
             return r;
@@ -193,4 +195,4 @@ namespace junction::detest
         }
         return fromMutant <= 1;
     }
-}  // namespace junction::detest
+} // namespace junction::detest

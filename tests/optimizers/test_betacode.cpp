@@ -1,11 +1,11 @@
 // BETACODE: beta-distributed opposites stay in their interval, follow their mode, change only
 // part of the coordinates, and switch from far to near by diversity.
 
-#include <catch2/catch.hpp>
-#include <cmath>
-
 #include "DeTestSupport.h"
 #include "junction/optimizers/Opposition.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
 
 using namespace junction;
 using namespace junction::optimizers;
@@ -25,15 +25,15 @@ TEST_CASE("betacode: beta samples have the right mean and variance", "[betacode]
     }
     const double mean = sum / n;
     const double variance = sq / n - mean * mean;
-    CHECK(mean == Approx(0.375).margin(0.004));        // a / (a + b); sd of the mean 0.0008
-    CHECK(variance == Approx(15.0 / 576.0).margin(0.001));  // ab / ((a+b)^2 (a+b+1))
+    CHECK(mean == Approx(0.375).margin(0.004));            // a / (a + b); sd of the mean 0.0008
+    CHECK(variance == Approx(15.0 / 576.0).margin(0.001)); // ab / ((a+b)^2 (a+b+1))
     CHECK_THROWS_AS(de::sampleBeta(rng, 0.5, 2.0), std::invalid_argument);
 }
 
 TEST_CASE("betacode: beta opposites stay inside the interval", "[betacode]")
 {
     Rng rng(17);
-    const de::Interval interval{{-3.0, 0.0, 2.0}, {-1.0, 1e-9, 2.0}};  // the last dimension has zero width
+    const de::Interval interval{{-3.0, 0.0, 2.0}, {-1.0, 1e-9, 2.0}}; // the last dimension has zero width
     for (double kappa : {2.0, 10.0, 1e6})
         for (auto mode : {de::OppositionMode::Far, de::OppositionMode::Near})
             for (int k = 0; k < 500; ++k)
@@ -93,7 +93,7 @@ TEST_CASE("betacode: diversity is 0 when collapsed and 1 for opposite corners", 
     for (int k = 0; k < 60; ++k)
         uniform.push_back(de::uniformPoint(box, rng));
     const double d = de::populationDiversity(uniform, box);
-    CHECK(d > 0.3);  // a uniform population: RMS distance about sqrt(1/6) = 0.41
+    CHECK(d > 0.3); // a uniform population: RMS distance about sqrt(1/6) = 0.41
     CHECK(d < 0.45);
 }
 
@@ -105,7 +105,7 @@ TEST_CASE("betacode: the jump uses far opposites while diverse and near ones onc
     const detest::ScriptedProblem problem(3, -1.0, 1.0, detest::initialThenInfinite({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}));
     for (const char *threshold : {"0", "1"})
     {
-        const bool far = std::string(threshold) == "0";  // diversity >= 0 always; >= 1 never here
+        const bool far = std::string(threshold) == "0"; // diversity >= 0 always; >= 1 never here
         const auto points = detest::evaluatedPoints(
             std::string("betacode:Jr=1,dimensionRate=0,kappa=10000,threshold=") + threshold, problem, 3 * np);
         REQUIRE(points.size() == 3 * np);
@@ -124,7 +124,7 @@ TEST_CASE("betacode: the jump uses far opposites while diverse and near ones onc
                 const double y = (initial[i][j] - range.lower[j]) / width;
                 const double mode = far ? 1.0 - y : 0.5 * (y + 0.5);
                 INFO("threshold " << threshold << ", member " << i << ", coordinate " << j);
-                CHECK((o[j] - range.lower[j]) / width == Approx(mode).margin(0.05));  // sd <= 0.005
+                CHECK((o[j] - range.lower[j]) / width == Approx(mode).margin(0.05)); // sd <= 0.005
             }
             CHECK(changed == 1);
         }

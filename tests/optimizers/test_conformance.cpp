@@ -1,6 +1,12 @@
 // The optimizer conformance suite: every optimizer registered by registerBuiltinOptimizers must pass
 // every check here. New built-ins are picked up automatically; plugins have their own test.
 
+#include "junction/framework/ObservedProblem.h"
+#include "junction/framework/Optimizer.h"
+#include "junction/framework/Registry.h"
+#include "junction/optimizers/Builtins.h"
+#include "junction/problems/Builtins.h"
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -9,12 +15,6 @@
 #include <map>
 #include <memory>
 #include <sstream>
-
-#include "junction/framework/ObservedProblem.h"
-#include "junction/framework/Optimizer.h"
-#include "junction/framework/Registry.h"
-#include "junction/optimizers/Builtins.h"
-#include "junction/problems/Builtins.h"
 
 using namespace junction;
 
@@ -26,7 +26,9 @@ namespace
     class RecordingProblem : public Problem
     {
     public:
-        RecordingProblem(Bounds bounds, CostFunction cost) : bounds_(std::move(bounds)), cost_(std::move(cost))
+        RecordingProblem(Bounds bounds, CostFunction cost)
+          : bounds_(std::move(bounds))
+          , cost_(std::move(cost))
         {
         }
         std::string name() const override
@@ -58,7 +60,8 @@ namespace
 
     const Registry<Optimizer> &optimizers()
     {
-        static const Registry<Optimizer> registry = [] {
+        static const Registry<Optimizer> registry = []
+        {
             Registry<Optimizer> r("optimizer");
             registerBuiltinOptimizers(r);
             return r;
@@ -68,7 +71,8 @@ namespace
 
     const Registry<Problem> &problems()
     {
-        static const Registry<Problem> registry = [] {
+        static const Registry<Problem> registry = []
+        {
             Registry<Problem> r("problem");
             registerBuiltinProblems(r);
             return r;
@@ -132,30 +136,30 @@ namespace
     /** Values a parameter of this spec must reject: malformed text and values just out of range. */
     std::vector<std::string> badValues(const ParamSpec &spec)
     {
-        constexpr double maxExact = 9007199254740992.0;  // 2^53: integers beyond are not distinct doubles
+        constexpr double maxExact = 9007199254740992.0; // 2^53: integers beyond are not distinct doubles
         std::vector<std::string> bad;
         switch (spec.type)
         {
-            case ParamType::Real:
-                bad = {"abc", "", "nan", "1e999"};
-                if (spec.upper < std::numeric_limits<double>::max() / 2)
-                    bad.push_back(formatDouble(spec.upper + std::max(1.0, std::abs(spec.upper))));
-                if (spec.lower > -std::numeric_limits<double>::max() / 2)
-                    bad.push_back(formatDouble(spec.lower - std::max(1.0, std::abs(spec.lower))));
-                break;
-            case ParamType::Integer:
-                bad = {"abc", "", "1.5"};
-                if (spec.upper < maxExact)
-                    bad.push_back(formatDouble(spec.upper + 1));
-                if (spec.lower > -maxExact)
-                    bad.push_back(formatDouble(spec.lower - 1));
-                break;
-            case ParamType::Boolean:
-                bad = {"maybe", "", "2"};
-                break;
-            case ParamType::Choice:
-                bad = {"no-such-choice", ""};
-                break;
+        case ParamType::Real:
+            bad = {"abc", "", "nan", "1e999"};
+            if (spec.upper < std::numeric_limits<double>::max() / 2)
+                bad.push_back(formatDouble(spec.upper + std::max(1.0, std::abs(spec.upper))));
+            if (spec.lower > -std::numeric_limits<double>::max() / 2)
+                bad.push_back(formatDouble(spec.lower - std::max(1.0, std::abs(spec.lower))));
+            break;
+        case ParamType::Integer:
+            bad = {"abc", "", "1.5"};
+            if (spec.upper < maxExact)
+                bad.push_back(formatDouble(spec.upper + 1));
+            if (spec.lower > -maxExact)
+                bad.push_back(formatDouble(spec.lower - 1));
+            break;
+        case ParamType::Boolean:
+            bad = {"maybe", "", "2"};
+            break;
+        case ParamType::Choice:
+            bad = {"no-such-choice", ""};
+            break;
         }
         return bad;
     }
@@ -202,24 +206,25 @@ namespace
         {
             const auto problem = comparisonProblem(function, seed);
             ObservedProblem observed(*problem, comparisonBudget);
-            observed.setListener([target](const ObservedProblem &p) {
-                if (p.bestCost() < target)
-                    throw BudgetExhausted("target reached");
-            });
+            observed.setListener(
+                [target](const ObservedProblem &p)
+                {
+                    if (p.bestCost() < target)
+                        throw BudgetExhausted("target reached");
+                });
             Rng rng(seed);
             if (optimizer->minimize(observed, rng).cost < target)
                 ++below;
         }
         return below;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("conformance: every optimizer stays within the budget", "[conformance]")
 {
     const std::vector<double> centre = {0.3, -0.2, 0.1, 0.7, -1.1};
-    const RecordingProblem problem(box(5, -2.0, 3.0), [&](std::span<const double> x) {
-        return squaredDistance(x, centre);
-    });
+    const RecordingProblem problem(box(5, -2.0, 3.0),
+                                   [&](std::span<const double> x) { return squaredDistance(x, centre); });
     for (const auto &name : optimizerNames())
         DYNAMIC_SECTION(name)
         {
@@ -293,15 +298,17 @@ TEST_CASE("conformance: NaN and infinite costs are survived", "[conformance]")
 {
     // Finite on a part of the box only; the observer turns NaN and -inf into +inf.
     const std::vector<double> centre = {0.2, 0.4, -0.3, 0.1};
-    const RecordingProblem problem(box(4, -2.0, 2.0), [&](std::span<const double> x) {
-        if (x[0] > 0.6)
-            return std::numeric_limits<double>::quiet_NaN();
-        if (x[1] < -1.0)
-            return std::numeric_limits<double>::infinity();
-        if (x[2] > 1.0)
-            return -std::numeric_limits<double>::infinity();
-        return squaredDistance(x, centre);
-    });
+    const RecordingProblem problem(box(4, -2.0, 2.0),
+                                   [&](std::span<const double> x)
+                                   {
+                                       if (x[0] > 0.6)
+                                           return std::numeric_limits<double>::quiet_NaN();
+                                       if (x[1] < -1.0)
+                                           return std::numeric_limits<double>::infinity();
+                                       if (x[2] > 1.0)
+                                           return -std::numeric_limits<double>::infinity();
+                                       return squaredDistance(x, centre);
+                                   });
     for (const auto &name : optimizerNames())
         DYNAMIC_SECTION(name)
         {
@@ -345,8 +352,8 @@ TEST_CASE("conformance: every declared parameter rejects bad values by name", "[
 
 TEST_CASE("conformance: every optimizer beats random search on 10-D sphere and Rosenbrock", "[conformance]")
 {
-    static const std::map<std::string, double> randomSearch = {{"sphere", medianBest("random-search", "sphere")},
-                                                               {"rosenbrock", medianBest("random-search", "rosenbrock")}};
+    static const std::map<std::string, double> randomSearch = {
+        {"sphere", medianBest("random-search", "sphere")}, {"rosenbrock", medianBest("random-search", "rosenbrock")}};
     for (const auto &name : optimizerNames())
     {
         if (name == "random-search")
@@ -358,7 +365,7 @@ TEST_CASE("conformance: every optimizer beats random search on 10-D sphere and R
                 const std::size_t below = runsBelow(name, function, baseline);
                 INFO(function << ": " << below << " of " << comparisonSeeds << " runs end below random search's median "
                               << baseline << " at " << comparisonBudget << " evaluations");
-                CHECK(2 * below > comparisonSeeds);  // i.e. the median is below random search's median
+                CHECK(2 * below > comparisonSeeds); // i.e. the median is below random search's median
             }
         }
     }

@@ -1,11 +1,11 @@
 // DCMAEA: the mixing weight schedule and the hybrid mutant, plus a long run that must stay
 // finite.
 
-#include <catch2/catch.hpp>
-#include <cmath>
-
 #include "DeTestSupport.h"
 #include "junction/optimizers/Dcmaea.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
 
 using namespace junction;
 using namespace junction::optimizers;
@@ -22,8 +22,7 @@ TEST_CASE("dcmaea: the mixing weight grows linearly from 0.5 to 1 over the budge
 
 TEST_CASE("dcmaea: the mutant blends the CMA sample and DE/current/1 by P", "[dcmaea]")
 {
-    const std::vector<double> mean = {1.0, 2.0}, x = {3.0, -1.0}, a = {0.5, 0.5}, b = {0.0, 1.5},
-                              step = {0.2, -0.4};
+    const std::vector<double> mean = {1.0, 2.0}, x = {3.0, -1.0}, a = {0.5, 0.5}, b = {0.0, 1.5}, step = {0.2, -0.4};
     // P = 1: pure DE/current/1, x + F (a - b).
     CHECK(dcmaeaMutant(1.0, mean, x, a, b, 0.8, step) == de::Point{3.0 + 0.8 * 0.5, -1.0 + 0.8 * -1.0});
     // P = 0.5: half the mean plus half of x + F (a - b) plus half the CMA step.

@@ -1,13 +1,13 @@
 // The shared differential-evolution building blocks: crossover, repair, index draws, sorting.
 
+#include "DeTestSupport.h"
+#include "junction/optimizers/DeArchive.h"
+#include "junction/optimizers/DeOperators.h"
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
-
-#include "DeTestSupport.h"
-#include "junction/optimizers/DeArchive.h"
-#include "junction/optimizers/DeOperators.h"
 
 using namespace junction;
 using namespace junction::optimizers;
@@ -18,7 +18,7 @@ namespace
     {
         return {std::vector<double>(n, 0.0), std::vector<double>(n, 1.0)};
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("binomial crossover keeps the jrand coordinate and takes the rest by CR", "[de]")
 {
@@ -28,7 +28,7 @@ TEST_CASE("binomial crossover keeps the jrand coordinate and takes the rest by C
     {
         de::Point mutant(6, 1.0);
         de::binomialCrossover(mutant, reference, 0.0, rng);
-        CHECK(std::count(mutant.begin(), mutant.end(), 1.0) == 1);  // CR = 0: exactly jrand
+        CHECK(std::count(mutant.begin(), mutant.end(), 1.0) == 1); // CR = 0: exactly jrand
     }
     de::Point all(6, 1.0);
     de::binomialCrossover(all, reference, 1.0, rng);
@@ -55,7 +55,7 @@ TEST_CASE("bound repair brings every coordinate into the box", "[de]")
 
     de::Point u = {-1.0, 0.5, 3.0};
     de::repairBounds(u, reference, box, de::BoundRepair::Midpoint, rng);
-    CHECK(u == de::Point{0.1, 0.5, 1.0});  // (0 + 0.2)/2, untouched, (1 + 1)/2
+    CHECK(u == de::Point{0.1, 0.5, 1.0}); // (0 + 0.2)/2, untouched, (1 + 1)/2
 
     u = {-1.0, 0.5, 3.0};
     de::repairBounds(u, reference, box, de::BoundRepair::Clip, rng);
@@ -71,7 +71,7 @@ TEST_CASE("bound repair brings every coordinate into the box", "[de]")
 
     u = {std::nan(""), 0.5, 0.5};
     de::repairBounds(u, reference, box, de::BoundRepair::Midpoint, rng);
-    CHECK(u[0] == 0.2);  // a NaN coordinate takes the reference's value
+    CHECK(u[0] == 0.2); // a NaN coordinate takes the reference's value
 }
 
 TEST_CASE("drawDistinct returns distinct indices that avoid the excluded ones", "[de]")
@@ -135,12 +135,12 @@ TEST_CASE("a bounded archive overwrites in FIFO order or at random, keeping slot
     for (int k = 0; k < 5; ++k)
         fifo.insert({double(k)}, double(10 - k), rng);
     REQUIRE(fifo.size() == 3);
-    CHECK(fifo[0] == de::Point{3.0});  // members 0 and 1 were the oldest
+    CHECK(fifo[0] == de::Point{3.0}); // members 0 and 1 were the oldest
     CHECK(fifo[1] == de::Point{4.0});
     CHECK(fifo[2] == de::Point{2.0});
-    CHECK(fifo.rankedSlots() == std::vector<std::size_t>{1, 0, 2});  // costs 6, 7, 8
+    CHECK(fifo.rankedSlots() == std::vector<std::size_t>{1, 0, 2}); // costs 6, 7, 8
     fifo.insert({5.0}, 0.0, rng);
-    CHECK(fifo[2] == de::Point{5.0});  // the write pointer wraps around
+    CHECK(fifo[2] == de::Point{5.0}); // the write pointer wraps around
 
     de::BoundedArchive random(3, de::ArchiveDeletion::Random);
     for (int k = 0; k < 50; ++k)

@@ -1,8 +1,8 @@
 // DERAND (DE/rand/1/bin): uniform donors distinct from the target.
 
-#include <catch2/catch.hpp>
-
 #include "DeTestSupport.h"
+
+#include <catch2/catch.hpp>
 
 using namespace junction;
 
@@ -16,9 +16,9 @@ TEST_CASE("derand: the base vector is uniform over the members other than the ta
     for (std::size_t i = 0; i < np; ++i)
     {
         INFO("target " << i);
-        CHECK(counts[i][np] == 0);  // every trial is one of the initial points
+        CHECK(counts[i][np] == 0); // every trial is one of the initial points
         std::vector<double> p(np, 1.0 / double(np - 1));
-        p[i] = 0.0;  // r1 != i
+        p[i] = 0.0; // r1 != i
         chi += detest::chiSquare({counts[i].begin(), counts[i].end() - 1}, p);
     }
     // 10 targets x 8 degrees of freedom: P(chi2 > 124.84) = 0.001.

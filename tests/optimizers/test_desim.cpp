@@ -1,11 +1,11 @@
 // DESIM: the similarity window slides from the farthest members to the nearest as the budget
 // is spent.
 
-#include <algorithm>
-#include <catch2/catch.hpp>
-
 #include "DeTestSupport.h"
 #include "junction/optimizers/DeSim.h"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
 
 using namespace junction;
 using namespace junction::optimizers;
@@ -21,8 +21,8 @@ TEST_CASE("desim: members are ordered by normalised distance to the target", "[d
 TEST_CASE("desim: the window starts at the far end and ends at the near end", "[desim]")
 {
     const std::size_t candidates = 9, width = 4;
-    CHECK(similarityWindowStart(0.0, candidates, width) == 5);  // positions 5..8: the farthest
-    CHECK(similarityWindowStart(1.0, candidates, width) == 0);  // positions 0..3: the nearest
+    CHECK(similarityWindowStart(0.0, candidates, width) == 5); // positions 5..8: the farthest
+    CHECK(similarityWindowStart(1.0, candidates, width) == 0); // positions 0..3: the nearest
     std::size_t previous = candidates;
     for (int k = 0; k <= 100; ++k)
     {
@@ -42,7 +42,7 @@ TEST_CASE("desim: early trials draw far donors and late trials near ones", "[des
     const auto points = detest::evaluatedPoints("desim:F=0,CR=1", problem, np * (1 + generations));
     REQUIRE(points.size() == np * (1 + generations));
     const std::vector<de::Point> initial(points.begin(), points.begin() + np);
-    const std::size_t width = 5;  // lround(0.5 * 9)
+    const std::size_t width = 5; // lround(0.5 * 9)
     for (std::size_t g : {std::size_t{1}, generations})
         for (std::size_t i = 0; i < np; ++i)
         {
@@ -52,9 +52,9 @@ TEST_CASE("desim: early trials draw far donors and late trials near ones", "[des
             const auto position = static_cast<std::size_t>(donor - order.begin());
             INFO("generation " << g << ", target " << i << ", donor position " << position);
             if (g == 1)
-                CHECK(position >= 9 - width);  // t = 10/1010: the window is the farthest five
+                CHECK(position >= 9 - width); // t = 10/1010: the window is the farthest five
             else
-                CHECK(position < width);  // t = 1000/1010: the nearest five
+                CHECK(position < width); // t = 1000/1010: the nearest five
         }
 }
 

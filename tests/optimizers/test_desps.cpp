@@ -1,9 +1,9 @@
 // DESPS: after more than Q consecutive failures a target takes its parents from the archive of
 // successful trials.
 
-#include <catch2/catch.hpp>
-
 #include "DeTestSupport.h"
+
+#include <catch2/catch.hpp>
 
 using namespace junction;
 
@@ -18,7 +18,7 @@ namespace
                 return true;
         return false;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("desps: stagnated targets take reference and donors from the archive", "[desps]")
 {
@@ -52,7 +52,7 @@ TEST_CASE("desps: stagnated targets take reference and donors from the archive",
             const auto &trial = points[g * np + i];
             const bool stagnated = g >= (i == 0 ? 4u : 3u);
             std::vector<detest::Point> donors = stagnated ? archive : population;
-            donors.erase(donors.begin() + static_cast<std::ptrdiff_t>(i));  // r1 != i
+            donors.erase(donors.begin() + static_cast<std::ptrdiff_t>(i)); // r1 != i
             CHECK(referenceExceptOneFrom(trial, stagnated ? archive[i] : population[i], donors));
         }
 }

@@ -1,11 +1,11 @@
 // NLopt-specific guarantees of NloptOptimizer; the generic contract is in test_conformance.cpp.
 
+#include "junction/framework/ObservedProblem.h"
+#include "junction/optimizers/Builtins.h"
+
 #include <catch2/catch.hpp>
 #include <stdexcept>
 #include <thread>
-
-#include "junction/framework/ObservedProblem.h"
-#include "junction/optimizers/Builtins.h"
 
 using namespace junction;
 
@@ -16,7 +16,8 @@ namespace
     {
     public:
         explicit Sphere(std::size_t n, std::size_t throwOnCall = 0)
-          : bounds_{std::vector<double>(n, -5.0), std::vector<double>(n, 5.0)}, throwOnCall_(throwOnCall)
+          : bounds_{std::vector<double>(n, -5.0), std::vector<double>(n, 5.0)}
+          , throwOnCall_(throwOnCall)
         {
         }
         std::string name() const override
@@ -52,7 +53,8 @@ namespace
 
     const Registry<Optimizer> &optimizers()
     {
-        static const Registry<Optimizer> registry = [] {
+        static const Registry<Optimizer> registry = []
+        {
             Registry<Optimizer> r("optimizer");
             registerBuiltinOptimizers(r);
             return r;
@@ -60,10 +62,10 @@ namespace
         return registry;
     }
 
-    const std::vector<std::string> nloptNames = {
-        "nlopt.direct-l", "nlopt.direct-l-rand", "nlopt.crs2-lm", "nlopt.isres",       "nlopt.esch",
-        "nlopt.mlsl-lds", "nlopt.cobyla",        "nlopt.bobyqa",  "nlopt.newuoa-bound", "nlopt.praxis",
-        "nlopt.neldermead", "nlopt.sbplx"};
+    const std::vector<std::string> nloptNames = {"nlopt.direct-l", "nlopt.direct-l-rand", "nlopt.crs2-lm",
+                                                 "nlopt.isres",    "nlopt.esch",          "nlopt.mlsl-lds",
+                                                 "nlopt.cobyla",   "nlopt.bobyqa",        "nlopt.newuoa-bound",
+                                                 "nlopt.praxis",   "nlopt.neldermead",    "nlopt.sbplx"};
 
     std::vector<double> runTrace(const std::string &spec, const Problem &problem, std::size_t budget,
                                  std::uint64_t seed)
@@ -74,7 +76,7 @@ namespace
         optimizer->minimize(observed, rng);
         return observed.trace();
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("nlopt: every algorithm is registered with a description", "[nlopt]")
 {
@@ -131,13 +133,15 @@ TEST_CASE("nlopt: the budget holds where NLopt overshoots maxeval", "[nlopt]")
 
 TEST_CASE("nlopt: dimension limits are errors before any evaluation", "[nlopt]")
 {
-    auto expectRejected = [](const std::string &spec, std::size_t n, const std::string &why) {
+    auto expectRejected = [](const std::string &spec, std::size_t n, const std::string &why)
+    {
         INFO(spec << " on " << n << " variables");
         const Sphere problem(n);
         ObservedProblem observed(problem, 100);
         Rng rng(1);
         const auto optimizer = optimizers().create(spec);
-        CHECK_THROWS_WITH(optimizer->minimize(observed, rng), Catch::Contains(why) && Catch::Contains(spec.substr(0, spec.find(':'))));
+        CHECK_THROWS_WITH(optimizer->minimize(observed, rng),
+                          Catch::Contains(why) && Catch::Contains(spec.substr(0, spec.find(':'))));
         CHECK(problem.calls == 0);
     };
     expectRejected("nlopt.newuoa-bound", 1, "needs at least 2");
@@ -162,7 +166,7 @@ TEST_CASE("nlopt: an exception of the problem crosses NLopt with its type and me
         Rng rng(1);
         const auto optimizer = optimizers().create(name);
         CHECK_THROWS_AS(optimizer->minimize(observed, rng), std::domain_error);
-        CHECK(problem.calls == 25);  // NLopt stopped at once: no further evaluation
+        CHECK(problem.calls == 25); // NLopt stopped at once: no further evaluation
     }
 }
 
@@ -174,7 +178,7 @@ TEST_CASE("nlopt: isStochastic follows the algorithm and the start parameters", 
     CHECK(stochastic("nlopt.cobyla"));
     CHECK_FALSE(stochastic("nlopt.cobyla:start=centre,restarts=false"));
     CHECK(stochastic("nlopt.cobyla:start=centre,restarts=true"));
-    CHECK(stochastic("nlopt.praxis:start=centre,restarts=false"));  // PRAXIS draws from NLopt's generator
+    CHECK(stochastic("nlopt.praxis:start=centre,restarts=false")); // PRAXIS draws from NLopt's generator
     CHECK_FALSE(stochastic("nlopt.mlsl-lds:start=centre,restarts=false"));
     CHECK(stochastic("nlopt.mlsl-lds:start=centre,restarts=false,local=praxis"));
     CHECK(stochastic("nlopt.isres:start=centre,restarts=false"));

@@ -1,9 +1,9 @@
 // OBDE: static opposites at initialisation, dynamic opposites in generation jumps.
 
-#include <catch2/catch.hpp>
-
 #include "DeTestSupport.h"
 #include "junction/optimizers/Opposition.h"
+
+#include <catch2/catch.hpp>
 
 using namespace junction;
 using namespace junction::optimizers;
@@ -22,9 +22,8 @@ TEST_CASE("obde: opposites mirror a point in the box or in the population's exte
 TEST_CASE("obde: initialisation evaluates the static opposites of the first NP points", "[obde]")
 {
     const std::size_t np = 10;
-    const detest::ScriptedProblem problem(3, -2.0, 5.0, [](std::size_t, std::span<const double> x) {
-        return detest::sphere(x);
-    });
+    const detest::ScriptedProblem problem(3, -2.0, 5.0,
+                                          [](std::size_t, std::span<const double> x) { return detest::sphere(x); });
     const auto points = detest::evaluatedPoints("obde", problem, 2 * np);
     REQUIRE(points.size() == 2 * np);
     for (std::size_t k = 0; k < np; ++k)
@@ -37,9 +36,8 @@ TEST_CASE("obde: a generation jump evaluates the dynamic opposites of the popula
     // opposites o_k = MIN + MAX - x_k. Their own extent equals the population's, so c = min o + max o
     // per dimension recovers MIN + MAX and every c - o_k must be an already evaluated point.
     const std::size_t np = 10;
-    const detest::ScriptedProblem problem(3, -2.0, 5.0, [](std::size_t, std::span<const double> x) {
-        return detest::sphere(x);
-    });
+    const detest::ScriptedProblem problem(3, -2.0, 5.0,
+                                          [](std::size_t, std::span<const double> x) { return detest::sphere(x); });
     const auto points = detest::evaluatedPoints("obde:Jr=1", problem, 4 * np);
     REQUIRE(points.size() == 4 * np);
     const std::vector<de::Point> jump(points.begin() + 3 * np, points.end());

@@ -1,11 +1,11 @@
 // RADES (Algorithm 1 of the paper): rank-based r1, r2, base vector x_best, the archive branch
 // after stagnation, and its parameter checks.
 
-#include <catch2/catch.hpp>
-#include <cmath>
-
 #include "DeTestSupport.h"
 #include "junction/optimizers/DeOperators.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
 
 using namespace junction;
 using namespace junction::optimizers;
@@ -23,7 +23,7 @@ namespace
             costs.push_back(double(np - k));
         return costs;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("rades: the linear-ranking formula has the exact distribution (19-2k)/100 at NP=10, beta=2", "[rades]")
 {
@@ -49,12 +49,12 @@ TEST_CASE("rades: the printed formula (2 beta - 1) reaches only the top two thir
 {
     const de::RankSampler ranks(np, 2.0, de::RankFormula::Printed);
     const std::vector<double> p = ranks.probabilities();
-    CHECK(ranks.reachable() == 7);  // floor(10/3 * (2 - sqrt(4 - 4u))) < 20/3
+    CHECK(ranks.reachable() == 7); // floor(10/3 * (2 - sqrt(4 - 4u))) < 20/3
     double sum = 0.0;
     for (double v : p)
         sum += v;
     CHECK(sum == Approx(1.0));
-    CHECK(p[0] == Approx(0.15 * 2.0 - 0.15 * 0.15));  // G(0.15) with G(x) = 2x - x^2
+    CHECK(p[0] == Approx(0.15 * 2.0 - 0.15 * 0.15)); // G(0.15) with G(x) = 2x - x^2
 
     Rng rng(7);
     std::vector<std::size_t> counts(np, 0);
@@ -82,7 +82,7 @@ TEST_CASE("rades: the base vector is x_best", "[rades]")
     const auto points = detest::evaluatedPoints("rades:F=0,CR=1", problem, 5 * np);
     REQUIRE(points.size() == 5 * np);
     for (std::size_t k = np; k < points.size(); ++k)
-        CHECK(points[k] == points[3]);  // the initial point of cost 1
+        CHECK(points[k] == points[3]); // the initial point of cost 1
 }
 
 TEST_CASE("rades: after more than Q failures a target samples from the archive", "[rades]")
@@ -99,8 +99,8 @@ TEST_CASE("rades: after more than Q failures a target samples from the archive",
         {
             INFO("generation " << g << ", target " << i);
             const auto &trial = points[g * np + i];
-            const auto &populationReference = points[np - 1 - i];  // sorted rank i
-            const auto &archiveReference = points[i];              // archive slot i
+            const auto &populationReference = points[np - 1 - i]; // sorted rank i
+            const auto &archiveReference = points[i];             // archive slot i
             // q_i counts failures before generation g: g - 1, archive branch once q_i > Q = 1.
             if (g - 1 <= 1)
                 CHECK(detest::referenceExceptOne(trial, populationReference, best));
@@ -143,16 +143,16 @@ TEST_CASE("rades: the archive holds the successful trials; stagnated targets use
     const auto points = detest::evaluatedPoints("rades:F=0,CR=0,Q=0,archiveInit=empty", problem, 3 * np);
     REQUIRE(points.size() == 3 * np);
     const auto &xBest = points[np - 1];
-    const auto &u5 = points[np + 5];  // archive slot 0 and A_best
-    const auto &u6 = points[np + 6];  // archive slot 1
+    const auto &u5 = points[np + 5]; // archive slot 0 and A_best
+    const auto &u6 = points[np + 6]; // archive slot 1
     REQUIRE(u5 != xBest);
     for (std::size_t i = 0; i < np; ++i)
     {
         INFO("target " << i);
         const auto &trial = points[2 * np + i];
-        if (i == 5 || i == 6)  // succeeded, so q_i = 0: population branch around x_i (sorted rank i)
+        if (i == 5 || i == 6) // succeeded, so q_i = 0: population branch around x_i (sorted rank i)
             CHECK(detest::referenceExceptOne(trial, i == 5 ? u5 : u6, xBest));
-        else  // reference archive slot i mod 2, mutant A_best
+        else // reference archive slot i mod 2, mutant A_best
             CHECK(detest::referenceExceptOne(trial, i % 2 == 0 ? u5 : u6, u5));
     }
 }

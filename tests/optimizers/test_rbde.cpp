@@ -1,9 +1,9 @@
 // RBDE: all three donors drawn by linear ranking on the sorted population.
 
-#include <catch2/catch.hpp>
-
 #include "DeTestSupport.h"
 #include "junction/optimizers/DeOperators.h"
+
+#include <catch2/catch.hpp>
 
 using namespace junction;
 using namespace junction::optimizers;
@@ -24,7 +24,7 @@ TEST_CASE("rbde: ranked draws that exclude the target follow the renormalised ra
         expected[i] = 0.0;
         for (double &e : expected)
             e /= 1.0 - p[i];
-        CHECK(detest::chiSquare(counts, expected) < 26.12);  // 8 dof, P = 0.001
+        CHECK(detest::chiSquare(counts, expected) < 26.12); // 8 dof, P = 0.001
     }
 }
 

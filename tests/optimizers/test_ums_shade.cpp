@@ -1,11 +1,11 @@
 // UMS-SHADE: SHADE's success-history memory (weighted Lehmer mean) and the Lipschitz
 // underestimate that picks which of the three trials is evaluated.
 
-#include <catch2/catch.hpp>
-#include <cmath>
-
 #include "DeTestSupport.h"
 #include "junction/optimizers/UmsShade.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
 
 using namespace junction;
 using namespace junction::optimizers;
@@ -17,28 +17,27 @@ TEST_CASE("ums-shade: improvement weights and the weighted Lehmer mean", "[ums-s
     // (0.25 * 0.5^2 + 0.75 * 1^2) / (0.25 * 0.5 + 0.75 * 1) = 0.8125 / 0.875
     CHECK(weightedLehmerMean(std::vector<double>{0.5, 1.0}, w) == Approx(0.8125 / 0.875));
     // An infinite improvement (a finite trial beat an infinite parent) takes all the weight.
-    CHECK(improvementWeights(std::vector<double>{detest::inf, 2.0, detest::inf}) ==
-          std::vector<double>{0.5, 0.0, 0.5});
+    CHECK(improvementWeights(std::vector<double>{detest::inf, 2.0, detest::inf}) == std::vector<double>{0.5, 0.0, 0.5});
     CHECK(improvementWeights(std::vector<double>{0.0, 0.0}) == std::vector<double>{0.5, 0.5});
 }
 
 TEST_CASE("ums-shade: the memory update writes one slot and advances cyclically", "[ums-shade]")
 {
     ShadeMemory memory(2, 0.5, 0.7);
-    memory.update({}, {}, {});  // no success: nothing changes
+    memory.update({}, {}, {}); // no success: nothing changes
     CHECK(memory.position() == 0);
     CHECK(memory.f() == std::vector<double>{0.7, 0.7});
 
     memory.update(std::vector<double>{0.2, 0.8}, std::vector<double>{0.5, 1.0}, std::vector<double>{1.0, 3.0});
-    CHECK(memory.cr()[0] == Approx(0.25 * 0.2 + 0.75 * 0.8));  // weighted arithmetic mean
-    CHECK(memory.f()[0] == Approx(0.8125 / 0.875));             // weighted Lehmer mean
+    CHECK(memory.cr()[0] == Approx(0.25 * 0.2 + 0.75 * 0.8)); // weighted arithmetic mean
+    CHECK(memory.f()[0] == Approx(0.8125 / 0.875));           // weighted Lehmer mean
     CHECK(memory.cr()[1] == 0.5);
     CHECK(memory.position() == 1);
 
     memory.update(std::vector<double>{0.1}, std::vector<double>{0.3}, std::vector<double>{5.0});
     CHECK(memory.cr()[1] == Approx(0.1));
     CHECK(memory.f()[1] == Approx(0.3));
-    CHECK(memory.position() == 0);  // wrapped
+    CHECK(memory.position() == 0); // wrapped
 }
 
 TEST_CASE("ums-shade: sampled CR and F follow the memory", "[ums-shade]")

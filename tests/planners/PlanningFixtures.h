@@ -1,10 +1,10 @@
 #pragma once
 // Small scenarios built in code for the lattice, dRRT*, validator and problem tests.
 
+#include "junction/planners/Scenario.h"
+
 #include <cmath>
 #include <numbers>
-
-#include "junction/planners/Scenario.h"
 
 namespace junction::planners::test
 {
@@ -38,10 +38,9 @@ namespace junction::planners::test
         Scenario s;
         s.name = "test-cross-" + std::to_string(n);
         s.map = crossMap();
-        const RobotSpec all[] = {straightRobot("east", {2.0, 27.0}, {58.0, 27.0}),
-                                 straightRobot("north", {33.0, 2.0}, {33.0, 58.0}),
-                                 straightRobot("west", {58.0, 33.0}, {2.0, 33.0}),
-                                 straightRobot("south", {27.0, 58.0}, {27.0, 2.0})};
+        const RobotSpec all[] = {
+            straightRobot("east", {2.0, 27.0}, {58.0, 27.0}), straightRobot("north", {33.0, 2.0}, {33.0, 58.0}),
+            straightRobot("west", {58.0, 33.0}, {2.0, 33.0}), straightRobot("south", {27.0, 58.0}, {27.0, 2.0})};
         for (std::size_t i = 0; i < n; ++i)
             s.robots.push_back(all[i]);
         return s;
@@ -57,4 +56,4 @@ namespace junction::planners::test
         s.robots.push_back(straightRobot("r1", {2.0, 30.0}, {58.0, 30.0}));
         return s;
     }
-}  // namespace junction::planners::test
+} // namespace junction::planners::test

@@ -1,16 +1,16 @@
-#include <catch2/catch.hpp>
-#include <cmath>
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/util/Console.h>
-
 #include "PlanningFixtures.h"
 #include "junction/framework/Rng.h"
 #include "junction/planners/DrrtStar.h"
 #include "junction/planners/LatticeRoadmapProblem.h"
 #include "junction/planners/StateSpaces.h"
 #include "junction/planners/Validator.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Console.h>
 
 using namespace junction;
 using namespace junction::planners;
@@ -39,11 +39,11 @@ namespace
                       normalizeAngle(from.theta + rng.uniform(-1.2, 1.2))};
         return {from, to, 3.2, 0.8};
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("composite conflicts never miss a collision the validator finds", "[drrt]")
 {
-    Scenario s;  // the map plays no part: motions stay well inside it
+    Scenario s; // the map plays no part: motions stay well inside it
     s.map.width = 30.0;
     s.map.height = 30.0;
     s.robots.resize(2);
@@ -106,7 +106,7 @@ TEST_CASE("dRRT* solves a four-way crossing; the validator accepts the trajector
             CHECK(t.waypoints.back().pose.x == Approx(s.robots[&t - &plan.trajectories[0]].goal.x));
         }
         if (n == 1)
-            CHECK(plan.cost == Approx(56.0));  // alone, the robot follows its q chain
+            CHECK(plan.cost == Approx(56.0)); // alone, the robot follows its q chain
     }
 }
 

@@ -1,6 +1,6 @@
-#include <catch2/catch.hpp>
-
 #include "junction/planners/LatticeRoadmapProblem.h"
+
+#include <catch2/catch.hpp>
 
 using namespace junction::planners;
 
@@ -9,7 +9,7 @@ TEST_CASE("dRRT* solves paper-1 .. paper-9 at b = 3, h = 1.5 for every robot", "
     for (int k = 1; k <= 9; ++k)
     {
         const Scenario s = resolveScenario("paper-" + std::to_string(k));
-        REQUIRE(s.robots.size() == std::size_t(k) + 1);  // the paper's instances: 2 .. 10 robots
+        REQUIRE(s.robots.size() == std::size_t(k) + 1); // the paper's instances: 2 .. 10 robots
         const LatticePlanner planner(s, {});
         std::vector<double> x;
         for (std::size_t i = 0; i < s.robots.size(); ++i)

@@ -2,12 +2,12 @@
 // (one-sided: a sampled interior point of one shape strictly inside the other proves an overlap)
 // and an exact vertex-containment / edge-crossing oracle (two-sided).
 
+#include "junction/planners/Geometry.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 #include <random>
-
-#include "junction/planners/Geometry.h"
 
 using namespace junction::planners;
 
@@ -19,8 +19,7 @@ namespace
     }
 
     /** Strictly inside a counter-clockwise convex polygon. */
-    template <typename Poly>
-    bool strictlyInside(Vec2 p, const Poly &poly)
+    template <typename Poly> bool strictlyInside(Vec2 p, const Poly &poly)
     {
         for (std::size_t i = 0; i < poly.size(); ++i)
             if (cross(poly[i], poly[(i + 1) % poly.size()], p) <= 0.0)
@@ -36,10 +35,10 @@ namespace
 
     /** Exact for convex polygons in general position: interiors overlap iff a vertex (or the
         centroid) of one is strictly inside the other or two edges cross properly. */
-    template <typename PA, typename PB>
-    bool exactOracle(const PA &a, const PB &b)
+    template <typename PA, typename PB> bool exactOracle(const PA &a, const PB &b)
     {
-        auto centroid = [](const auto &poly) {
+        auto centroid = [](const auto &poly)
+        {
             Vec2 c{0, 0};
             for (const Vec2 &p : poly)
                 c = {c.x + p.x / poly.size(), c.y + p.y / poly.size()};
@@ -61,8 +60,7 @@ namespace
     }
 
     /** Sampling oracle: a grid of interior points of box a (in its own frame) strictly inside b. */
-    template <typename PB>
-    bool samplingOracle(const OrientedBox &a, const PB &b, int grid = 40)
+    template <typename PB> bool samplingOracle(const OrientedBox &a, const PB &b, int grid = 40)
     {
         const double c = std::cos(a.pose.theta), s = std::sin(a.pose.theta);
         for (int i = 0; i < grid; ++i)
@@ -77,10 +75,10 @@ namespace
     }
 
     /** Minimum distance between boundary samples of the two shapes (an upper bound of the distance). */
-    template <typename PA, typename PB>
-    double sampledDistance(const PA &a, const PB &b, int perEdge = 100)
+    template <typename PA, typename PB> double sampledDistance(const PA &a, const PB &b, int perEdge = 100)
     {
-        auto samples = [perEdge](const auto &poly) {
+        auto samples = [perEdge](const auto &poly)
+        {
             std::vector<Vec2> out;
             for (std::size_t i = 0; i < poly.size(); ++i)
             {
@@ -100,8 +98,8 @@ namespace
 
     OrientedBox randomBox(std::mt19937_64 &rng)
     {
-        std::uniform_real_distribution<double> pos(0.0, 4.0), ang(-std::numbers::pi, std::numbers::pi),
-            len(0.3, 4.0), wid(0.2, 1.5);
+        std::uniform_real_distribution<double> pos(0.0, 4.0), ang(-std::numbers::pi, std::numbers::pi), len(0.3, 4.0),
+            wid(0.2, 1.5);
         return {{pos(rng), pos(rng), ang(rng)}, len(rng), wid(rng)};
     }
 
@@ -118,16 +116,15 @@ namespace
         std::sort(angles.begin(), angles.end());
         Polygon p;
         for (double a : angles)
-            p.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});  // on a circle: convex
+            p.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)}); // on a circle: convex
         return p;
     }
 
-    template <typename T>
-    std::vector<Vec2> asVector(const T &pts)
+    template <typename T> std::vector<Vec2> asVector(const T &pts)
     {
         return {pts.begin(), pts.end()};
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("geometry: corners are counter-clockwise around the pose", "[geometry]")
 {
@@ -154,9 +151,9 @@ TEST_CASE("geometry: box-box SAT matches the oracles on random pairs", "[geometr
         REQUIRE(sat == overlaps(b, a));
         const bool sampled = samplingOracle(a, cb);
         if (sampled)
-            REQUIRE(sat);  // a sampled point inside proves the overlap
+            REQUIRE(sat); // a sampled point inside proves the overlap
         if (sat && !sampled)
-            ++sampledMisses;  // overlap thinner than the sampling grid
+            ++sampledMisses; // overlap thinner than the sampling grid
         overlapping += sat;
     }
     CHECK(overlapping > pairs / 5);
@@ -185,10 +182,10 @@ TEST_CASE("geometry: box-polygon SAT matches the oracles on random pairs", "[geo
 TEST_CASE("geometry: touching boundaries do not overlap", "[geometry]")
 {
     const OrientedBox a{{0.0, 0.0, 0.0}, 2.0, 2.0};
-    CHECK_FALSE(overlaps(a, OrientedBox{{2.0, 0.0, 0.0}, 2.0, 2.0}));        // shared edge
-    CHECK_FALSE(overlaps(a, OrientedBox{{2.0, 2.0, 0.0}, 2.0, 2.0}));        // shared corner
+    CHECK_FALSE(overlaps(a, OrientedBox{{2.0, 0.0, 0.0}, 2.0, 2.0})); // shared edge
+    CHECK_FALSE(overlaps(a, OrientedBox{{2.0, 2.0, 0.0}, 2.0, 2.0})); // shared corner
     CHECK(overlaps(a, OrientedBox{{1.999, 0.0, 0.0}, 2.0, 2.0}));
-    CHECK(overlaps(a, OrientedBox{{0.0, 0.0, 0.3}, 2.0, 2.0}));              // same centre
+    CHECK(overlaps(a, OrientedBox{{0.0, 0.0, 0.3}, 2.0, 2.0})); // same centre
     CHECK_FALSE(overlaps(a, Polygon{{1, -1}, {3, -1}, {3, 1}, {1, 1}}));
 }
 
@@ -207,7 +204,7 @@ TEST_CASE("geometry: distances match boundary sampling", "[geometry]")
         {
             ++separated;
             const double sampled = sampledDistance(corners(a), corners(b));
-            CHECK(dBox <= sampled + 1e-12);        // the exact distance is a lower bound
+            CHECK(dBox <= sampled + 1e-12); // the exact distance is a lower bound
             // Samples every <= 4/100 along each edge: each nearest point is within 0.02 of one.
             CHECK(sampled - dBox <= 0.04 + 1e-9);
         }

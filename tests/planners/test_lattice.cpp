@@ -1,9 +1,9 @@
+#include "PlanningFixtures.h"
+#include "junction/planners/LatticeRoadmap.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
-
-#include "PlanningFixtures.h"
-#include "junction/planners/LatticeRoadmap.h"
 
 using namespace junction::planners;
 using namespace junction::planners::test;
@@ -17,7 +17,7 @@ namespace
             ++counts[lattice.graph()[e].kind];
         return counts;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("reference path: arc length, points and tangents", "[lattice]")
 {
@@ -26,7 +26,7 @@ TEST_CASE("reference path: arc length, points and tangents", "[lattice]")
     CHECK(path.point(1.5).x == Approx(1.5));
     CHECK(path.point(5.0).y == Approx(2.0));
     CHECK(path.heading(1.0) == Approx(0.0));
-    CHECK(path.heading(3.0) == Approx(std::numbers::pi / 2));  // a corner takes the next segment
+    CHECK(path.heading(3.0) == Approx(std::numbers::pi / 2)); // a corner takes the next segment
     CHECK(path.point(-1.0).x == Approx(0.0));
     CHECK(path.point(99.0).y == Approx(4.0));
     CHECK_THROWS_AS(ReferencePath({{1, 1}}), std::invalid_argument);
@@ -71,18 +71,18 @@ TEST_CASE("lattice on a straight path: counts, the nine edge kinds, poses", "[la
         CHECK(lv.pose.theta == Approx(0.0).margin(1e-12));
         switch (lv.row)
         {
-            case LatticeRow::On:
-                CHECK(lv.pose.x == Approx(2.0 + lv.index * spacing));
-                CHECK(lv.pose.y == Approx(30.0));
-                break;
-            case LatticeRow::Above:
-                CHECK(lv.pose.x == Approx(2.0 + (lv.index + 0.5) * spacing));
-                CHECK(lv.pose.y == Approx(31.5));
-                break;
-            case LatticeRow::Below:
-                CHECK(lv.pose.x == Approx(2.0 + (lv.index + 0.5) * spacing));
-                CHECK(lv.pose.y == Approx(28.5));
-                break;
+        case LatticeRow::On:
+            CHECK(lv.pose.x == Approx(2.0 + lv.index * spacing));
+            CHECK(lv.pose.y == Approx(30.0));
+            break;
+        case LatticeRow::Above:
+            CHECK(lv.pose.x == Approx(2.0 + (lv.index + 0.5) * spacing));
+            CHECK(lv.pose.y == Approx(31.5));
+            break;
+        case LatticeRow::Below:
+            CHECK(lv.pose.x == Approx(2.0 + (lv.index + 0.5) * spacing));
+            CHECK(lv.pose.y == Approx(28.5));
+            break;
         }
     }
     // Every edge goes forward, with the length of its segment, and matches its kind.
@@ -95,33 +95,33 @@ TEST_CASE("lattice on a straight path: counts, the nine edge kinds, poses", "[la
         const int advance = b.index - a.index;
         switch (g[e].kind)
         {
-            case LatticeEdgeKind::OnOn:
-                CHECK((a.row == LatticeRow::On && b.row == LatticeRow::On && advance == 1));
-                break;
-            case LatticeEdgeKind::OnAbove:
-                CHECK((a.row == LatticeRow::On && b.row == LatticeRow::Above && advance == 0));
-                break;
-            case LatticeEdgeKind::OnBelow:
-                CHECK((a.row == LatticeRow::On && b.row == LatticeRow::Below && advance == 0));
-                break;
-            case LatticeEdgeKind::AboveOn:
-                CHECK((a.row == LatticeRow::Above && b.row == LatticeRow::On && advance == 1));
-                break;
-            case LatticeEdgeKind::BelowOn:
-                CHECK((a.row == LatticeRow::Below && b.row == LatticeRow::On && advance == 1));
-                break;
-            case LatticeEdgeKind::AboveAbove:
-                CHECK((a.row == LatticeRow::Above && b.row == LatticeRow::Above && advance == 1));
-                break;
-            case LatticeEdgeKind::BelowBelow:
-                CHECK((a.row == LatticeRow::Below && b.row == LatticeRow::Below && advance == 1));
-                break;
-            case LatticeEdgeKind::OnAboveNext:
-                CHECK((a.row == LatticeRow::On && b.row == LatticeRow::Above && advance == 1));
-                break;
-            case LatticeEdgeKind::OnBelowNext:
-                CHECK((a.row == LatticeRow::On && b.row == LatticeRow::Below && advance == 1));
-                break;
+        case LatticeEdgeKind::OnOn:
+            CHECK((a.row == LatticeRow::On && b.row == LatticeRow::On && advance == 1));
+            break;
+        case LatticeEdgeKind::OnAbove:
+            CHECK((a.row == LatticeRow::On && b.row == LatticeRow::Above && advance == 0));
+            break;
+        case LatticeEdgeKind::OnBelow:
+            CHECK((a.row == LatticeRow::On && b.row == LatticeRow::Below && advance == 0));
+            break;
+        case LatticeEdgeKind::AboveOn:
+            CHECK((a.row == LatticeRow::Above && b.row == LatticeRow::On && advance == 1));
+            break;
+        case LatticeEdgeKind::BelowOn:
+            CHECK((a.row == LatticeRow::Below && b.row == LatticeRow::On && advance == 1));
+            break;
+        case LatticeEdgeKind::AboveAbove:
+            CHECK((a.row == LatticeRow::Above && b.row == LatticeRow::Above && advance == 1));
+            break;
+        case LatticeEdgeKind::BelowBelow:
+            CHECK((a.row == LatticeRow::Below && b.row == LatticeRow::Below && advance == 1));
+            break;
+        case LatticeEdgeKind::OnAboveNext:
+            CHECK((a.row == LatticeRow::On && b.row == LatticeRow::Above && advance == 1));
+            break;
+        case LatticeEdgeKind::OnBelowNext:
+            CHECK((a.row == LatticeRow::On && b.row == LatticeRow::Below && advance == 1));
+            break;
         }
     }
     // The cost-to-go of the start is the straight length (the q chain).
@@ -132,7 +132,7 @@ TEST_CASE("lattice on a straight path: counts, the nine edge kinds, poses", "[la
 TEST_CASE("lattice: R = 1 + ceil(L / b) at exact multiples and for one segment", "[lattice]")
 {
     Scenario s = straightScenario();
-    s.robots[0] = straightRobot("r1", {2.0, 30.0}, {32.0, 30.0});  // L = 30
+    s.robots[0] = straightRobot("r1", {2.0, 30.0}, {32.0, 30.0}); // L = 30
     const ReferencePath path(s.robots[0].reference);
     const MapChecker map(s.map);
     CHECK(LatticeRoadmap(s.robots[0], path, 3.0, 1.0, map, 0.1).points() == 11);

@@ -1,11 +1,11 @@
 // MapChecker (R-tree + exact SAT) against a brute-force check of every obstacle.
 
+#include "junction/planners/MapChecker.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 #include <random>
-
-#include "junction/planners/MapChecker.h"
 
 using namespace junction::planners;
 
@@ -51,7 +51,7 @@ namespace
             best = std::min(best, distance(box, p));
         return best;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("map checker: matches brute force on a map with 300 obstacles", "[map]")
 {
@@ -80,14 +80,14 @@ TEST_CASE("map checker: border, empty map and touching", "[map]")
 {
     const MapChecker empty(MapSpec{10.0, 5.0, {}});
     CHECK(empty.isValid({{5.0, 2.5, 0.0}, 3.2, 0.8}));
-    CHECK(empty.isValid({{1.6, 0.4, 0.0}, 3.2, 0.8}));  // touching two borders
+    CHECK(empty.isValid({{1.6, 0.4, 0.0}, 3.2, 0.8})); // touching two borders
     CHECK_FALSE(empty.isValid({{1.5, 2.5, 0.0}, 3.2, 0.8}));
     CHECK_FALSE(empty.insideMap({{5.0, 4.7, 0.0}, 3.2, 0.8}));
     CHECK(empty.overlappingObstacle({{5.0, 2.5, 0.0}, 3.2, 0.8}) == -1);
     CHECK(empty.clearance({{5.0, 2.5, 0.0}, 3.2, 0.8}) == Approx(2.1));
 
     const MapChecker one(MapSpec{10.0, 10.0, {{{4, 4}, {6, 4}, {6, 6}, {4, 6}}}});
-    CHECK(one.isValid({{2.4, 5.0, 0.0}, 3.2, 0.8}));  // front touches the block
+    CHECK(one.isValid({{2.4, 5.0, 0.0}, 3.2, 0.8})); // front touches the block
     CHECK_FALSE(one.isValid({{2.5, 5.0, 0.0}, 3.2, 0.8}));
     CHECK(one.overlappingObstacle({{2.5, 5.0, 0.0}, 3.2, 0.8}) == 0);
     CHECK(one.clearance({{2.0, 5.0, 0.0}, 3.2, 0.8}) == Approx(0.4));

@@ -1,6 +1,12 @@
 // OMPL layer: robot and composite spaces, validity checkers, and motion validators that never miss a
 // collision a dense exact check finds.
 
+#include "junction/planners/MapChecker.h"
+#include "junction/planners/MotionChecks.h"
+#include "junction/planners/MotionValidator.h"
+#include "junction/planners/StateSpaces.h"
+#include "junction/planners/ValidityCheckers.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
@@ -9,12 +15,6 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <random>
-
-#include "junction/planners/MapChecker.h"
-#include "junction/planners/MotionChecks.h"
-#include "junction/planners/MotionValidator.h"
-#include "junction/planners/StateSpaces.h"
-#include "junction/planners/ValidityCheckers.h"
 
 using namespace junction::planners;
 namespace ob = ompl::base;
@@ -69,7 +69,7 @@ namespace
         std::uniform_real_distribution<double> u(lo, hi), a(-std::numbers::pi, std::numbers::pi);
         return {u(rng), u(rng), a(rng)};
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("ompl layer: composite space of SE(2) robots", "[ompl]")
 {
@@ -131,7 +131,7 @@ TEST_CASE("ompl layer: validity checkers", "[ompl]")
     CHECK(robotSi->isValid(one.get()));
     CHECK(robotSi->getStateValidityChecker()->clearance(one.get()) ==
           Approx(map->clearance(s.robots[0].footprint(s.robots[0].start))));
-    setPose(one.get(), {1.0, 27.0, 0.0});  // sticks out of the map
+    setPose(one.get(), {1.0, 27.0, 0.0}); // sticks out of the map
     CHECK_FALSE(robotSi->isValid(one.get()));
 }
 
@@ -156,7 +156,7 @@ TEST_CASE("ompl layer: composite motion validator never misses a dense exact col
             to = {from.x + scale * (to.x - from.x), from.y + scale * (to.y - from.y),
                   trial % 5 == 0 ? from.theta : to.theta};
             if (trial % 7 == 0 && i == 1)
-                to = from;  // waiting robot
+                to = from; // waiting robot
             setRobotPose(a.get(), i, from);
             setRobotPose(b.get(), i, to);
             motions.push_back({from, to, s.robots[i].length, s.robots[i].width});
@@ -181,14 +181,15 @@ TEST_CASE("ompl layer: composite motion validator never misses a dense exact col
             CHECK(lastValid.second < 1.0);
         }
     }
-    INFO("dense collisions " << denseCollisions << ", conservative rejects " << conservativeRejects
-                             << ", agreed free " << agreedFree);
-    CHECK(denseCollisions > trials / 4);  // the test exercises collisions
+    INFO("dense collisions " << denseCollisions << ", conservative rejects " << conservativeRejects << ", agreed free "
+                             << agreedFree);
+    CHECK(denseCollisions > trials / 4); // the test exercises collisions
     CHECK(agreedFree > trials / 20);     // and free motions
     // Conservative rejects come from clearances below maxStep = 0.05 only: rare.
     CHECK(conservativeRejects < trials / 20);
-    WARN("composite validator on " << trials << " random motions: " << denseCollisions << " dense collisions (all caught), "
-                                   << conservativeRejects << " conservative rejects, " << agreedFree << " free");
+    WARN("composite validator on " << trials << " random motions: " << denseCollisions
+                                   << " dense collisions (all caught), " << conservativeRejects
+                                   << " conservative rejects, " << agreedFree << " free");
 }
 
 TEST_CASE("ompl layer: robot motion validator never misses a dense exact collision", "[ompl]")

@@ -1,9 +1,9 @@
-#include <catch2/catch.hpp>
-#include <future>
-
 #include "PlanningFixtures.h"
 #include "junction/framework/Registry.h"
 #include "junction/planners/LatticeRoadmapProblem.h"
+
+#include <catch2/catch.hpp>
+#include <future>
 
 using namespace junction;
 using namespace junction::planners;
@@ -35,7 +35,7 @@ namespace
         }
         return x;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("lattice problem: registry, name, the paper's bounds", "[problem]")
 {
@@ -118,7 +118,7 @@ TEST_CASE("lattice problem: penalties grade failures above every feasible cost",
     const Evaluation disconnected = blocked.evaluate(uniformX(2, 6.0, 0.5));
     CHECK_FALSE(disconnected.feasible);
     CHECK(disconnected.metrics.at("connected") == 0.0);
-    const Evaluation stuck = blocked.evaluate(uniformX(2, 3.0, 1.5));  // h = 1.5 passes the wall
+    const Evaluation stuck = blocked.evaluate(uniformX(2, 3.0, 1.5)); // h = 1.5 passes the wall
     CHECK(stuck.metrics.at("connected") == 1.0);
     CHECK(disconnected.cost > stuck.cost);
     CHECK(stuck.cost >= blocked.penaltyBase());

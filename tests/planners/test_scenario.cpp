@@ -1,18 +1,18 @@
 // Scenario loader: error messages name file, line and field; semantic checks; angle
 // normalization; JSON round trip; computed references are deterministic.
 
-#include <catch2/catch.hpp>
-#include <ompl/util/Console.h>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <numbers>
-#include <ompl/util/RandomNumbers.h>
-
 #include "junction/framework/AtomicFile.h"
 #include "junction/planners/MapChecker.h"
 #include "junction/planners/Scenario.h"
 #include "junction/planners/ScenarioJson.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 using namespace junction::planners;
 using Catch::Matchers::Contains;
@@ -20,7 +20,8 @@ using Catch::Matchers::Contains;
 namespace
 {
     /** Reference planning for robots without a reference would print OMPL's progress. */
-    const bool quietOmpl = [] {
+    const bool quietOmpl = []
+    {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         return true;
     }();
@@ -63,7 +64,7 @@ robots:
         FAIL("no ScenarioError for:\n" << text);
         return "";
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("scenario: a valid file loads with defaults filled in", "[scenario]")
 {
@@ -77,7 +78,7 @@ TEST_CASE("scenario: a valid file loads with defaults filled in", "[scenario]")
     CHECK(s.robots[0].width == 0.8);
     CHECK(s.robots[0].maxSpeed == 1.0);
     CHECK_FALSE(s.robots[0].referenceComputed);
-    CHECK(s.robots[1].referenceComputed);  // r2 has none: planned
+    CHECK(s.robots[1].referenceComputed); // r2 has none: planned
     REQUIRE(s.robots[1].reference.size() >= 2);
     CHECK(s.robots[1].reference.front().x == 33.0);
     CHECK(s.robots[1].reference.back().y == 58.0);

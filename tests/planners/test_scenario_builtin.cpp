@@ -1,20 +1,21 @@
 // Every built-in scenario loads, is listed, and has valid starts, goals and references.
 
-#include <catch2/catch.hpp>
-#include <ompl/util/Console.h>
-#include <cmath>
-#include <filesystem>
-#include <sstream>
-
 #include "junction/planners/MapChecker.h"
 #include "junction/planners/Scenario.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <ompl/util/Console.h>
+#include <sstream>
 
 using namespace junction::planners;
 
 namespace
 {
     /** Reference planning for robots without a reference would print OMPL's progress. */
-    const bool quietOmpl = [] {
+    const bool quietOmpl = []
+    {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         return true;
     }();
@@ -45,7 +46,7 @@ namespace
         }
         return "";
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("built-in suite: names, order and descriptions", "[scenario]")
 {

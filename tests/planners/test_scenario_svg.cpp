@@ -1,10 +1,10 @@
 // The SVG helper: coordinates (y up), escaping, one shape per robot start and goal.
 
-#include <catch2/catch.hpp>
-#include <regex>
-
 #include "junction/planners/Scenario.h"
 #include "junction/planners/Svg.h"
+
+#include <catch2/catch.hpp>
+#include <regex>
 
 using namespace junction::planners;
 
@@ -17,7 +17,7 @@ namespace
             ++n;
         return n;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("svg: world coordinates map to pixels with y up", "[svg]")
 {

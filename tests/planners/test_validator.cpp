@@ -1,15 +1,14 @@
-#include <sys/wait.h>
-
-#include <catch2/catch.hpp>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-
 #include "PlanningFixtures.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/planners/LatticeRoadmapProblem.h"
 #include "junction/planners/Solution.h"
 #include "junction/planners/Validator.h"
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
 
 using namespace junction;
 using namespace junction::planners;
@@ -59,7 +58,7 @@ namespace
             sol.cost += t.pathLength();
         return sol;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("validator accepts a planned solution; so does the Python validator", "[validator]")
 {

@@ -16,7 +16,8 @@ namespace
             return p;
         }
         explicit CentreProbe(const junction::ParamSet &params)
-          : Optimizer(params), repeats_(static_cast<int>(params.integer("repeats")))
+          : Optimizer(params)
+          , repeats_(static_cast<int>(params.integer("repeats")))
         {
         }
         bool isStochastic() const override
@@ -37,7 +38,7 @@ namespace
     private:
         int repeats_;
     };
-}  // namespace
+} // namespace
 
 #if TEST_PLUGIN_KIND == 0
 JUNCTION_PLUGIN(registries)

@@ -1,8 +1,8 @@
-#include <catch2/catch.hpp>
-
 #include "junction/framework/Registry.h"
 #include "junction/problems/AnalyticProblem.h"
 #include "junction/problems/Builtins.h"
+
+#include <catch2/catch.hpp>
 
 using namespace junction;
 
@@ -19,7 +19,7 @@ namespace
     {
         return p.evaluate(x).cost;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("every analytic function is zero at its optimum and positive elsewhere", "[analytic]")
 {

@@ -1,6 +1,11 @@
 #pragma once
 // Helpers shared by the study tests: scratch folders and record comparison.
 
+#include "junction/framework/Optimizer.h"
+#include "junction/framework/Problem.h"
+#include "junction/framework/Registry.h"
+#include "junction/framework/Results.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -10,11 +15,6 @@
 #include <tuple>
 #include <unistd.h>
 #include <vector>
-
-#include "junction/framework/Optimizer.h"
-#include "junction/framework/Problem.h"
-#include "junction/framework/Registry.h"
-#include "junction/framework/Results.h"
 
 namespace junction::testing
 {
@@ -65,7 +65,9 @@ namespace junction::testing
             return p;
         }
         explicit ProbeProblem(const ParamSet &p)
-          : dim_(std::size_t(p.integer("dim"))), safety_(p.choice("safety")), failAfter_(p.integer("fail_after"))
+          : dim_(std::size_t(p.integer("dim")))
+          , safety_(p.choice("safety"))
+          , failAfter_(p.integer("fail_after"))
         {
             bounds_.lower.assign(dim_, -5.0);
             bounds_.upper.assign(dim_, 5.0);
@@ -127,7 +129,8 @@ namespace junction::testing
             p.declareInteger("stop_after", 0, 0, 1000000, "stop after this many evaluations; 0 = budget");
             return p;
         }
-        explicit ProbeOptimizer(const ParamSet &p) : Optimizer(p)
+        explicit ProbeOptimizer(const ParamSet &p)
+          : Optimizer(p)
         {
         }
 
@@ -172,4 +175,4 @@ namespace junction::testing
             out.push_back(std::get<3>(row));
         return out;
     }
-}  // namespace junction::testing
+} // namespace junction::testing

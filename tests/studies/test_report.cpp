@@ -1,13 +1,11 @@
 // `junction study` then `junction report` through the binary, as a user runs them.
-#include <catch2/catch.hpp>
-
-#include <sys/wait.h>
-
-#include <cstdlib>
-#include <filesystem>
-
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <sys/wait.h>
 
 using namespace junction;
 using namespace junction::testing;
@@ -28,7 +26,7 @@ namespace
     {
         return text.find(part) != std::string::npos;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("junction report writes the tables and the SVG figures of a study", "[studies][report]")
 {
@@ -55,7 +53,7 @@ TEST_CASE("junction report writes the tables and the SVG figures of a study", "[
     CHECK(contains(md, "| twin | − | = | · |"));
     CHECK(contains(md, "**Friedman test** over 2 problems"));
     CHECK(contains(md, "Made with `junction report results --out report`"));
-    CHECK_FALSE(contains(md, here));  // nothing of this machine but what the command line gave
+    CHECK_FALSE(contains(md, here)); // nothing of this machine but what the command line gave
     for (const char *figure : {"win-tie-loss", "pairwise", "convergence-1", "convergence-2"})
     {
         const std::string svg = readFile(dir.file(std::string("report/figures/") + figure + ".svg"));

@@ -1,11 +1,10 @@
-#include <catch2/catch.hpp>
-
-#include <fstream>
-#include <limits>
-
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Results.h"
+
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <limits>
 
 using namespace junction;
 using junction::testing::ScratchDir;
@@ -21,11 +20,11 @@ namespace
         r.optimizer = "RADES";
         r.spec = "rades:F=0.7,CR=0.5";
         r.run = 3;
-        r.seed = 18446744073709551557ull;  // needs all 64 bits
+        r.seed = 18446744073709551557ull; // needs all 64 bits
         r.problemSeed = 12345;
         r.budget = 10;
         r.evaluations = 10;
-        r.bestCost = 0.1 + 0.2;  // not a short decimal: must round-trip exactly
+        r.bestCost = 0.1 + 0.2; // not a short decimal: must round-trip exactly
         r.feasible = true;
         r.bestX = {1.0 / 3.0, -2.5};
         r.wallTime = 0.25;
@@ -33,7 +32,7 @@ namespace
         r.improvements = RunRecord::compress({kInf, kInf, 7.0, 7.0, 5.0, 5.0, 5.0, 5.0, 5.0, 0.1 + 0.2});
         return r;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("the best-so-far trace is run-length encoded without loss", "[studies][results]")
 {
@@ -52,7 +51,7 @@ TEST_CASE("a record survives a JSON line round trip, infinities included", "[stu
     const RunRecord r = sample();
     const std::string line = toJsonLine(r);
     CHECK(line.find('\n') == std::string::npos);
-    CHECK(line.rfind("{\"problem\":\"sphere:dim=2\",\"optimizer\":\"RADES\"", 0) == 0);  // documented order
+    CHECK(line.rfind("{\"problem\":\"sphere:dim=2\",\"optimizer\":\"RADES\"", 0) == 0); // documented order
     const RunRecord back = recordFromJson(line, "t:1");
     CHECK(back.problem == r.problem);
     CHECK(back.optimizer == r.optimizer);
@@ -76,7 +75,8 @@ TEST_CASE("a record survives a JSON line round trip, infinities included", "[stu
 TEST_CASE("malformed records are rejected with the file and line", "[studies][results]")
 {
     CHECK_THROWS_WITH(recordFromJson("{\"problem\": 1}", "r.jsonl:4"), Catch::Contains("r.jsonl:4: field 'problem'"));
-    CHECK_THROWS_WITH(recordFromJson("[1, 2]", "r.jsonl:5"), Catch::Contains("r.jsonl:5: a record must be a JSON object"));
+    CHECK_THROWS_WITH(recordFromJson("[1, 2]", "r.jsonl:5"),
+                      Catch::Contains("r.jsonl:5: a record must be a JSON object"));
     CHECK_THROWS_WITH(recordFromJson("{oops", "r.jsonl:6"), Catch::Contains("r.jsonl:6: not a JSON record"));
     std::string line = toJsonLine(sample());
     const auto at = line.find("\"trace\":[[1,");
@@ -89,7 +89,7 @@ TEST_CASE("a truncated last line is ignored on reading and dropped by repair", "
 {
     ScratchDir dir("results");
     const std::string path = dir.file("results.jsonl");
-    CHECK(readResults(path).records.empty());  // a missing file is an empty study
+    CHECK(readResults(path).records.empty()); // a missing file is an empty study
     CHECK_FALSE(repairResults(path));
 
     RunRecord a = sample(), b = sample();
@@ -99,7 +99,7 @@ TEST_CASE("a truncated last line is ignored on reading and dropped by repair", "
     const std::string second = toJsonLine(b);
     {
         std::ofstream out(path, std::ios::app | std::ios::binary);
-        out << second.substr(0, second.size() / 2);  // a write cut by a kill
+        out << second.substr(0, second.size() / 2); // a write cut by a kill
     }
     const ResultsFile cut = readResults(path);
     CHECK(cut.records.size() == 1);

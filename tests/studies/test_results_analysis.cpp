@@ -1,10 +1,10 @@
 // The report's numbers on hand-made records whose verdicts are known in advance.
-#include <catch2/catch.hpp>
-
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/ResultsAnalysis.h"
 #include "junction/framework/StudyRunner.h"
+
+#include <catch2/catch.hpp>
 
 using namespace junction;
 using namespace junction::testing;
@@ -46,7 +46,7 @@ namespace
         writeFileAtomically(dir.file("results.jsonl"), lines);
         return dir.path().string();
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("analysis: summaries, pairwise verdicts, win/tie/loss and ranking", "[studies][analysis]")
 {
@@ -74,9 +74,9 @@ TEST_CASE("analysis: summaries, pairwise verdicts, win/tie/loss and ranking", "[
     CHECK(a.pairwise[0].outcome[0][1] == Outcome::Better);
     CHECK(a.pairwise[0].outcome[1][0] == Outcome::Worse);
     CHECK(a.pairwise[0].pBetter[0][1] == 1.0);
-    CHECK(a.pairwise[0].outcome[1][2] == Outcome::Equal);  // identical samples
+    CHECK(a.pairwise[0].outcome[1][2] == Outcome::Equal); // identical samples
     CHECK(a.pairwise[0].pValue[1][2] == 1.0);
-    CHECK(a.pairwise[1].outcome[0][2] == Outcome::Equal);  // C's 7 runs equal A's first 7
+    CHECK(a.pairwise[1].outcome[0][2] == Outcome::Equal); // C's 7 runs equal A's first 7
     CHECK(a.pairwise[1].outcome[2][1] == Outcome::Better);
 
     // A: beats B and C on p1, B on p2, ties C on p2 -> 3 wins, 1 tie.
@@ -98,7 +98,7 @@ TEST_CASE("analysis: summaries, pairwise verdicts, win/tie/loss and ranking", "[
     CHECK(a.friedman->control == 0);
     // Medians p1: A 5.5, B 15.5, C 15.5 -> ranks 1, 2.5, 2.5; p2: A 5.5, B 15.5, C 4 -> 2, 3, 1.
     CHECK(a.friedman->test.meanRanks == std::vector<double>{1.5, 2.75, 1.75});
-    CHECK(a.incomplete.empty());  // without a manifest the expected run count is unknown
+    CHECK(a.incomplete.empty()); // without a manifest the expected run count is unknown
 }
 
 TEST_CASE("analysis: duplicate cells and contradicting specs are errors", "[studies][analysis]")

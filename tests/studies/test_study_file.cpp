@@ -1,9 +1,9 @@
-#include <catch2/catch.hpp>
-
+#include "StudyTesting.h"
 #include "junction/framework/Study.h"
 #include "junction/optimizers/Builtins.h"
 #include "junction/problems/Builtins.h"
-#include "StudyTesting.h"
+
+#include <catch2/catch.hpp>
 
 using namespace junction;
 
@@ -33,7 +33,7 @@ namespace
         }
         return "no error";
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("a study file gives problems, labelled optimizers, runs, budget, seed and output", "[studies][file]")
 {
@@ -152,13 +152,13 @@ TEST_CASE("cells are run-major and their seeds depend only on the cell", "[studi
     CHECK(cells[3].run == 0);
     CHECK(cells[4].run == 1);
     CHECK(cells[0].seed != cells[1].seed);
-    CHECK(cells[0].problemSeed == cells[1].problemSeed);  // common to the optimizers of a problem and run
+    CHECK(cells[0].problemSeed == cells[1].problemSeed); // common to the optimizers of a problem and run
     CHECK(cells[0].problemSeed != cells[2].problemSeed);
     // Reordering the study file does not change a cell's seeds.
     const auto swapped = parse("problems: [ackley, sphere]\noptimizers: [{label: b, spec: 'nlopt.esch'}, "
                                "random-search]\nruns: 3\nbudget: 5\nseed: 9\n");
     const auto swappedCells = studyCells(swapped);
-    CHECK(swappedCells[3].seed == cells[0].seed);  // sphere x random-search, run 0
+    CHECK(swappedCells[3].seed == cells[0].seed); // sphere x random-search, run 0
     CHECK(swappedCells[3].problemSeed == cells[0].problemSeed);
     const auto otherSeed = parse("problems: [sphere, ackley]\noptimizers: [random-search, {label: b, spec: "
                                  "'nlopt.esch'}]\nruns: 3\nbudget: 5\nseed: 10\n");

@@ -1,20 +1,18 @@
 // Kills `junction study` with SIGKILL while it writes results, restarts it, and checks that the
 // final results equal those of an uninterrupted run: nothing lost, nothing duplicated.
-#include <catch2/catch.hpp>
-
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <fstream>
-#include <thread>
-
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/StudyRunner.h"
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <fcntl.h>
+#include <fstream>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 
 using namespace junction;
 using namespace junction::testing;
@@ -80,7 +78,7 @@ namespace
         FAIL("the study wrote no results within 60 s");
         return false;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("a study killed with SIGKILL and restarted loses and duplicates no run", "[studies][kill]")
 {
@@ -103,7 +101,7 @@ TEST_CASE("a study killed with SIGKILL and restarted loses and duplicates no run
         if (killAfter(pid, resultsFilePath(killed), target))
             ++kills;
     }
-    CHECK(kills >= 2);  // the study was interrupted, not merely rerun
+    CHECK(kills >= 2); // the study was interrupted, not merely rerun
     const std::size_t beforeRestart = readResults(resultsFilePath(killed)).records.size();
     CHECK(beforeRestart < 90);
 

@@ -1,13 +1,12 @@
-#include <catch2/catch.hpp>
-
-#include <fstream>
-#include <map>
-
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/StudyRunner.h"
 #include "junction/optimizers/Builtins.h"
 #include "junction/problems/Builtins.h"
+
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <map>
 
 using namespace junction;
 using namespace junction::testing;
@@ -51,7 +50,7 @@ namespace
             out.push_back(line);
         return out;
     }
-}  // namespace
+} // namespace
 
 TEST_CASE("a study writes one complete record per cell", "[studies][runner]")
 {
@@ -68,7 +67,7 @@ TEST_CASE("a study writes one complete record per cell", "[studies][runner]")
     for (std::size_t i = 0; i < records.size(); ++i)
     {
         const RunRecord &rec = records[i];
-        CHECK(rec.problem == s.problems[cells[i].problem].key);  // one job: cell order
+        CHECK(rec.problem == s.problems[cells[i].problem].key); // one job: cell order
         CHECK(rec.run == cells[i].run);
         CHECK(rec.seed == cells[i].seed);
         CHECK(rec.problemSeed == cells[i].problemSeed);
@@ -83,7 +82,7 @@ TEST_CASE("a study writes one complete record per cell", "[studies][runner]")
     }
     CHECK(records[1].optimizer == "shrunk");
     CHECK(records[1].spec == "probe-search:shrink=0.2,stop_after=0");
-    CHECK(records[2].metrics.count("max_abs") == 1);  // the probe's metric of its best evaluation
+    CHECK(records[2].metrics.count("max_abs") == 1); // the probe's metric of its best evaluation
 
     const StudyManifest m = readManifest(studyManifestPath(dir.file("out")));
     CHECK(m.problems.size() == 3);
@@ -92,8 +91,7 @@ TEST_CASE("a study writes one complete record per cell", "[studies][runner]")
     CHECK(m.runs == 4);
 }
 
-TEST_CASE("results do not depend on the number of jobs; problems are never shared across threads",
-          "[studies][runner]")
+TEST_CASE("results do not depend on the number of jobs; problems are never shared across threads", "[studies][runner]")
 {
     Registries r;
     ScratchDir dir("jobs");
@@ -159,11 +157,11 @@ TEST_CASE("more runs extend a study; a changed study is refused", "[studies][run
         run(r, study("problems: [sphere]\noptimizers: ['probe-search:shrink=0.5']\nbudget: 30\nseed: 3\nruns: 5\n"),
             dir.file("out"), 1),
         Catch::Contains("another seed or budget"));
-    CHECK_THROWS_WITH(
-        run(r, study("problems: [sphere]\noptimizers: [{label: probe-search, spec: probe-search}]\n"
-                     "budget: 20\nseed: 3\nruns: 5\n"),
-            dir.file("out"), 1),
-        Catch::Contains("was made with 'probe-search:shrink=0.5,stop_after=0'"));
+    CHECK_THROWS_WITH(run(r,
+                          study("problems: [sphere]\noptimizers: [{label: probe-search, spec: probe-search}]\n"
+                                "budget: 20\nseed: 3\nruns: 5\n"),
+                          dir.file("out"), 1),
+                      Catch::Contains("was made with 'probe-search:shrink=0.5,stop_after=0'"));
 }
 
 TEST_CASE("a failing run stops the study with its cell named and keeps finished runs", "[studies][runner]")
@@ -187,7 +185,8 @@ TEST_CASE("an optimizer that stops early is recorded with its evaluations", "[st
     std::size_t lastDone = 0, lastTotal = 0;
     StudyRunOptions options;
     options.output = dir.file("out");
-    options.progress = [&](const StudyProgress &p) {
+    options.progress = [&](const StudyProgress &p)
+    {
         lastDone = p.evaluationsDone;
         lastTotal = p.evaluationsTotal;
     };
@@ -197,5 +196,5 @@ TEST_CASE("an optimizer that stops early is recorded with its evaluations", "[st
     CHECK(records[0].evaluations == 7);
     CHECK(records[0].trace().size() == 7);
     CHECK(lastTotal == 100);
-    CHECK(lastDone == 100);  // progress counts the unused budget as done
+    CHECK(lastDone == 100); // progress counts the unused budget as done
 }

@@ -16,4 +16,4 @@ namespace junction
     void appendLineDurably(const std::string &path, std::string_view line);
 
     std::string readFile(const std::string &path);
-}  // namespace junction
+} // namespace junction

@@ -2,13 +2,13 @@
 // The evaluation boundary (the COCO/IOH observer idea): every optimizer evaluates through this
 // wrapper, so budgets, bounds checks, NaN handling and logging are identical for all of them.
 
+#include "junction/framework/Problem.h"
+
 #include <chrono>
 #include <functional>
 #include <span>
 #include <stdexcept>
 #include <vector>
-
-#include "junction/framework/Problem.h"
 
 namespace junction
 {
@@ -109,4 +109,4 @@ namespace junction
         Listener listener_;
         std::chrono::steady_clock::time_point start_;
     };
-}  // namespace junction
+} // namespace junction

@@ -2,13 +2,13 @@
 // The optimizer contract (pagmo's algorithm discipline): declared parameters validated at
 // construction, one entry point, same seed gives the same result.
 
-#include <memory>
-#include <string>
-#include <vector>
-
 #include "junction/framework/ObservedProblem.h"
 #include "junction/framework/Params.h"
 #include "junction/framework/Rng.h"
+
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace junction
 {
@@ -25,7 +25,8 @@ namespace junction
     public:
         /** params holds the declared parameters with their final values; its owner is the
             registry name the optimizer was created under. */
-        explicit Optimizer(ParamSet params) : params_(std::move(params))
+        explicit Optimizer(ParamSet params)
+          : params_(std::move(params))
         {
         }
         virtual ~Optimizer() = default;
@@ -58,4 +59,4 @@ namespace junction
     };
 
     using OptimizerPtr = std::shared_ptr<Optimizer>;
-}  // namespace junction
+} // namespace junction

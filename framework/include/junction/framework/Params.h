@@ -30,9 +30,9 @@ namespace junction
         std::string name;
         ParamType type;
         std::string defaultValue;
-        double lower = 0.0;  // inclusive range for Real and Integer
+        double lower = 0.0; // inclusive range for Real and Integer
         double upper = 0.0;
-        std::vector<std::string> choices;  // for Choice
+        std::vector<std::string> choices; // for Choice
         std::string help;
 
         /** "real in [0, 2]", "integer in [4, 100000]", "one of strict|nonstrict", "true|false". */
@@ -45,7 +45,8 @@ namespace junction
     {
     public:
         /** owner names the component in error messages ("rades: unknown parameter ..."). */
-        explicit ParamSet(std::string owner = {}) : owner_(std::move(owner))
+        explicit ParamSet(std::string owner = {})
+          : owner_(std::move(owner))
         {
         }
 
@@ -97,4 +98,4 @@ namespace junction
         std::vector<ParamSpec> specs_;
         std::vector<std::string> values_;
     };
-}  // namespace junction
+} // namespace junction

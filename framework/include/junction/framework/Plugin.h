@@ -5,11 +5,11 @@
 //     #include <junction/framework/Plugin.h>
 //     JUNCTION_PLUGIN(registries) { registries.optimizers.add<MyOptimizer>("my-opt", "what it does"); }
 
-#include <string>
-
 #include "junction/framework/Optimizer.h"
 #include "junction/framework/Problem.h"
 #include "junction/framework/Registry.h"
+
+#include <string>
 
 namespace junction
 {
@@ -47,36 +47,36 @@ namespace junction
         Failures (unreadable file, missing entry point, ABI mismatch, a throwing plugin, a name
         already taken) throw PluginError and leave the registries unchanged. */
     void loadPlugin(const std::string &path, PluginRegistries registries);
-}  // namespace junction
+} // namespace junction
 
 #define JUNCTION_PLUGIN_ENTRY_NAME "junction_plugin_register"
 
 /** Defines the entry point; the body receives `junction::PluginRegistries &name`. */
-#define JUNCTION_PLUGIN(name)                                                                                   \
-    static void junctionPluginBody(junction::PluginRegistries &name);                                         \
-    extern "C" __attribute__((visibility("default"))) void junction_plugin_register(                           \
-        junction::PluginRegistries *registries, int hostAbi, junction::PluginStatus *status)                   \
-    {                                                                                                           \
-        status->pluginAbi = junction::kPluginAbiVersion;                                                        \
-        if (hostAbi != junction::kPluginAbiVersion)                                                             \
-        {                                                                                                       \
-            status->code = junction::PluginStatus::AbiMismatch;                                                 \
-            return;                                                                                             \
-        }                                                                                                       \
-        try                                                                                                     \
-        {                                                                                                       \
-            junctionPluginBody(*registries);                                                                    \
-            status->code = junction::PluginStatus::Ok;                                                          \
-        }                                                                                                       \
-        catch (const std::exception &e)                                                                         \
-        {                                                                                                       \
-            status->code = junction::PluginStatus::Failed;                                                      \
-            status->error = e.what();                                                                           \
-        }                                                                                                       \
-        catch (...)                                                                                             \
-        {                                                                                                       \
-            status->code = junction::PluginStatus::Failed;                                                      \
-            status->error = "unknown exception";                                                                \
-        }                                                                                                       \
-    }                                                                                                           \
+#define JUNCTION_PLUGIN(name)                                                                                          \
+    static void junctionPluginBody(junction::PluginRegistries &name);                                                  \
+    extern "C" __attribute__((visibility("default"))) void junction_plugin_register(                                   \
+        junction::PluginRegistries *registries, int hostAbi, junction::PluginStatus *status)                           \
+    {                                                                                                                  \
+        status->pluginAbi = junction::kPluginAbiVersion;                                                               \
+        if (hostAbi != junction::kPluginAbiVersion)                                                                    \
+        {                                                                                                              \
+            status->code = junction::PluginStatus::AbiMismatch;                                                        \
+            return;                                                                                                    \
+        }                                                                                                              \
+        try                                                                                                            \
+        {                                                                                                              \
+            junctionPluginBody(*registries);                                                                           \
+            status->code = junction::PluginStatus::Ok;                                                                 \
+        }                                                                                                              \
+        catch (const std::exception &e)                                                                                \
+        {                                                                                                              \
+            status->code = junction::PluginStatus::Failed;                                                             \
+            status->error = e.what();                                                                                  \
+        }                                                                                                              \
+        catch (...)                                                                                                    \
+        {                                                                                                              \
+            status->code = junction::PluginStatus::Failed;                                                             \
+            status->error = "unknown exception";                                                                       \
+        }                                                                                                              \
+    }                                                                                                                  \
     static void junctionPluginBody(junction::PluginRegistries &name)

@@ -69,4 +69,4 @@ namespace junction
     };
 
     using ProblemPtr = std::shared_ptr<Problem>;
-}  // namespace junction
+} // namespace junction

@@ -2,15 +2,15 @@
 // String-keyed factories (the IOH/Nevergrad registry): one class may serve several names
 // (presets), duplicate names are errors, and objects made by a plugin keep its library loaded.
 
+#include "junction/framework/Params.h"
+#include "junction/framework/Spec.h"
+
 #include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "junction/framework/Params.h"
-#include "junction/framework/Spec.h"
 
 namespace junction
 {
@@ -20,8 +20,7 @@ namespace junction
         using std::invalid_argument::invalid_argument;
     };
 
-    template <class T>
-    class Registry
+    template <class T> class Registry
     {
     public:
         using Schema = std::function<ParamSet()>;
@@ -30,16 +29,17 @@ namespace junction
         struct Entry
         {
             // First member, so it is destroyed last: schema and build may hold plugin code.
-            std::shared_ptr<void> library;  // keeps a plugin loaded while its entries or objects live
+            std::shared_ptr<void> library; // keeps a plugin loaded while its entries or objects live
             std::string name;
             std::string description;
             Schema schema;
             Factory build;
-            ParamValues preset;  // values the name fixes on top of the schema's defaults
+            ParamValues preset; // values the name fixes on top of the schema's defaults
         };
 
         /** kind ("optimizer", "problem") names the registry in error messages. */
-        explicit Registry(std::string kind) : kind_(std::move(kind))
+        explicit Registry(std::string kind)
+          : kind_(std::move(kind))
         {
         }
 
@@ -50,15 +50,13 @@ namespace junction
                 throw RegistryError(kind_ + " registry: empty name");
             if (entries_.count(name) != 0)
                 throw RegistryError(kind_ + " '" + name + "' is already registered");
-            Entry entry{library_, name, std::move(description), std::move(schema), std::move(build),
-                        std::move(preset)};
-            parameters(entry);  // a preset that its own schema rejects is a programming error: fail now
+            Entry entry{library_, name, std::move(description), std::move(schema), std::move(build), std::move(preset)};
+            parameters(entry); // a preset that its own schema rejects is a programming error: fail now
             entries_.emplace(name, std::move(entry));
         }
 
         /** Registers class C, which provides `static ParamSet parameters()` and `C(const ParamSet&)`. */
-        template <class C>
-        void add(const std::string &name, std::string description, ParamValues preset = {})
+        template <class C> void add(const std::string &name, std::string description, ParamValues preset = {})
         {
             add(
                 name, std::move(description), [] { return C::parameters(); },
@@ -154,8 +152,7 @@ namespace junction
     std::string formatListing(const std::vector<std::pair<std::string, std::string>> &rows,
                               const std::vector<ParamSet> &params, bool verbose);
 
-    template <class T>
-    std::string listing(const Registry<T> &registry, bool verbose)
+    template <class T> std::string listing(const Registry<T> &registry, bool verbose)
     {
         std::vector<std::pair<std::string, std::string>> rows;
         std::vector<ParamSet> params;
@@ -166,4 +163,4 @@ namespace junction
         }
         return formatListing(rows, params, verbose);
     }
-}  // namespace junction
+} // namespace junction

@@ -22,19 +22,19 @@ namespace junction
 
     struct RunRecord
     {
-        std::string problem;  // problem spec as the study wrote it: the cell's problem key
-        std::string optimizer;  // optimizer label in the study: the cell's optimizer key
-        std::string spec;  // the optimizer with every parameter value, "rades:F=0.7,CR=0.5,..."
-        std::size_t run = 0;  // 0-based run index
-        std::uint64_t seed = 0;  // optimizer seed of the run
-        std::uint64_t problemSeed = 0;  // Problem::setRunSeed value of the run
+        std::string problem;           // problem spec as the study wrote it: the cell's problem key
+        std::string optimizer;         // optimizer label in the study: the cell's optimizer key
+        std::string spec;              // the optimizer with every parameter value, "rades:F=0.7,CR=0.5,..."
+        std::size_t run = 0;           // 0-based run index
+        std::uint64_t seed = 0;        // optimizer seed of the run
+        std::uint64_t problemSeed = 0; // Problem::setRunSeed value of the run
         std::size_t budget = 0;
         std::size_t evaluations = 0;
-        double bestCost = 0.0;  // +inf when no evaluation succeeded
+        double bestCost = 0.0; // +inf when no evaluation succeeded
         bool feasible = false;
         std::vector<double> bestX;
-        double wallTime = 0.0;  // seconds
-        std::map<std::string, double> metrics;  // of the best evaluation
+        double wallTime = 0.0;                 // seconds
+        std::map<std::string, double> metrics; // of the best evaluation
         /** Best-so-far trace, run-length encoded: (k, c) means the best of the first k evaluations
             is c, until the next entry. The first entry has k = 1; one entry per improvement. */
         std::vector<std::pair<std::size_t, double>> improvements;
@@ -53,14 +53,14 @@ namespace junction
         struct Optimizer
         {
             std::string label;
-            std::string spec;  // as the study file wrote it
-            std::string canonical;  // with every parameter value
+            std::string spec;      // as the study file wrote it
+            std::string canonical; // with every parameter value
         };
         std::string name;
         std::string description;
-        std::string source;  // the study file
-        std::vector<std::string> problems;  // problem keys in study order
-        std::vector<Optimizer> optimizers;  // in study order
+        std::string source;                // the study file
+        std::vector<std::string> problems; // problem keys in study order
+        std::vector<Optimizer> optimizers; // in study order
         std::size_t runs = 0;
         std::size_t budget = 0;
         std::uint64_t seed = 0;
@@ -79,7 +79,7 @@ namespace junction
         std::vector<RunRecord> records;
         /** Bytes of the complete lines; a shorter file size means a truncated last line. */
         std::size_t completeBytes = 0;
-        bool truncatedTail = false;  // the file ended in a line without its newline
+        bool truncatedTail = false; // the file ended in a line without its newline
     };
 
     /** Reads a JSON Lines results file; a missing file gives no records. A last line without its
@@ -89,4 +89,4 @@ namespace junction
     /** Drops a truncated last line so that appending continues on a line boundary; returns true when
         something was removed. */
     bool repairResults(const std::string &path);
-}  // namespace junction
+} // namespace junction

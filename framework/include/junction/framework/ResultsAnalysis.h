@@ -3,27 +3,27 @@
 // convergence bands, per-problem pairwise rank-sum verdicts (+/=/-), win/tie/loss totals, and the
 // Friedman ranking with Holm post-hoc. Conventions: docs/statistics.md.
 
+#include "junction/framework/Results.h"
+#include "junction/framework/Statistics.h"
+
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "junction/framework/Results.h"
-#include "junction/framework/Statistics.h"
 
 namespace junction
 {
     /** Records grouped by cell, with the study's order of problems and optimizers. */
     struct ResultsSet
     {
-        std::string folder;  // where results.jsonl is
-        std::optional<StudyManifest> manifest;  // study.json when present
-        std::vector<std::string> problems;  // keys in study order (else order of first appearance)
-        std::vector<std::string> optimizers;  // labels in study order
-        std::vector<std::string> specs;  // full optimizer spec per label
+        std::string folder;                    // where results.jsonl is
+        std::optional<StudyManifest> manifest; // study.json when present
+        std::vector<std::string> problems;     // keys in study order (else order of first appearance)
+        std::vector<std::string> optimizers;   // labels in study order
+        std::vector<std::string> specs;        // full optimizer spec per label
         /** runs[p][o]: the records of problem p and optimizer o, sorted by run index. */
         std::vector<std::vector<std::vector<RunRecord>>> runs;
-        std::size_t budget = 0;  // the largest budget in the records
+        std::size_t budget = 0; // the largest budget in the records
         std::size_t records = 0;
     };
 
@@ -34,10 +34,10 @@ namespace junction
     struct CellSummary
     {
         std::size_t runs = 0;
-        std::vector<double> finals;  // final best cost per run, in run order
+        std::vector<double> finals; // final best cost per run, in run order
         double median = 0.0, q1 = 0.0, q3 = 0.0, best = 0.0, worst = 0.0;
-        double feasibleRate = 0.0;  // fraction of runs whose best point is feasible
-        double meanWallTime = 0.0;  // seconds
+        double feasibleRate = 0.0; // fraction of runs whose best point is feasible
+        double meanWallTime = 0.0; // seconds
     };
 
     /** Median and quartiles of the best-so-far cost over the runs after each listed evaluation count. */
@@ -63,9 +63,9 @@ namespace junction
 
     struct FriedmanRanking
     {
-        stats::FriedmanResult test;  // blocks = problems, values = median final cost per optimizer
-        std::size_t control = 0;  // best mean rank
-        std::vector<stats::PostHocComparison> postHoc;  // each other optimizer against the control
+        stats::FriedmanResult test;                    // blocks = problems, values = median final cost per optimizer
+        std::size_t control = 0;                       // best mean rank
+        std::vector<stats::PostHocComparison> postHoc; // each other optimizer against the control
     };
 
     struct StudyAnalysis
@@ -75,14 +75,14 @@ namespace junction
         std::vector<std::vector<CellSummary>> cells;
         std::vector<std::vector<ConvergenceBand>> convergence;
         std::vector<PairwiseTable> pairwise;
-        std::vector<WinTieLoss> totals;  // per optimizer, summed over problems and opponents
+        std::vector<WinTieLoss> totals; // per optimizer, summed over problems and opponents
         /** Optimizers by wins - losses (then wins, then study order): the order of Fig. 4. */
         std::vector<std::size_t> order;
-        std::optional<FriedmanRanking> friedman;  // needs >= 2 problems and >= 2 optimizers
+        std::optional<FriedmanRanking> friedman; // needs >= 2 problems and >= 2 optimizers
         /** Cells with fewer runs than the study asks for ("problem / optimizer: 12 of 20 runs"). */
         std::vector<std::string> incomplete;
     };
 
     /** maxPoints bounds the convergence band's resolution (the last evaluation is always included). */
     StudyAnalysis analyzeResults(const ResultsSet &results, double alpha = 0.05, std::size_t maxPoints = 400);
-}  // namespace junction
+} // namespace junction

@@ -17,7 +17,9 @@ namespace junction
     public:
         using Engine = std::mt19937_64;
 
-        explicit Rng(std::uint64_t seed) : seed_(seed), engine_(seed)
+        explicit Rng(std::uint64_t seed)
+          : seed_(seed)
+          , engine_(seed)
         {
         }
 
@@ -70,4 +72,4 @@ namespace junction
 
     /** Stable 64-bit hash of a name (FNV-1a), for deriving seeds from scenario or optimizer names. */
     std::uint64_t hashName(std::string_view name);
-}  // namespace junction
+} // namespace junction

@@ -1,9 +1,9 @@
 #pragma once
 // Component specifications such as "rades:F=0.7,CR=0.5", from the command line or YAML.
 
-#include <string>
-
 #include "junction/framework/Params.h"
+
+#include <string>
 
 namespace YAML
 {
@@ -27,4 +27,4 @@ namespace junction
     Spec specFromYaml(const YAML::Node &node, const std::string &where);
 
     std::string toString(const Spec &spec);
-}  // namespace junction
+} // namespace junction

@@ -31,11 +31,11 @@ namespace junction::stats
 
     struct RankSumResult
     {
-        double u1 = 0.0;  // Mann-Whitney U of x: number of pairs (x_i, y_j) with x_i > y_j, ties 1/2
-        double u2 = 0.0;  // n1 n2 - u1
-        double rankSum1 = 0.0;  // sum of the mid-ranks of x in the pooled sample
-        double z = 0.0;  // standardized U1 (continuity corrected); 0 when exact
-        double pValue = 1.0;  // two-sided
+        double u1 = 0.0;       // Mann-Whitney U of x: number of pairs (x_i, y_j) with x_i > y_j, ties 1/2
+        double u2 = 0.0;       // n1 n2 - u1
+        double rankSum1 = 0.0; // sum of the mid-ranks of x in the pooled sample
+        double z = 0.0;        // standardized U1 (continuity corrected); 0 when exact
+        double pValue = 1.0;   // two-sided
         bool exact = false;
         /** Sign of the location shift by mean rank: -1 when x tends to be smaller than y. */
         int direction = 0;
@@ -53,10 +53,10 @@ namespace junction::stats
     struct SignedRankResult
     {
         std::size_t n = 0;  // pairs with a nonzero difference
-        double wPlus = 0.0;  // sum of the mid-ranks of |d| over d = x - y > 0
+        double wPlus = 0.0; // sum of the mid-ranks of |d| over d = x - y > 0
         double wMinus = 0.0;
-        double z = 0.0;  // continuity corrected; 0 when exact
-        double pValue = 1.0;  // two-sided
+        double z = 0.0;      // continuity corrected; 0 when exact
+        double pValue = 1.0; // two-sided
         bool exact = false;
     };
 
@@ -75,12 +75,12 @@ namespace junction::stats
 
     struct FriedmanResult
     {
-        std::size_t blocks = 0;  // N (problems)
-        std::size_t treatments = 0;  // k (algorithms)
-        std::vector<double> meanRanks;  // per treatment; rank 1 = smallest value in a block
-        double chiSquare = 0.0;  // tie-corrected Friedman statistic
-        double pValue = 1.0;  // chi-square with k - 1 degrees of freedom
-        double imanDavenportF = 0.0;  // F with (k-1, (k-1)(N-1)) degrees of freedom
+        std::size_t blocks = 0;        // N (problems)
+        std::size_t treatments = 0;    // k (algorithms)
+        std::vector<double> meanRanks; // per treatment; rank 1 = smallest value in a block
+        double chiSquare = 0.0;        // tie-corrected Friedman statistic
+        double pValue = 1.0;           // chi-square with k - 1 degrees of freedom
+        double imanDavenportF = 0.0;   // F with (k-1, (k-1)(N-1)) degrees of freedom
         double imanDavenportP = 1.0;
     };
 
@@ -91,8 +91,8 @@ namespace junction::stats
     struct PostHocComparison
     {
         std::size_t treatment = 0;
-        double z = 0.0;  // (R_j - R_control) / sqrt(k (k + 1) / (6 N))
-        double pValue = 1.0;  // unadjusted, two-sided
+        double z = 0.0;      // (R_j - R_control) / sqrt(k (k + 1) / (6 N))
+        double pValue = 1.0; // unadjusted, two-sided
         double holmP = 1.0;  // Holm adjusted over the k - 1 comparisons
     };
 
@@ -115,4 +115,4 @@ namespace junction::stats
     /** Better when the rank-sum test rejects at alpha and x has the lower mean rank, Worse when it
         rejects and x has the higher mean rank, Equal otherwise. */
     Outcome compareMinimizing(std::span<const double> x, std::span<const double> y, double alpha = 0.05);
-}  // namespace junction::stats
+} // namespace junction::stats

@@ -2,16 +2,16 @@
 // Study files: which problems, which optimizers (with parameters), how many independent runs, the
 // evaluation budget, the master seed and the output folder. Format: docs/studies.md.
 
+#include "junction/framework/Optimizer.h"
+#include "junction/framework/Problem.h"
+#include "junction/framework/Registry.h"
+#include "junction/framework/Spec.h"
+
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "junction/framework/Optimizer.h"
-#include "junction/framework/Problem.h"
-#include "junction/framework/Registry.h"
-#include "junction/framework/Spec.h"
 
 namespace junction
 {
@@ -25,14 +25,14 @@ namespace junction
     struct StudyProblem
     {
         Spec spec;
-        std::string key;  // toString(spec): the problem's name in records and reports
-        std::string where;  // "file:line" of its entry, for messages
+        std::string key;   // toString(spec): the problem's name in records and reports
+        std::string where; // "file:line" of its entry, for messages
     };
 
     struct StudyOptimizer
     {
         Spec spec;
-        std::string label;  // unique name in records and reports ("RADES", "rades-q2", ...)
+        std::string label; // unique name in records and reports ("RADES", "rades-q2", ...)
         std::string where;
     };
 
@@ -40,13 +40,13 @@ namespace junction
     {
         std::string name;
         std::string description;
-        std::string source;  // the file it was read from
+        std::string source; // the file it was read from
         std::vector<StudyProblem> problems;
         std::vector<StudyOptimizer> optimizers;
         std::size_t runs = 0;
         std::size_t budget = 0;
         std::uint64_t seed = 0;
-        std::string output;  // results folder (relative paths are relative to the working directory)
+        std::string output; // results folder (relative paths are relative to the working directory)
     };
 
     /** Expands a suite name (`suite: paper`) into problem specs; throws StudyError for an unknown suite. */
@@ -69,8 +69,8 @@ namespace junction
         run index sees the same problem instance whichever optimizer runs it. */
     struct StudyCell
     {
-        std::size_t problem = 0;  // index into StudyDefinition::problems
-        std::size_t optimizer = 0;  // index into StudyDefinition::optimizers
+        std::size_t problem = 0;   // index into StudyDefinition::problems
+        std::size_t optimizer = 0; // index into StudyDefinition::optimizers
         std::size_t run = 0;
         std::uint64_t seed = 0;
         std::uint64_t problemSeed = 0;
@@ -78,4 +78,4 @@ namespace junction
 
     /** Every cell, run-major (all cells of run 0 first), so a study stopped early has balanced runs. */
     std::vector<StudyCell> studyCells(const StudyDefinition &study);
-}  // namespace junction
+} // namespace junction

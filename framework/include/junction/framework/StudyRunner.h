@@ -4,27 +4,27 @@
 // study killed at any moment and started again skips what is done, loses no finished run and
 // duplicates none. A cell's result depends only on the study and the cell, not on --jobs or order.
 
+#include "junction/framework/Study.h"
+
 #include <cstddef>
 #include <functional>
 #include <string>
-
-#include "junction/framework/Study.h"
 
 namespace junction
 {
     struct StudyProgress
     {
-        std::size_t runsTotal = 0;  // cells of the study
-        std::size_t runsSkipped = 0;  // already in the results file at the start
-        std::size_t runsDone = 0;  // finished in this invocation
-        std::size_t evaluationsTotal = 0;  // of the runs to do in this invocation
+        std::size_t runsTotal = 0;        // cells of the study
+        std::size_t runsSkipped = 0;      // already in the results file at the start
+        std::size_t runsDone = 0;         // finished in this invocation
+        std::size_t evaluationsTotal = 0; // of the runs to do in this invocation
         std::size_t evaluationsDone = 0;
     };
 
     struct StudyRunOptions
     {
-        std::size_t jobs = 1;  // worker threads
-        std::string output;  // results folder; empty means the study's `output`
+        std::size_t jobs = 1; // worker threads
+        std::string output;   // results folder; empty means the study's `output`
         /** Called on the calling thread about ten times a second, and once at the end. */
         std::function<void(const StudyProgress &)> progress;
     };
@@ -35,7 +35,7 @@ namespace junction
         std::size_t cells = 0;
         std::size_t skipped = 0;
         std::size_t completed = 0;
-        bool repaired = false;  // a truncated last line was dropped before resuming
+        bool repaired = false; // a truncated last line was dropped before resuming
         double seconds = 0.0;
     };
 
@@ -49,4 +49,4 @@ namespace junction
         is running a study in the same folder, or when a run fails (finished runs stay saved). */
     StudySummary runStudy(const StudyDefinition &study, const Registry<Problem> &problems,
                           const Registry<Optimizer> &optimizers, const StudyRunOptions &options);
-}  // namespace junction
+} // namespace junction

@@ -41,4 +41,4 @@ namespace junction::optimizers
         double threshold_;
         double dimensionRate_;
     };
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -39,7 +39,6 @@ namespace junction::optimizers
     double dcmaeaMixingWeight(std::size_t evaluations, std::size_t budget);
 
     /** (1 - P) mean + P x + P F (a - b) + (1 - P) step, where step = sigma B D z. */
-    de::Point dcmaeaMutant(double P, std::span<const double> mean, std::span<const double> x,
-                           std::span<const double> a, std::span<const double> b, double F,
-                           std::span<const double> step);
-}  // namespace junction::optimizers
+    de::Point dcmaeaMutant(double P, std::span<const double> mean, std::span<const double> x, std::span<const double> a,
+                           std::span<const double> b, double F, std::span<const double> step);
+} // namespace junction::optimizers

@@ -2,19 +2,19 @@
 // A bounded archive of points with their costs, shared by the DE variants that keep one: RADES and
 // DESPS (recent successful trials) and SHADE (defeated parents).
 
-#include <cstddef>
-#include <vector>
-
 #include "junction/framework/Rng.h"
 #include "junction/optimizers/DeOperators.h"
+
+#include <cstddef>
+#include <vector>
 
 namespace junction::optimizers::de
 {
     /** Which member a full archive gives up for a new one. */
     enum class ArchiveDeletion
     {
-        Fifo,   ///< the oldest (a circular write pointer, as RobustOptimizer's SPS archive)
-        Random  ///< a uniformly random existing member (JADE/SHADE); the newcomer always stays
+        Fifo,  ///< the oldest (a circular write pointer, as RobustOptimizer's SPS archive)
+        Random ///< a uniformly random existing member (JADE/SHADE); the newcomer always stays
     };
 
     /** Holds at most `capacity` members in slots 0..size()-1. Slots keep their position: an
@@ -54,7 +54,7 @@ namespace junction::optimizers::de
         std::size_t capacity_;
         ArchiveDeletion deletion_;
         Population members_;
-        std::size_t next_ = 0;  // FIFO: the oldest slot once full
+        std::size_t next_ = 0; // FIFO: the oldest slot once full
     };
 
     /** The successful-archive bookkeeping of RADES and DESPS after a generation: an improved
@@ -62,4 +62,4 @@ namespace junction::optimizers::de
         a tie or a rejection increments it. */
     void recordOutcomes(const std::vector<Outcome> &outcomes, const Population &pop, BoundedArchive &archive,
                         std::vector<std::size_t> &failures, Rng &rng);
-}  // namespace junction::optimizers::de
+} // namespace junction::optimizers::de

@@ -3,6 +3,10 @@
 // population, index draws, linear-ranking selection, binomial crossover, bound repair and greedy
 // selection. Small free functions so each mechanism can be tested on its own.
 
+#include "junction/framework/ObservedProblem.h"
+#include "junction/framework/Params.h"
+#include "junction/framework/Rng.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -10,10 +14,6 @@
 #include <span>
 #include <string>
 #include <vector>
-
-#include "junction/framework/ObservedProblem.h"
-#include "junction/framework/Params.h"
-#include "junction/framework/Rng.h"
 
 namespace junction::optimizers::de
 {
@@ -38,22 +38,22 @@ namespace junction::optimizers::de
     /** Greedy one-to-one replacement rule. */
     enum class Acceptance
     {
-        Better,        ///< replace when f(u) < f(x) (the RADES paper, Eq. 6; RobustOptimizer)
-        BetterOrEqual  ///< replace when f(u) <= f(x) (Storn-Price, pagmo): drifts on plateaus
+        Better,       ///< replace when f(u) < f(x) (the RADES paper, Eq. 6; RobustOptimizer)
+        BetterOrEqual ///< replace when f(u) <= f(x) (Storn-Price, pagmo): drifts on plateaus
     };
 
     /** What to do with a trial coordinate outside [lower, upper]. */
     enum class BoundRepair
     {
-        Midpoint,  ///< halfway between the violated bound and the reference vector (RobustOptimizer)
-        Clip,      ///< onto the violated bound
-        Resample   ///< uniform in [lower, upper] (pagmo's force_bounds_random)
+        Midpoint, ///< halfway between the violated bound and the reference vector (RobustOptimizer)
+        Clip,     ///< onto the violated bound
+        Resample  ///< uniform in [lower, upper] (pagmo's force_bounds_random)
     };
 
     /** Help lines of F and CR where an algorithm gives them another meaning. */
     struct SettingsHelp
     {
-        std::string f = "scale factor F of the difference vector";  ///< empty: F is not declared
+        std::string f = "scale factor F of the difference vector"; ///< empty: F is not declared
         std::string cr = "crossover probability CR (binomial)";
     };
 
@@ -68,7 +68,7 @@ namespace junction::optimizers::de
         explicit Settings(const ParamSet &params);
 
         std::size_t np;
-        double f;  ///< 0 where F is not declared (DCMAEA draws F per target)
+        double f; ///< 0 where F is not declared (DCMAEA draws F per target)
         double cr;
         Acceptance acceptance;
         BoundRepair repair;
@@ -93,8 +93,7 @@ namespace junction::optimizers::de
     /** The permutation that sorts f ascending; stable, so equal costs keep their order. */
     std::vector<std::size_t> ascendingOrder(std::span<const double> f);
 
-    template <class T>
-    void permute(std::vector<T> &items, const std::vector<std::size_t> &order)
+    template <class T> void permute(std::vector<T> &items, const std::vector<std::size_t> &order)
     {
         std::vector<T> out;
         out.reserve(order.size());
@@ -182,7 +181,7 @@ namespace junction::optimizers::de
         std::size_t n_;
         double beta_;
         std::size_t reachable_ = 0;
-        double scale_;  // x = rank / n follows the linear-ranking law on [0, xmax_]; rank = floor(n x / scale_)
+        double scale_; // x = rank / n follows the linear-ranking law on [0, xmax_]; rank = floor(n x / scale_)
         double xmax_;
     };
 
@@ -203,8 +202,7 @@ namespace junction::optimizers::de
 
     /** Repairs every coordinate outside the box in place (a NaN coordinate takes the
         reference's value). reference must lie inside the box. */
-    void repairBounds(Point &u, std::span<const double> reference, const Bounds &bounds, BoundRepair repair,
-                      Rng &rng);
+    void repairBounds(Point &u, std::span<const double> reference, const Bounds &bounds, BoundRepair repair, Rng &rng);
 
     /** binomialCrossover then repairBounds: the trial vector, ready to evaluate. */
     Point makeTrial(Point mutant, std::span<const double> reference, double cr, const Bounds &bounds,
@@ -216,8 +214,8 @@ namespace junction::optimizers::de
 
     enum class Outcome
     {
-        Improved,  ///< f(u) < f(x): the trial replaced its parent
-        Tied,      ///< f(u) = f(x): replaced only under BetterOrEqual; never counts as a success
+        Improved, ///< f(u) < f(x): the trial replaced its parent
+        Tied,     ///< f(u) = f(x): replaced only under BetterOrEqual; never counts as a success
         Rejected
     };
 
@@ -242,4 +240,4 @@ namespace junction::optimizers::de
     /** One synchronous DE/rand/1/bin generation. */
     std::vector<Outcome> randOneBinGeneration(ObservedProblem &problem, Population &pop, const Settings &settings,
                                               Rng &rng);
-}  // namespace junction::optimizers::de
+} // namespace junction::optimizers::de

@@ -25,4 +25,4 @@ namespace junction::optimizers
     private:
         de::Settings settings_;
     };
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -32,10 +32,9 @@ namespace junction::optimizers
     };
 
     /** The other members' indices sorted by normalised distance to x_i, nearest first (stable). */
-    std::vector<std::size_t> similarityOrder(const std::vector<de::Point> &points, std::size_t i,
-                                             const Bounds &bounds);
+    std::vector<std::size_t> similarityOrder(const std::vector<de::Point> &points, std::size_t i, const Bounds &bounds);
 
     /** First position of a window of `width` out of `candidates` ordered near to far, at budget
         fraction `progress` in [0, 1]: candidates - width at 0 (the farthest), 0 at 1 (the nearest). */
     std::size_t similarityWindowStart(double progress, std::size_t candidates, std::size_t width);
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -30,4 +30,4 @@ namespace junction::optimizers
         de::Settings settings_;
         std::size_t stagnationLimit_;
     };
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -1,10 +1,10 @@
 #pragma once
 
-#include <cstddef>
-#include <vector>
-
 #include "junction/framework/Optimizer.h"
 #include "junction/framework/Registry.h"
+
+#include <cstddef>
+#include <vector>
 
 namespace junction::optimizers
 {
@@ -81,4 +81,4 @@ namespace junction::optimizers
     /** Adds nlopt.direct-l, nlopt.direct-l-rand, nlopt.crs2-lm, nlopt.isres, nlopt.esch, nlopt.mlsl-lds,
         nlopt.cobyla, nlopt.bobyqa, nlopt.newuoa-bound, nlopt.praxis, nlopt.neldermead and nlopt.sbplx. */
     void registerNloptOptimizers(Registry<Optimizer> &registry);
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

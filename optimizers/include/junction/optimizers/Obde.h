@@ -27,4 +27,4 @@ namespace junction::optimizers
         de::Settings settings_;
         double jumpingRate_;
     };
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

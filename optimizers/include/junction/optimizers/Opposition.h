@@ -2,12 +2,12 @@
 // Opposition-based learning for the DE family: the opposite points of OBDE (Rahnamayan et al.
 // 2008) and the beta-distributed stochastic opposites of BetaCODE (Park and Lee 2016).
 
-#include <span>
-#include <vector>
-
 #include "junction/framework/Problem.h"
 #include "junction/framework/Rng.h"
 #include "junction/optimizers/DeOperators.h"
+
+#include <span>
+#include <vector>
 
 namespace junction::optimizers::de
 {
@@ -32,8 +32,8 @@ namespace junction::optimizers::de
     /** How a beta opposite is placed, per normalised coordinate y in the interval. */
     enum class OppositionMode
     {
-        Far,  ///< beta mode at 1 - y: the classical opposite side (exploration)
-        Near  ///< beta mode at (y + 1/2) / 2: between y and the interval's centre (exploitation)
+        Far, ///< beta mode at 1 - y: the classical opposite side (exploration)
+        Near ///< beta mode at (y + 1/2) / 2: between y and the interval's centre (exploitation)
     };
 
     /** A stochastic opposite of x inside the interval. Each coordinate is changed with
@@ -42,4 +42,4 @@ namespace junction::optimizers::de
         kappa = 2 is uniform and larger kappa concentrates on the mode. */
     Point betaOpposite(std::span<const double> x, const Interval &interval, OppositionMode mode, double kappa,
                        double dimensionRate, Rng &rng);
-}  // namespace junction::optimizers::de
+} // namespace junction::optimizers::de

@@ -49,10 +49,10 @@ namespace junction::optimizers
         de::Settings settings_;
         std::size_t stagnationLimit_;
         de::RankSampler populationRanks_;
-        double beta_;  // the archive's sampler is rebuilt for its current size
+        double beta_; // the archive's sampler is rebuilt for its current size
         de::RankFormula formula_;
         bool copyInitialPopulation_;
         de::ArchiveDeletion deletion_;
         bool slotReference_;
     };
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -15,4 +15,4 @@ namespace junction::optimizers
     protected:
         void search(ObservedProblem &problem, Rng &rng) const override;
     };
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

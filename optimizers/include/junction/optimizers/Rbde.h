@@ -27,4 +27,4 @@ namespace junction::optimizers
         de::Settings settings_;
         de::RankSampler ranks_;
     };
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

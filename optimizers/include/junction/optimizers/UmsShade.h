@@ -1,10 +1,10 @@
 #pragma once
 
-#include <span>
-#include <vector>
-
 #include "junction/framework/Optimizer.h"
 #include "junction/optimizers/DeOperators.h"
+
+#include <span>
+#include <vector>
 
 namespace junction::optimizers
 {
@@ -117,4 +117,4 @@ namespace junction::optimizers
         double slope_ = 0.0;
         bool usable_ = false;
     };
-}  // namespace junction::optimizers
+} // namespace junction::optimizers

@@ -2,17 +2,17 @@
 // Robot-robot checks of composite steps for dRRT*: pairs of roadmap motions under synchronized
 // interpolation, with an exact broad phase in front of the conservative test, cached.
 
+#include "junction/planners/MotionChecks.h"
+
 #include <cstdint>
 #include <vector>
-
-#include "junction/planners/MotionChecks.h"
 
 namespace junction::planners
 {
     /** A robot's motions (roadmap edges, and waits with from == to), indexed by motion id. */
     struct RobotMotionTable
     {
-        double reach = 0.0;  // half diagonal of the footprint
+        double reach = 0.0; // half diagonal of the footprint
         std::vector<FootprintMotion> motions;
     };
 
@@ -68,4 +68,4 @@ namespace junction::planners
         Stats stats_;
     };
 
-}  // namespace junction::planners
+} // namespace junction::planners

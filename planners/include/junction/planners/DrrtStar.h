@@ -4,6 +4,10 @@
 // fast-dRRT (Mangette, Tokekar, ICRA 2020). Searches the tensor product of the robots' lattice
 // roadmaps implicitly; details and interpretations in docs/planning.md.
 
+#include "junction/framework/Rng.h"
+#include "junction/planners/DrrtConflicts.h"
+#include "junction/planners/LatticeRoadmap.h"
+
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -11,10 +15,6 @@
 #include <ompl/base/Planner.h>
 #include <unordered_map>
 #include <vector>
-
-#include "junction/framework/Rng.h"
-#include "junction/planners/DrrtConflicts.h"
-#include "junction/planners/LatticeRoadmap.h"
 
 namespace junction::planners
 {
@@ -31,10 +31,10 @@ namespace junction::planners
     /** How far the search got, for grading failures. */
     struct DrrtProgress
     {
-        std::size_t robotsAtGoal = 0;     // in the tree node that is closest to the goal
-        double remainingArc = 0.0;        // sum over robots of the reference arc length still to go
-        double remainingCostToGo = 0.0;   // sum over robots of the lattice cost-to-go (H)
-        std::vector<std::uint32_t> vertex;  // that node's lattice vertex of each robot
+        std::size_t robotsAtGoal = 0;      // in the tree node that is closest to the goal
+        double remainingArc = 0.0;         // sum over robots of the reference arc length still to go
+        double remainingCostToGo = 0.0;    // sum over robots of the lattice cost-to-go (H)
+        std::vector<std::uint32_t> vertex; // that node's lattice vertex of each robot
     };
 
     class DrrtStar : public ompl::base::Planner
@@ -141,18 +141,18 @@ namespace junction::planners
         /** Flat per-robot copy of the roadmap for the inner loops. */
         struct RobotGraph
         {
-            std::vector<std::uint32_t> firstOut;  // CSR offsets, size V + 1
+            std::vector<std::uint32_t> firstOut; // CSR offsets, size V + 1
             std::vector<OutMotion> out;
             std::vector<std::uint32_t> firstIn;
-            std::vector<std::uint32_t> in;  // sources of the in-edges
+            std::vector<std::uint32_t> in; // sources of the in-edges
             std::vector<Vec2> position;
             std::vector<double> costToGo;
             std::vector<double> remainingArc;
             std::vector<int> station;
             std::uint32_t start = 0;
             std::uint32_t goal = 0;
-            std::uint32_t waitBase = 0;  // motion id of waiting at v is waitBase + v
-            Vec2 lo, hi;                  // bounding box of the vertices, for sampling
+            std::uint32_t waitBase = 0; // motion id of waiting at v is waitBase + v
+            Vec2 lo, hi;                // bounding box of the vertices, for sampling
         };
 
         void buildGraphs();
@@ -175,8 +175,7 @@ namespace junction::planners
         /** Choose-parent, insertion (or re-parenting of an existing node) and rewiring for the
             free step source -> to; the node, or -1 when the tree did not change. */
         int connect(std::size_t source, const std::vector<std::uint32_t> &to);
-        template <class Visit>
-        void forNeighbours(const std::uint32_t *v, bool predecessors, Visit visit) const;
+        template <class Visit> void forNeighbours(const std::uint32_t *v, bool predecessors, Visit visit) const;
 
         void greedyTargets(const std::uint32_t *from, std::vector<std::uint32_t> &to) const;
         void oracleTargets(const std::uint32_t *from, const std::vector<Vec2> &sample,
@@ -209,19 +208,19 @@ namespace junction::planners
 
         // The tree: node n's composite vertex is vertices_[n * N, (n + 1) * N).
         std::vector<std::uint32_t> vertices_;
-        std::vector<Vec2> positions_;  // the vertices' positions, same layout
-        std::size_t nearestToGoal_ = 0;  // node nearest to the composite goal, kept as nodes are added
+        std::vector<Vec2> positions_;   // the vertices' positions, same layout
+        std::size_t nearestToGoal_ = 0; // node nearest to the composite goal, kept as nodes are added
         double nearestToGoalDistance_ = 0.0;
         std::vector<int> parent_;
         std::vector<double> cost_;
         std::vector<double> heuristic_;
         std::vector<std::vector<std::uint32_t>> children_;
         std::unordered_multimap<std::uint64_t, std::uint32_t> index_;
-        std::vector<std::vector<std::vector<std::uint32_t>>> byVertex_;  // [robot][vertex] -> nodes
-        std::vector<std::uint32_t> priority_;   // robot ranks of the current expansion
-        std::vector<std::vector<std::uint32_t>> mustPrecede_;  // [j]: robots that must pass j's goal first
-        std::vector<std::uint32_t> motions_;    // scratch
-        std::vector<std::pair<double, std::uint32_t>> candidates_;  // scratch
+        std::vector<std::vector<std::vector<std::uint32_t>>> byVertex_; // [robot][vertex] -> nodes
+        std::vector<std::uint32_t> priority_;                           // robot ranks of the current expansion
+        std::vector<std::vector<std::uint32_t>> mustPrecede_;           // [j]: robots that must pass j's goal first
+        std::vector<std::uint32_t> motions_;                            // scratch
+        std::vector<std::pair<double, std::uint32_t>> candidates_;      // scratch
         unsigned int firstSolutionIteration_ = 0;
         double firstSolutionCost_ = 0.0;
         int goalNode_ = -1;
@@ -231,7 +230,7 @@ namespace junction::planners
         std::atomic<unsigned int> iterationsDone_{0};
         double lowerBound_ = 0.0;
         DrrtProgress progress_;
-        Rng *rng_ = nullptr;  // the stream of the running solve()
-        mutable std::vector<ompl::base::State *> dataStates_;  // owned states handed to PlannerData
+        Rng *rng_ = nullptr;                                  // the stream of the running solve()
+        mutable std::vector<ompl::base::State *> dataStates_; // owned states handed to PlannerData
     };
-}  // namespace junction::planners
+} // namespace junction::planners

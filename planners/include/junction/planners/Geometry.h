@@ -45,4 +45,4 @@ namespace junction::planners
     double angleDifference(double a, double b);
     /** Normalizes an angle to (-pi, pi]. */
     double normalizeAngle(double a);
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -2,14 +2,14 @@
 // The triangular lattice roadmap G_i of one robot around its reference path (Parque, Eqs. 2-5;
 // reading documented in docs/planning.md).
 
+#include "junction/planners/Geometry.h"
+#include "junction/planners/MapChecker.h"
+#include "junction/planners/Scenario.h"
+
 #include <boost/graph/adjacency_list.hpp>
 #include <cstdint>
 #include <limits>
 #include <vector>
-
-#include "junction/planners/Geometry.h"
-#include "junction/planners/MapChecker.h"
-#include "junction/planners/Scenario.h"
 
 namespace junction::planners
 {
@@ -37,7 +37,7 @@ namespace junction::planners
         std::size_t segmentAt(double s) const;
 
         std::vector<Vec2> points_;
-        std::vector<double> cumulative_;  // arc length at each point
+        std::vector<double> cumulative_; // arc length at each point
     };
 
     /** Rows of the lattice: on the path (q), above it on the left normal (p), below it (r). */
@@ -68,16 +68,16 @@ namespace junction::planners
     {
         Pose pose;
         LatticeRow row = LatticeRow::On;
-        int index = 0;       // j, 0-based: q^{j+1} of the paper has index j
-        double arc = 0.0;    // arc length of the vertex's station along the reference path
-        int station = 0;     // 2j for q^j, 2j+1 for p^j and r^j: edges always increase it
+        int index = 0;    // j, 0-based: q^{j+1} of the paper has index j
+        double arc = 0.0; // arc length of the vertex's station along the reference path
+        int station = 0;  // 2j for q^j, 2j+1 for p^j and r^j: edges always increase it
     };
 
     struct LatticeEdge
     {
         LatticeEdgeKind kind = LatticeEdgeKind::OnOn;
-        double length = 0.0;  // Euclidean length of the segment
-        std::size_t id = 0;   // 0..numEdges-1, in insertion order
+        double length = 0.0; // Euclidean length of the segment
+        std::size_t id = 0;  // 0..numEdges-1, in insertion order
     };
 
     using LatticeGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, LatticeVertex,
@@ -166,4 +166,4 @@ namespace junction::planners
         std::size_t droppedEdges_ = 0;
         std::vector<double> costToGo_;
     };
-}  // namespace junction::planners
+} // namespace junction::planners

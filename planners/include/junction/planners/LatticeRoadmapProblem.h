@@ -2,11 +2,6 @@
 // The paper's black-box problem (Parque, Eq. 1): x = (b_1, h_1, ..., b_N, h_N) -> lattice roadmaps
 // -> dRRT* on their tensor product -> trajectories -> independent validator -> sum of path lengths.
 
-#include <cstdint>
-#include <memory>
-#include <span>
-#include <vector>
-
 #include "junction/framework/Params.h"
 #include "junction/framework/Problem.h"
 #include "junction/framework/Registry.h"
@@ -17,6 +12,11 @@
 #include "junction/planners/Trajectory.h"
 #include "junction/planners/Validator.h"
 
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
 namespace ompl::base
 {
     class SpaceInformation;
@@ -26,7 +26,7 @@ namespace junction::planners
 {
     struct LatticePlannerSettings
     {
-        unsigned int iterations = 500;  // dRRT* iteration budget per evaluation
+        unsigned int iterations = 500; // dRRT* iteration budget per evaluation
         double goalBias = 0.2;
         bool fastWaiting = true;
         /** Resolution of the conservative checks: largest displacement of a footprint point
@@ -42,16 +42,16 @@ namespace junction::planners
         bool connected = true;
         bool solved = false;  // dRRT* returned a path and the validator accepted it
         double cost = 0.0;    // sum of path lengths when solved
-        CompositePoses steps;  // composite poses of the path, start to goal
+        CompositePoses steps; // composite poses of the path, start to goal
         std::vector<RobotTrajectory> trajectories;
         ValidationReport validation;
         DrrtProgress progress;
         unsigned int iterations = 0;
-        unsigned int firstSolutionIteration = 0;  // 0: no solution
+        unsigned int firstSolutionIteration = 0; // 0: no solution
         std::size_t treeSize = 0;
         double lowerBound = 0.0;
         CompositeConflicts::Stats conflicts;
-        double seconds = 0.0;  // wall time of plan(), lattices included
+        double seconds = 0.0; // wall time of plan(), lattices included
         double latticeSeconds = 0.0;
         double searchSeconds = 0.0;
         double validationSeconds = 0.0;
@@ -149,4 +149,4 @@ namespace junction::planners
 
     /** Registers `lattice` (scenario=<built-in name>, planner settings, bounds). */
     void registerPlanningProblems(Registry<Problem> &registry);
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -3,10 +3,10 @@
 // separating-axis tests of Geometry.h run only on the obstacles whose bounding boxes an R-tree
 // reports near the footprint, so maps with hundreds of obstacles stay cheap. No OMPL needed.
 
-#include <memory>
-
 #include "junction/planners/Geometry.h"
 #include "junction/planners/Scenario.h"
+
+#include <memory>
 
 namespace junction::planners
 {
@@ -40,4 +40,4 @@ namespace junction::planners
         MapSpec map_;
         std::unique_ptr<Index> index_;
     };
-}  // namespace junction::planners
+} // namespace junction::planners

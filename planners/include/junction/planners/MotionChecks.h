@@ -10,9 +10,9 @@
 // the n + 1 samples therefore never misses a contact (never optimistic); it may reject motions whose
 // exact clearance stays below delta <= maxStep (conservative).
 
-#include <vector>
-
 #include "junction/planners/Geometry.h"
+
+#include <vector>
 
 namespace junction::planners
 {
@@ -49,4 +49,4 @@ namespace junction::planners
         instant. Broad phase: the exact closest approach of the bounding circles over the whole
         motion, then per sample (circles grown by the sampling inflation). */
     bool motionsMayCollide(const FootprintMotion &a, const FootprintMotion &b, double maxStep);
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -3,11 +3,11 @@
 // MotionChecks.h: no contact between samples is missed; motions whose clearance stays below maxStep
 // may be rejected.
 
+#include "junction/planners/ValidityCheckers.h"
+
 #include <memory>
 #include <ompl/base/MotionValidator.h>
 #include <vector>
-
-#include "junction/planners/ValidityCheckers.h"
 
 namespace junction::planners
 {
@@ -53,4 +53,4 @@ namespace junction::planners
         std::vector<Footprint> robots_;
         double maxStep_;
     };
-}  // namespace junction::planners
+} // namespace junction::planners

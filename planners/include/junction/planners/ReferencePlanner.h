@@ -3,10 +3,10 @@
 // footprint against the map alone, planned with OMPL and made deterministic without OMPL's global
 // seed (see docs/scenarios.md, "Computed references").
 
+#include "junction/planners/Scenario.h"
+
 #include <cstdint>
 #include <vector>
-
-#include "junction/planners/Scenario.h"
 
 namespace junction::planners
 {
@@ -43,4 +43,4 @@ namespace junction::planners
         vector when none was found within the iteration budget. Same inputs, same output. */
     std::vector<Vec2> planReference(const MapChecker &map, const RobotSpec &robot, std::uint64_t seed,
                                     const ReferencePlannerSettings &settings);
-}  // namespace junction::planners
+} // namespace junction::planners

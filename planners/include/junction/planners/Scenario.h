@@ -1,12 +1,12 @@
 #pragma once
 // Scenario files (contract in DESIGN.md): map, obstacles, robots, reference paths.
 
+#include "junction/planners/Geometry.h"
+
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "junction/planners/Geometry.h"
 
 namespace junction::planners
 {
@@ -40,7 +40,7 @@ namespace junction::planners
     {
         std::string name;
         std::string description;
-        std::string source;  // file it was loaded from, for messages
+        std::string source; // file it was loaded from, for messages
         MapSpec map;
         std::vector<RobotSpec> robots;
         /** Per-scenario planner defaults as text (e.g. "iterations" -> "2000"). */
@@ -78,4 +78,4 @@ namespace junction::planners
     /** Name, description and file of every built-in, in suite order (suite.txt first, then the
         remaining files of the directory by name). Reads only the name and description keys. */
     std::vector<BuiltinScenarioInfo> builtinScenarios();
-}  // namespace junction::planners
+} // namespace junction::planners

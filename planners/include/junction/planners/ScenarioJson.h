@@ -2,9 +2,9 @@
 // A scenario written back as JSON with every default filled in (the "scenario" of solution.json).
 // Needs nlohmann_json on the include path of the code that includes this header.
 
-#include <nlohmann/json.hpp>
-
 #include "junction/planners/Scenario.h"
+
+#include <nlohmann/json.hpp>
 
 namespace junction::planners
 {
@@ -13,4 +13,4 @@ namespace junction::planners
         and planner (numbers and booleans as such, other values as strings). Loading the text of
         this JSON gives the same scenario back. */
     nlohmann::json scenarioToJson(const Scenario &scenario);
-}  // namespace junction::planners
+} // namespace junction::planners

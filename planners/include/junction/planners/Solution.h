@@ -2,16 +2,16 @@
 // solution.json (contract in DESIGN.md): the scenario with defaults filled, feasibility, cost, x,
 // per-robot trajectories, seeds, metrics. Needs nlohmann_json on the include path of its users.
 
+#include "junction/planners/Scenario.h"
+#include "junction/planners/Trajectory.h"
+#include "junction/planners/Validator.h"
+
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "junction/planners/Scenario.h"
-#include "junction/planners/Trajectory.h"
-#include "junction/planners/Validator.h"
 
 namespace junction::planners
 {
@@ -43,4 +43,4 @@ namespace junction::planners
     /** What `junction validate` checks: the trajectories (validateTrajectories), that the file
         claims feasibility, and that its cost is the measured sum of lengths (relative 1e-6). */
     ValidationReport validateSolution(const Solution &solution, const ValidationSettings &settings = {});
-}  // namespace junction::planners
+} // namespace junction::planners

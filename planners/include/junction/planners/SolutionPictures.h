@@ -2,12 +2,12 @@
 // Pictures of a lattice planning solution, after the paper's figures: the map with reference paths
 // and lattice roadmaps, the trajectories in robot colours (Fig. 7) and snapshots over time (Fig. 8).
 
-#include <string>
-#include <vector>
-
 #include "junction/planners/LatticeRoadmap.h"
 #include "junction/planners/Scenario.h"
 #include "junction/planners/Trajectory.h"
+
+#include <string>
+#include <vector>
 
 namespace junction::planners
 {
@@ -24,4 +24,4 @@ namespace junction::planners
         robots' footprints at that instant over the paths driven so far. */
     std::string snapshotPicture(const Scenario &scenario, const std::vector<RobotTrajectory> &trajectories,
                                 std::size_t count = 8, std::size_t columns = 4, double panelPixels = 300.0);
-}  // namespace junction::planners
+} // namespace junction::planners

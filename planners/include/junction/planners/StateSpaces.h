@@ -2,13 +2,13 @@
 // OMPL state spaces of a scenario: one SE(2) space per robot (bounds = the map) and their compound,
 // plus configured SpaceInformation objects with Junction's validity checkers and motion validators.
 
+#include "junction/planners/Geometry.h"
+#include "junction/planners/Scenario.h"
+
 #include <memory>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <vector>
-
-#include "junction/planners/Geometry.h"
-#include "junction/planners/Scenario.h"
 
 namespace junction::planners
 {
@@ -51,4 +51,4 @@ namespace junction::planners
     /** The composite state with every robot at its start (or goal). */
     void setCompositeStart(const Scenario &scenario, ompl::base::State *composite);
     void setCompositeGoal(const Scenario &scenario, ompl::base::State *composite);
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -2,11 +2,11 @@
 // A small SVG drawing helper for pictures of scenarios and trajectories: world coordinates (y up)
 // mapped to pixels, shapes with plain styles, robots as rectangles in robot colours.
 
-#include <string>
-#include <vector>
-
 #include "junction/planners/Geometry.h"
 #include "junction/planners/Scenario.h"
+
+#include <string>
+#include <vector>
 
 namespace junction::planners
 {
@@ -14,9 +14,9 @@ namespace junction::planners
     {
         std::string fill = "none";
         std::string stroke = "#000000";
-        double strokeWidth = 1.0;  // pixels
+        double strokeWidth = 1.0; // pixels
         double opacity = 1.0;
-        std::string dash;          // SVG stroke-dasharray, e.g. "4 3"; empty for solid
+        std::string dash; // SVG stroke-dasharray, e.g. "4 3"; empty for solid
     };
 
     /** The world rectangle [0, width] x [0, height] drawn at `scale` pixels per unit, with a pixel
@@ -61,8 +61,7 @@ namespace junction::planners
     void drawMap(SvgCanvas &canvas, const MapSpec &map);
 
     /** A robot footprint at a pose: filled (a start, a snapshot) or outlined (a goal). */
-    void drawRobot(SvgCanvas &canvas, const RobotSpec &robot, const Pose &pose, const std::string &colour,
-                   bool filled);
+    void drawRobot(SvgCanvas &canvas, const RobotSpec &robot, const Pose &pose, const std::string &colour, bool filled);
 
     /** Picture of a scenario: map, dashed reference paths, starts filled, goals outlined, robot ids at
         the starts; about `pixels` wide or high, whichever is larger. */
@@ -70,4 +69,4 @@ namespace junction::planners
 
     /** Escapes &, <, >, " and ' for SVG text and attributes. */
     std::string xmlEscape(const std::string &text);
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -4,11 +4,11 @@
 // turns linearly along the shorter arc; before the first it stands at the first, after the last at
 // the last.
 
-#include <string>
-#include <vector>
-
 #include "junction/planners/Geometry.h"
 #include "junction/planners/Scenario.h"
+
+#include <string>
+#include <vector>
 
 namespace junction::planners
 {
@@ -50,4 +50,4 @@ namespace junction::planners
 
     /** Composite steps in which robot i stood still before its last move. */
     std::size_t waitCount(const RobotTrajectory &trajectory);
-}  // namespace junction::planners
+} // namespace junction::planners

@@ -3,12 +3,12 @@
 // with exact separating-axis tests and exact distances (Geometry.h) over continuous time. It shares
 // nothing with the planner's conservative, cached checks.
 
+#include "junction/planners/Scenario.h"
+#include "junction/planners/Trajectory.h"
+
 #include <limits>
 #include <string>
 #include <vector>
-
-#include "junction/planners/Scenario.h"
-#include "junction/planners/Trajectory.h"
 
 namespace junction::planners
 {
@@ -35,7 +35,7 @@ namespace junction::planners
         double minMapClearance = std::numeric_limits<double>::infinity();
         double makespan = 0.0;
         double totalLength = 0.0;
-        std::size_t samples = 0;  // pose pairs examined
+        std::size_t samples = 0; // pose pairs examined
     };
 
     /** Checks that there is one trajectory per scenario robot (matched by id) with the scenario's
@@ -47,4 +47,4 @@ namespace junction::planners
         minTimeStep. */
     ValidationReport validateTrajectories(const Scenario &scenario, const std::vector<RobotTrajectory> &trajectories,
                                           const ValidationSettings &settings = {});
-}  // namespace junction::planners
+} // namespace junction::planners

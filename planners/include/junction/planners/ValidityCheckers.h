@@ -2,11 +2,11 @@
 // OMPL state validity checkers: one robot against the map, and all robots of a composite state
 // against the map and each other. Exact (separating-axis tests); const methods are thread-safe.
 
+#include "junction/planners/Scenario.h"
+
 #include <memory>
 #include <ompl/base/StateValidityChecker.h>
 #include <vector>
-
-#include "junction/planners/Scenario.h"
 
 namespace junction::planners
 {
@@ -57,6 +57,6 @@ namespace junction::planners
     private:
         std::shared_ptr<const MapChecker> map_;
         std::vector<Footprint> robots_;
-        std::vector<double> reach_;  // half diagonals
+        std::vector<double> reach_; // half diagonals
     };
-}  // namespace junction::planners
+} // namespace junction::planners

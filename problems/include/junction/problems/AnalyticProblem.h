@@ -1,10 +1,10 @@
 #pragma once
 
-#include <Eigen/Dense>
-#include <string>
-
 #include "junction/framework/Params.h"
 #include "junction/framework/Problem.h"
+
+#include <Eigen/Dense>
+#include <string>
 
 namespace junction::problems
 {
@@ -55,4 +55,4 @@ namespace junction::problems
         Eigen::MatrixXd rotation_;
         bool rotated_;
     };
-}  // namespace junction::problems
+} // namespace junction::problems

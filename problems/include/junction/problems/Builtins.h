@@ -7,4 +7,4 @@ namespace junction
 {
     /** Adds the analytic test problems (sphere, ellipsoid, rosenbrock, rastrigin, ackley, griewank). */
     void registerBuiltinProblems(Registry<Problem> &registry);
-}  // namespace junction
+} // namespace junction

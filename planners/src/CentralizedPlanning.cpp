@@ -135,12 +135,6 @@ namespace junction::planners
         setup_->setOptimizationObjective(std::make_shared<CompositePathLengthObjective>(si));
     }
 
-    void setCompositePoses(ob::State *composite, const std::vector<Pose> &poses)
-    {
-        for (std::size_t i = 0; i < poses.size(); ++i)
-            setRobotPose(composite, i, {poses[i].x, poses[i].y, omplYaw(poses[i].theta)});
-    }
-
     bool atPoses(const ob::State *composite, const std::vector<Pose> &poses)
     {
         constexpr double tol = 1e-6;

@@ -1,4 +1,5 @@
 #include "junction/planners/DrrtStar.h"
+#include "junction/planners/StateSpaces.h"
 
 #include <algorithm>
 #include <cmath>
@@ -751,14 +752,8 @@ namespace junction::planners
         ob::State *state = si_->allocState();
         for (const CompositeVertex &v : solution_)
         {
-            auto *compound = state->as<ob::CompoundState>();
             for (std::size_t i = 0; i < robotCount_; ++i)
-            {
-                const Pose &p = roadmaps_[i]->vertex(v[i]).pose;
-                auto *s = compound->as<ob::SE2StateSpace::StateType>(static_cast<unsigned int>(i));
-                s->setXY(p.x, p.y);
-                s->setYaw(omplYaw(p.theta));
-            }
+                setRobotPose(state, i, roadmaps_[i]->vertex(v[i]).pose);
             path->append(state);
         }
         si_->freeState(state);
@@ -783,14 +778,8 @@ namespace junction::planners
         for (std::size_t n = 0; n < parent_.size(); ++n)
         {
             ob::State *state = si_->allocState();
-            auto *compound = state->as<ob::CompoundState>();
             for (std::size_t i = 0; i < robotCount_; ++i)
-            {
-                const Pose &p = roadmaps_[i]->vertex(node(n)[i]).pose;
-                auto *s = compound->as<ob::SE2StateSpace::StateType>(static_cast<unsigned int>(i));
-                s->setXY(p.x, p.y);
-                s->setYaw(omplYaw(p.theta));
-            }
+                setRobotPose(state, i, roadmaps_[i]->vertex(node(n)[i]).pose);
             dataStates_.push_back(state);
         }
         for (std::size_t n = 0; n < parent_.size(); ++n)

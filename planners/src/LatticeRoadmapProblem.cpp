@@ -19,17 +19,6 @@ namespace junction::planners
 
     namespace
     {
-        void setComposite(ob::State *state, const std::vector<Pose> &poses)
-        {
-            auto *compound = state->as<ob::CompoundState>();
-            for (std::size_t i = 0; i < poses.size(); ++i)
-            {
-                auto *s = compound->as<ob::SE2StateSpace::StateType>(static_cast<unsigned int>(i));
-                s->setXY(poses[i].x, poses[i].y);
-                s->setYaw(omplYaw(poses[i].theta));
-            }
-        }
-
         std::vector<Vec2> referenceOf(const RobotSpec &robot)
         {
             if (!robot.reference.empty())
@@ -89,8 +78,8 @@ namespace junction::planners
         }
         auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
         ob::ScopedState<> start(si_), goal(si_);
-        setComposite(start.get(), starts);
-        setComposite(goal.get(), goals);
+        setCompositePoses(start.get(), starts);
+        setCompositePoses(goal.get(), goals);
         pdef->setStartAndGoalStates(start, goal);
 
         DrrtStar planner(si_, roadmaps, scenario_.robots);

@@ -4,6 +4,8 @@
 #include "junction/planners/MotionValidator.h"
 #include "junction/planners/ValidityCheckers.h"
 
+#include <numbers>
+
 namespace junction::planners
 {
     namespace ob = ompl::base;
@@ -43,7 +45,8 @@ namespace junction::planners
     {
         auto *s = se2State->as<ob::SE2StateSpace::StateType>();
         s->setXY(pose.x, pose.y);
-        s->setYaw(pose.theta);
+        const double a = normalizeAngle(pose.theta); // (-pi, pi]
+        s->setYaw(a >= std::numbers::pi ? a - 2.0 * std::numbers::pi : a);
     }
 
     Pose robotPose(const ob::State *composite, std::size_t i)
@@ -54,6 +57,12 @@ namespace junction::planners
     void setRobotPose(ob::State *composite, std::size_t i, const Pose &pose)
     {
         setPose(composite->as<ob::CompoundState>()->components[i], pose);
+    }
+
+    void setCompositePoses(ob::State *composite, const std::vector<Pose> &poses)
+    {
+        for (std::size_t i = 0; i < poses.size(); ++i)
+            setRobotPose(composite, i, poses[i]);
     }
 
     std::vector<Pose> robotPoses(const ob::State *composite, std::size_t robotCount)

@@ -152,12 +152,8 @@ TEST_CASE("dRRT* as an OMPL planner: parameters, progress properties, status", "
     ompl::base::ScopedState<> start(si), goal(si);
     for (unsigned i = 0; i < 2; ++i)
     {
-        auto *a = start->as<ompl::base::CompoundState>()->as<ompl::base::SE2StateSpace::StateType>(i);
-        auto *b = goal->as<ompl::base::CompoundState>()->as<ompl::base::SE2StateSpace::StateType>(i);
-        a->setXY(s.robots[i].start.x, s.robots[i].start.y);
-        a->setYaw(omplYaw(s.robots[i].start.theta));
-        b->setXY(s.robots[i].goal.x, s.robots[i].goal.y);
-        b->setYaw(omplYaw(s.robots[i].goal.theta));
+        setRobotPose(start.get(), i, s.robots[i].start);
+        setRobotPose(goal.get(), i, s.robots[i].goal);
     }
     pdef->setStartAndGoalStates(start, goal);
     planner.setProblemDefinition(pdef);

@@ -91,8 +91,14 @@ TEST_CASE("ompl layer: composite space of SE(2) robots", "[ompl]")
     for (std::size_t i = 0; i < s.robots.size(); ++i)
     {
         CHECK(robotPose(a.get(), i).x == s.robots[i].start.x);
-        CHECK(robotPose(b.get(), i).theta == s.robots[i].goal.theta);
+        CHECK(std::abs(angleDifference(robotPose(b.get(), i).theta, s.robots[i].goal.theta)) < 1e-12);
     }
+    CHECK(space->satisfiesBounds(a.get()));
+    CHECK(space->satisfiesBounds(b.get()));
+    // SO2 refuses pi itself, the heading of a robot driving west in (-pi, pi].
+    setRobotPose(a.get(), 0, {10.0, 10.0, std::numbers::pi});
+    CHECK(robotPose(a.get(), 0).theta == -std::numbers::pi);
+    CHECK(space->satisfiesBounds(a.get()));
     // Synchronized interpolation: every robot at the same fraction, matching poseOnMotion.
     space->interpolate(a.get(), b.get(), 0.3, mid.get());
     for (std::size_t i = 0; i < s.robots.size(); ++i)

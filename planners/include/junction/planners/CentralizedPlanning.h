@@ -134,9 +134,6 @@ namespace junction::planners
         ompl::base::ScopedStatePtr goal_;
     };
 
-    /** A composite state with every robot at the given pose (headings put in OMPL's [-pi, pi)). */
-    void setCompositePoses(ompl::base::State *composite, const std::vector<Pose> &poses);
-
     /** True when every robot of the composite state is at the pose within 1e-6 (position and radians). */
     bool atPoses(const ompl::base::State *composite, const std::vector<Pose> &poses);
 

@@ -11,7 +11,6 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
-#include <numbers>
 #include <ompl/base/Planner.h>
 #include <unordered_map>
 #include <vector>
@@ -20,13 +19,6 @@ namespace junction::planners
 {
     /** A vertex of the tensor product: one lattice vertex per robot. */
     using CompositeVertex = std::vector<std::uint32_t>;
-
-    /** OMPL's SO2 accepts [-pi, pi): pi itself becomes -pi. */
-    inline double omplYaw(double theta)
-    {
-        const double a = normalizeAngle(theta);
-        return a >= std::numbers::pi ? a - 2.0 * std::numbers::pi : a;
-    }
 
     /** How far the search got, for grading failures. */
     struct DrrtProgress

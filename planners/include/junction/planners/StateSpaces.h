@@ -29,11 +29,14 @@ namespace junction::planners
                                                                        double headingWeight = defaultHeadingWeight);
 
     Pose poseOf(const ompl::base::State *se2State);
+    /** Writes the pose; the heading is put in OMPL's SO2 range [-pi, pi), where pi itself is refused. */
     void setPose(ompl::base::State *se2State, const Pose &pose);
     /** Robot i's pose in a state of the composite space. */
     Pose robotPose(const ompl::base::State *composite, std::size_t i);
     void setRobotPose(ompl::base::State *composite, std::size_t i, const Pose &pose);
     std::vector<Pose> robotPoses(const ompl::base::State *composite, std::size_t robotCount);
+    /** Every robot of the composite state at its pose, in order. */
+    void setCompositePoses(ompl::base::State *composite, const std::vector<Pose> &poses);
 
     /** One robot against the map: RobotMapValidityChecker and RobotMapMotionValidator installed,
         setup() done. */

@@ -96,9 +96,11 @@ TEST_CASE("ompl layer: composite space of SE(2) robots", "[ompl]")
     CHECK(space->satisfiesBounds(a.get()));
     CHECK(space->satisfiesBounds(b.get()));
     // SO2 refuses pi itself, the heading of a robot driving west in (-pi, pi].
-    setRobotPose(a.get(), 0, {10.0, 10.0, std::numbers::pi});
-    CHECK(robotPose(a.get(), 0).theta == -std::numbers::pi);
-    CHECK(space->satisfiesBounds(a.get()));
+    ob::ScopedState<> west(space);
+    setCompositeStart(s, west.get());
+    setRobotPose(west.get(), 0, {10.0, 10.0, std::numbers::pi});
+    CHECK(robotPose(west.get(), 0).theta == -std::numbers::pi);
+    CHECK(space->satisfiesBounds(west.get()));
     // Synchronized interpolation: every robot at the same fraction, matching poseOnMotion.
     space->interpolate(a.get(), b.get(), 0.3, mid.get());
     for (std::size_t i = 0; i < s.robots.size(); ++i)

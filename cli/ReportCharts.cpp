@@ -163,7 +163,7 @@ namespace junction::cli
           << "set style fill solid 1.0 border rgb '#333333'\n"
           << "set boxwidth 0.9\n"
           << "set ylabel 'pairwise comparisons over all problems'\n"
-          << "set yrange [0:*]\n"
+          << "set yrange [0:*]\nset offsets 0, 0, graph 0.08, 0\n" // a bar at the autoscaled top would look cut
           << "set grid ytics\n"
           << "set key outside top center horizontal noenhanced\n"
           << "set xtics rotate by -30 nomirror\n"

@@ -8,6 +8,7 @@ set style fill solid 1.0 border rgb '#333333'
 set boxwidth 0.9
 set ylabel 'pairwise comparisons over all problems'
 set yrange [0:*]
+set offsets 0, 0, graph 0.08, 0
 set grid ytics
 set key outside top center horizontal noenhanced
 set xtics rotate by -30 nomirror

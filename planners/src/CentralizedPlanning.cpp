@@ -12,25 +12,6 @@ namespace junction::planners
     namespace ob = ompl::base;
     namespace og = ompl::geometric;
 
-    namespace
-    {
-        std::vector<Pose> startPoses(const Scenario &s)
-        {
-            std::vector<Pose> poses;
-            for (const RobotSpec &r : s.robots)
-                poses.push_back(r.start);
-            return poses;
-        }
-
-        std::vector<Pose> goalPoses(const Scenario &s)
-        {
-            std::vector<Pose> poses;
-            for (const RobotSpec &r : s.robots)
-                poses.push_back(r.goal);
-            return poses;
-        }
-    } // namespace
-
     RobotwiseGoal::RobotwiseGoal(const ob::SpaceInformationPtr &si, const Scenario &scenario, double tolerance)
       : ob::GoalState(si)
       , robots_(scenario.robots.size())

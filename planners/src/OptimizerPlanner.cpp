@@ -112,12 +112,7 @@ namespace junction::planners
     {
         checkValidity();
         const Scenario &s = problem_->planner().scenario();
-        std::vector<Pose> starts, goals;
-        for (const RobotSpec &r : s.robots)
-        {
-            starts.push_back(r.start);
-            goals.push_back(r.goal);
-        }
+        const std::vector<Pose> starts = startPoses(s), goals = goalPoses(s);
         const ob::State *start = pis_.nextStart();
         if (start == nullptr || !atPoses(start, starts))
         {

@@ -369,12 +369,7 @@ namespace junction::planners
     {
         checkValidity();
         const ob::State *start = pis_.nextStart();
-        std::vector<Pose> starts, goals;
-        for (const RobotSpec &r : scenario_.robots)
-        {
-            starts.push_back(r.start);
-            goals.push_back(r.goal);
-        }
+        const std::vector<Pose> starts = startPoses(scenario_), goals = goalPoses(scenario_);
         if (start == nullptr || !atPoses(start, starts))
         {
             OMPL_ERROR("%s: the start state is not the scenario's start", getName().c_str());

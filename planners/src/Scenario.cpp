@@ -521,6 +521,22 @@ namespace junction::planners
         return infos;
     }
 
+    std::vector<Pose> startPoses(const Scenario &scenario)
+    {
+        std::vector<Pose> poses;
+        for (const RobotSpec &r : scenario.robots)
+            poses.push_back(r.start);
+        return poses;
+    }
+
+    std::vector<Pose> goalPoses(const Scenario &scenario)
+    {
+        std::vector<Pose> poses;
+        for (const RobotSpec &r : scenario.robots)
+            poses.push_back(r.goal);
+        return poses;
+    }
+
     Scenario resolveScenario(const std::string &nameOrPath)
     {
         if (std::filesystem::is_regular_file(nameOrPath))

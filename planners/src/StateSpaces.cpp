@@ -101,13 +101,11 @@ namespace junction::planners
 
     void setCompositeStart(const Scenario &scenario, ob::State *composite)
     {
-        for (std::size_t i = 0; i < scenario.robots.size(); ++i)
-            setRobotPose(composite, i, scenario.robots[i].start);
+        setCompositePoses(composite, startPoses(scenario));
     }
 
     void setCompositeGoal(const Scenario &scenario, ob::State *composite)
     {
-        for (std::size_t i = 0; i < scenario.robots.size(); ++i)
-            setRobotPose(composite, i, scenario.robots[i].goal);
+        setCompositePoses(composite, goalPoses(scenario));
     }
 } // namespace junction::planners

@@ -1,6 +1,7 @@
 // The optimizer conformance suite: every optimizer registered by registerBuiltinOptimizers must pass
 // every check here. New built-ins are picked up automatically; plugins have their own test.
 
+#include "DeTestSupport.h"
 #include "junction/framework/ObservedProblem.h"
 #include "junction/framework/Optimizer.h"
 #include "junction/framework/Registry.h"
@@ -58,16 +59,7 @@ namespace
         CostFunction cost_;
     };
 
-    const Registry<Optimizer> &optimizers()
-    {
-        static const Registry<Optimizer> registry = []
-        {
-            Registry<Optimizer> r("optimizer");
-            registerBuiltinOptimizers(r);
-            return r;
-        }();
-        return registry;
-    }
+    using detest::optimizers;
 
     const Registry<Problem> &problems()
     {

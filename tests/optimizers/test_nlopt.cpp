@@ -1,5 +1,6 @@
 // NLopt-specific guarantees of NloptOptimizer; the generic contract is in test_conformance.cpp.
 
+#include "DeTestSupport.h"
 #include "junction/framework/ObservedProblem.h"
 #include "junction/optimizers/Builtins.h"
 
@@ -51,16 +52,7 @@ namespace
         std::size_t throwOnCall_;
     };
 
-    const Registry<Optimizer> &optimizers()
-    {
-        static const Registry<Optimizer> registry = []
-        {
-            Registry<Optimizer> r("optimizer");
-            registerBuiltinOptimizers(r);
-            return r;
-        }();
-        return registry;
-    }
+    using detest::optimizers;
 
     const std::vector<std::string> nloptNames = {"nlopt.direct-l", "nlopt.direct-l-rand", "nlopt.crs2-lm",
                                                  "nlopt.isres",    "nlopt.esch",          "nlopt.mlsl-lds",

@@ -47,22 +47,6 @@ namespace
         }
     };
 
-    std::vector<Pose> starts(const Scenario &s)
-    {
-        std::vector<Pose> p;
-        for (const auto &r : s.robots)
-            p.push_back(r.start);
-        return p;
-    }
-
-    std::vector<Pose> goals(const Scenario &s)
-    {
-        std::vector<Pose> p;
-        for (const auto &r : s.robots)
-            p.push_back(r.goal);
-        return p;
-    }
-
     /** Solves on a fresh problem definition, stopping at the first exact solution or the time limit. */
     ob::PlannerStatus solveOnce(const CentralizedProblem &problem, const ob::PlannerPtr &planner, double seconds)
     {
@@ -91,21 +75,21 @@ TEST_CASE("the centralized problem: exact start and goal, a per-robot goal regio
     const auto &si = problem.spaceInformation();
     CHECK(si->isValid(problem.start()));
     CHECK(si->isValid(problem.goal()));
-    CHECK(atPoses(problem.start(), starts(s)));
-    CHECK(atPoses(problem.goal(), goals(s)));
+    CHECK(atPoses(problem.start(), startPoses(s)));
+    CHECK(atPoses(problem.goal(), goalPoses(s)));
 
     const auto pdef = problem.setup().getProblemDefinition();
     const auto *goal = dynamic_cast<const RobotwiseGoal *>(pdef->getGoal().get());
     REQUIRE(goal != nullptr);
     CHECK(goal->getThreshold() == Approx(0.2)); // N * tolerance
     ob::ScopedState<> near(si);
-    std::vector<Pose> g = goals(s);
+    std::vector<Pose> g = goalPoses(s);
     g[0].x -= 0.05;
     g[1].y -= 0.05;
     setCompositePoses(near.get(), g);
     CHECK(goal->isSatisfied(near.get()));
     // One robot too far, although the composite distance is within the threshold.
-    g = goals(s);
+    g = goalPoses(s);
     g[0].x -= 0.15;
     setCompositePoses(near.get(), g);
     double distance = 0.0;
@@ -136,7 +120,7 @@ TEST_CASE("composite paths are completed to the exact goals and judged by the in
     const CentralizedProblem problem(s);
     const auto &si = problem.spaceInformation();
     // r1 drives east while r2 waits below the crossing, then r2 drives north.
-    const CompositePoses sequential = {starts(s), {s.robots[0].goal, s.robots[1].start}, goals(s)};
+    const CompositePoses sequential = {startPoses(s), {s.robots[0].goal, s.robots[1].start}, goalPoses(s)};
     const PathCheck ok = checkCompositePath(problem, compositePath(si, sequential));
     INFO(ok.reason);
     CHECK(ok.validated);
@@ -167,8 +151,8 @@ TEST_CASE("composite paths are completed to the exact goals and judged by the in
     swap.robots = {test::straightRobot("a", {10.0, 20.0}, {30.0, 20.0}),
                    test::straightRobot("b", {30.0, 20.0}, {10.0, 20.0})};
     const CentralizedProblem swapProblem(swap);
-    const PathCheck crash =
-        checkCompositePath(swapProblem, compositePath(swapProblem.spaceInformation(), {starts(swap), goals(swap)}));
+    const PathCheck crash = checkCompositePath(
+        swapProblem, compositePath(swapProblem.spaceInformation(), {startPoses(swap), goalPoses(swap)}));
     CHECK_FALSE(crash.validated);
     CHECK(crash.reason.find("overlap") != std::string::npos);
 }

@@ -59,6 +59,9 @@ namespace junction::planners
     Scenario loadScenario(const std::string &path);
     /** A built-in name (`paper-3`) or a path to a file. */
     Scenario resolveScenario(const std::string &nameOrPath);
+    /** Every robot's start (goal) pose, in scenario order. */
+    std::vector<Pose> startPoses(const Scenario &scenario);
+    std::vector<Pose> goalPoses(const Scenario &scenario);
     /** Built-in scenario names in suite order. */
     std::vector<std::string> builtinScenarioNames();
 

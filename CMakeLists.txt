@@ -36,8 +36,8 @@ find_package(ompl REQUIRED)  # gives OMPL_INCLUDE_DIRS / OMPL_LIBRARIES, no impo
 
 add_subdirectory(framework)
 add_subdirectory(optimizers)
-add_subdirectory(problems)
 add_subdirectory(planners)
+add_subdirectory(problems)
 add_subdirectory(cli)
 
 if(JUNCTION_BUILD_TESTS)

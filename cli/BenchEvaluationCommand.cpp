@@ -5,7 +5,7 @@
 #include "Progress.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Rng.h"
-#include "junction/planners/LatticeRoadmapProblem.h"
+#include "junction/problems/lattice/LatticeRoadmapProblem.h"
 
 #include <algorithm>
 #include <chrono>
@@ -65,7 +65,7 @@ namespace junction::cli
             {
                 const std::string spec = "lattice:scenario=" + name + (o.problem.empty() ? "" : "," + o.problem);
                 const auto created = context.problems.create(spec);
-                auto *problem = dynamic_cast<planners::LatticeRoadmapProblem *>(created.get());
+                auto *problem = dynamic_cast<problems::LatticeRoadmapProblem *>(created.get());
                 if (problem == nullptr)
                     throw UsageError("bench-eval: " + spec + " is not a lattice problem");
                 problem->setRunSeed(o.seed);
@@ -82,7 +82,7 @@ namespace junction::cli
                                                     : (d % 2 == 0 ? o.base : o.height);
                     const auto start = std::chrono::steady_clock::now();
                     const double cpuStart = threadSeconds();
-                    const planners::LatticePlan plan = problem->plan(x);
+                    const problems::LatticePlan plan = problem->plan(x);
                     const Evaluation e = problem->grade(plan);
                     cpu.push_back(threadSeconds() - cpuStart);
                     total.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

@@ -1,9 +1,11 @@
 #include "Commands.h"
 #include "Progress.h"
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/Spec.h"
 #include "junction/planners/Comparison.h"
 #include "junction/planners/ComparisonReport.h"
 #include "junction/planners/PlannerRegistry.h"
+#include "junction/planners/ReferencePlanner.h"
 
 #include <chrono>
 #include <fstream>
@@ -68,9 +70,7 @@ namespace junction::cli
         {
             if (o.listPlanners)
             {
-                for (const planners::PlannerInfo &p : planners::plannerCatalog())
-                    std::cout << std::left << std::setw(18) << p.name << (p.junction ? "[junction] " : "[ompl]     ")
-                              << p.description << "\n";
+                std::cout << listing(context.planners, false);
                 return;
             }
             if (o.scenarios.empty())
@@ -82,7 +82,7 @@ namespace junction::cli
             ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
             planners::ComparisonSettings settings;
-            settings.planners = planners::splitPlannerList(o.planners);
+            settings.planners = splitSpecList(o.planners);
             settings.timeLimit = o.time;
             settings.runs = o.runs;
             settings.memoryLimit = o.memory;
@@ -92,7 +92,7 @@ namespace junction::cli
             settings.problem.goalTolerance = o.goalTolerance;
             std::vector<planners::Scenario> scenarios;
             for (const std::string &name : o.scenarios)
-                scenarios.push_back(planners::resolveScenario(name));
+                scenarios.push_back(planners::resolveScenario(name, planners::referencePlanner()));
 
             const std::string machine = loadAverage();
             const auto started = std::chrono::steady_clock::now();
@@ -105,7 +105,7 @@ namespace junction::cli
             for (const planners::Scenario &scenario : scenarios)
             {
                 const planners::ComparisonResult result = planners::runComparison(
-                    scenario, settings, &context.optimizers,
+                    scenario, settings, context.planners, &context.optimizers,
                     [&](const std::string &planner, unsigned int run, std::size_t done, std::size_t)
                     {
                         progress.update(before + done, scenario.name + " " + planner + " run " +

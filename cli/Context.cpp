@@ -1,8 +1,9 @@
 #include "Context.h"
 
 #include "junction/optimizers/Builtins.h"
-#include "junction/planners/LatticeRoadmapProblem.h"
 #include "junction/problems/Builtins.h"
+#include "junction/problems/lattice/LatticeRoadmapProblem.h"
+#include "junction/problems/lattice/OptimizerPlanner.h"
 
 namespace junction::cli
 {
@@ -10,8 +11,14 @@ namespace junction::cli
     {
         registerBuiltinOptimizers(optimizers);
         registerBuiltinProblems(problems);
-        planners::registerPlanningProblems(problems);
+        problems::registerPlanningProblems(problems);
+        planners::registerOmplPlanners(planners);
+        planners::registerLatticePlanners(planners);
+        PluginRegistries registries{optimizers, problems};
+        registries.offer(planners);
         for (const auto &path : plugins)
-            loadPlugin(path, {optimizers, problems});
+            loadPlugin(path, registries);
+        // After the plugins, so that the optimizer planners offer their optimizers too.
+        problems::registerOptimizerPlanners(planners, optimizers);
     }
 } // namespace junction::cli

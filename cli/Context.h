@@ -1,10 +1,12 @@
 #pragma once
-// What every subcommand shares: the registries with built-ins and loaded plugins.
+// What every subcommand shares: the registries (optimizers, problems, planners) with built-ins and
+// loaded plugins.
 
 #include "junction/framework/Optimizer.h"
 #include "junction/framework/Plugin.h"
 #include "junction/framework/Problem.h"
 #include "junction/framework/Registry.h"
+#include "junction/planners/PlannerRegistry.h"
 
 #include <string>
 #include <vector>
@@ -22,6 +24,7 @@ namespace junction::cli
     {
         Registry<Optimizer> optimizers{"optimizer"};
         Registry<Problem> problems{"problem"};
+        planners::PlannerRegistry planners{"planner"};
         std::vector<std::string> plugins; // paths given with --plugin
 
         /** Registers the built-ins, then loads every plugin in `plugins`. */

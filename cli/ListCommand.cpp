@@ -1,5 +1,5 @@
 #include "Commands.h"
-#include "junction/planners/Scenario.h"
+#include "junction/planners/scenario/Scenario.h"
 
 #include <iomanip>
 #include <iostream>
@@ -28,12 +28,13 @@ namespace junction::cli
 
     Command addListCommand(CLI::App &app, Context &context)
     {
-        auto *cmd = app.add_subcommand("list", "List registered optimizers or problems, or the built-in scenarios");
+        auto *cmd =
+            app.add_subcommand("list", "List registered optimizers, problems or planners, or the built-in scenarios");
         auto what = std::make_shared<std::string>();
         auto verbose = std::make_shared<bool>(false);
-        cmd->add_option("what", *what, "optimizers | problems | scenarios")
+        cmd->add_option("what", *what, "optimizers | problems | planners | scenarios")
             ->required()
-            ->check(CLI::IsMember({"optimizers", "problems", "scenarios"}));
+            ->check(CLI::IsMember({"optimizers", "problems", "planners", "scenarios"}));
         cmd->add_flag("-v,--verbose", *verbose, "also show every parameter with its default, range and help");
         return [cmd, what, verbose, &context]
         {
@@ -41,6 +42,8 @@ namespace junction::cli
                 return;
             if (*what == "optimizers")
                 std::cout << "optimizers:\n" << listing(context.optimizers, *verbose);
+            else if (*what == "planners")
+                std::cout << "planners:\n" << listing(context.planners, *verbose);
             else if (*what == "scenarios")
                 listScenarios(*verbose);
             else

@@ -2,9 +2,10 @@
 
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Spec.h"
-#include "junction/planners/LatticeRoadmapProblem.h"
-#include "junction/planners/SolutionPictures.h"
-#include "junction/planners/Svg.h"
+#include "junction/planners/lattice/LatticePicture.h"
+#include "junction/planners/scenario/SolutionPictures.h"
+#include "junction/planners/scenario/Svg.h"
+#include "junction/problems/lattice/LatticeRoadmapProblem.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,8 +16,8 @@ namespace junction::cli
 {
     namespace
     {
-        using planners::LatticePlan;
         using planners::RobotTrajectory;
+        using problems::LatticePlan;
 
         struct Replay
         {
@@ -62,7 +63,7 @@ namespace junction::cli
         if (spec.name != "lattice" || results.optimizers.empty())
             return {};
         const auto instance = context.problems.create(spec);
-        auto *lattice = dynamic_cast<planners::LatticeRoadmapProblem *>(instance.get());
+        auto *lattice = dynamic_cast<problems::LatticeRoadmapProblem *>(instance.get());
         if (!lattice)
             return {};
         const planners::Scenario &scenario = lattice->planner().scenario();

@@ -3,9 +3,10 @@
 
 #include "Commands.h"
 #include "junction/framework/AtomicFile.h"
-#include "junction/planners/Scenario.h"
-#include "junction/planners/ScenarioJson.h"
-#include "junction/planners/Svg.h"
+#include "junction/planners/ReferencePlanner.h"
+#include "junction/planners/scenario/Scenario.h"
+#include "junction/planners/scenario/ScenarioJson.h"
+#include "junction/planners/scenario/Svg.h"
 
 #include <cmath>
 #include <iomanip>
@@ -60,7 +61,7 @@ namespace junction::cli
             if (!*cmd)
                 return;
             ompl::msg::setLogLevel(ompl::msg::LOG_WARN); // reference planning would print progress
-            const planners::Scenario s = planners::resolveScenario(o->scenario);
+            const planners::Scenario s = planners::resolveScenario(o->scenario, planners::referencePlanner());
             printSummary(s);
             if (!o->svg.empty())
             {

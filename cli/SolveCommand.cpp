@@ -5,10 +5,12 @@
 #include "Progress.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Spec.h"
-#include "junction/planners/LatticeRoadmapProblem.h"
-#include "junction/planners/ScenarioJson.h"
-#include "junction/planners/Solution.h"
-#include "junction/planners/SolutionPictures.h"
+#include "junction/planners/ReferencePlanner.h"
+#include "junction/planners/lattice/LatticePicture.h"
+#include "junction/planners/scenario/ScenarioJson.h"
+#include "junction/planners/scenario/Solution.h"
+#include "junction/planners/scenario/SolutionPictures.h"
+#include "junction/problems/lattice/LatticeRoadmapProblem.h"
 
 #include <filesystem>
 #include <iomanip>
@@ -42,11 +44,11 @@ namespace junction::cli
 
         void run(const SolveOptions &o, Context &context)
         {
-            const planners::Scenario scenario = planners::resolveScenario(o.scenario);
+            const planners::Scenario scenario = planners::resolveScenario(o.scenario, planners::referencePlanner());
             ParamSet params = context.problems.parameters("lattice");
             if (!o.problem.empty())
                 params.setAll(parseSpec("lattice:" + o.problem).params);
-            planners::LatticeRoadmapProblem problem(scenario, params);
+            problems::LatticeRoadmapProblem problem(scenario, params);
             const auto optimizer = context.optimizers.create(o.optimizer);
             problem.setRunSeed(o.seed);
 
@@ -90,7 +92,7 @@ namespace junction::cli
             }
 
             // The best x again, with the evaluation's seed: the same plan, now with its trajectories.
-            const planners::LatticePlan plan = problem.plan(result.x);
+            const problems::LatticePlan plan = problem.plan(result.x);
             const Evaluation evaluation = problem.grade(plan);
             if (!plan.solved || evaluation.cost != result.cost)
                 throw std::logic_error("re-planning the best x did not reproduce its evaluation (cost " +

@@ -1,7 +1,7 @@
 #include "Commands.h"
 #include "Progress.h"
 #include "junction/framework/StudyRunner.h"
-#include "junction/planners/Scenario.h"
+#include "junction/planners/scenario/Scenario.h"
 
 #include <iomanip>
 #include <iostream>

@@ -1,7 +1,7 @@
 // junction validate: re-checks a solution.json with the independent validator.
 
 #include "Commands.h"
-#include "junction/planners/Solution.h"
+#include "junction/planners/scenario/Solution.h"
 
 #include <iomanip>
 #include <iostream>

@@ -1,9 +1,9 @@
-# Planners: scenarios, geometry, the OMPL layer, lattice roadmaps, dRRT*, trajectories, validator and
-# the lattice-roadmap problem. The only part that includes OMPL.
+# The scenario and lattice layers need no OMPL; they are libraries of their own below this one.
+add_subdirectory(scenario)
+add_subdirectory(lattice)
+
+# Planners: OMPL state spaces and checkers of a scenario, the one centralized problem every planner
+# plans on, dRRT*, prioritized planning, reference paths, the planner registry and the comparison.
 junction_add_part(planners
-  PUBLIC_LIBS junction::problems junction::framework ${OMPL_LIBRARIES} Boost::filesystem
-  PRIVATE_LIBS yaml-cpp nlohmann_json::nlohmann_json)
+  PUBLIC_LIBS junction::lattice junction::scenario junction::framework ${OMPL_LIBRARIES} Boost::filesystem)
 target_include_directories(junction_planners SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_compile_definitions(junction_planners PRIVATE JUNCTION_SCENARIO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
-  JUNCTION_SCENARIO_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/junction/scenarios")
-install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/junction/scenarios OPTIONAL)

@@ -16,7 +16,7 @@ namespace junction
         }
     } // namespace
 
-    void loadPlugin(const std::string &path, PluginRegistries registries)
+    void loadPlugin(const std::string &path, const PluginRegistries &registries)
     {
         const std::string where = "plugin '" + path + "'";
         if (!std::filesystem::exists(path))
@@ -40,6 +40,15 @@ namespace junction
         optimizers.setLibrary(library);
         problems.setLibrary(library);
         PluginRegistries staging{optimizers, problems};
+        std::vector<std::shared_ptr<void>> stagedOffers;
+        for (const PluginRegistries::Offer &o : registries.offers())
+        {
+            stagedOffers.push_back(o.stage(o.registry));
+            o.setLibrary(stagedOffers.back().get(), library);
+            PluginRegistries::Offer staged = o;
+            staged.registry = stagedOffers.back().get();
+            staging.addOffer(std::move(staged));
+        }
         PluginStatus status;
         try
         {
@@ -58,6 +67,9 @@ namespace junction
 
         optimizers.setLibrary(nullptr);
         problems.setLibrary(nullptr);
+        const auto &offers = registries.offers();
+        for (std::size_t k = 0; k < offers.size(); ++k)
+            offers[k].setLibrary(stagedOffers[k].get(), nullptr);
         try
         {
             for (const auto *e : optimizers.entries())
@@ -66,8 +78,12 @@ namespace junction
             for (const auto *e : problems.entries())
                 if (registries.problems.contains(e->name))
                     throw RegistryError(registries.problems.kind() + " '" + e->name + "' is already registered");
+            for (std::size_t k = 0; k < offers.size(); ++k)
+                offers[k].checkMerge(offers[k].registry, stagedOffers[k].get());
             registries.optimizers.merge(std::move(optimizers));
             registries.problems.merge(std::move(problems));
+            for (std::size_t k = 0; k < offers.size(); ++k)
+                offers[k].merge(offers[k].registry, stagedOffers[k].get());
         }
         catch (const RegistryError &e)
         {

@@ -96,4 +96,30 @@ namespace junction
             out += (i == 0 ? ":" : ",") + spec.params[i].first + "=" + spec.params[i].second;
         return out;
     }
+
+    std::vector<std::string> splitSpecList(const std::string &list)
+    {
+        std::vector<std::string> out;
+        std::size_t pos = 0;
+        while (true)
+        {
+            const auto comma = list.find(',', pos);
+            std::string item = list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+            const auto b = item.find_first_not_of(" \t");
+            item = b == std::string::npos ? std::string() : item.substr(b, item.find_last_not_of(" \t") - b + 1);
+            if (item.empty())
+                throw ParamError("empty entry in the list '" + list + "'");
+            const bool continues = item.find('=') != std::string::npos && item.find(':') == std::string::npos;
+            if (continues && out.empty())
+                throw ParamError("'" + item + "' in the list '" + list + "' is a parameter without a name before it");
+            if (continues)
+                out.back() += "," + item;
+            else
+                out.push_back(item);
+            if (comma == std::string::npos)
+                break;
+            pos = comma + 1;
+        }
+        return out;
+    }
 } // namespace junction

@@ -1,8 +1,8 @@
 #include "junction/planners/Comparison.h"
 
 #include "junction/framework/Rng.h"
-#include "junction/planners/PlannerRegistry.h"
 #include "junction/planners/PrioritizedPlanner.h"
+#include "junction/planners/scenario/PlanningError.h"
 
 #include <chrono>
 #include <cmath>
@@ -61,24 +61,25 @@ namespace junction::planners
     } // namespace
 
     ComparisonResult runComparison(const Scenario &scenario, const ComparisonSettings &settings,
-                                   const Registry<Optimizer> *optimizers, const ComparisonProgress &progress)
+                                   const PlannerRegistry &registry, const Registry<Optimizer> *optimizers,
+                                   const ComparisonProgress &progress)
     {
         if (settings.planners.empty())
-            throw std::invalid_argument("compare: no planners given");
+            throw PlanningError("compare: no planners given");
         if (!(settings.timeLimit > 0.0))
-            throw std::invalid_argument("compare: the time limit must be positive");
+            throw PlanningError("compare: the time limit must be positive");
         if (settings.runs == 0)
-            throw std::invalid_argument("compare: at least one run per planner");
+            throw PlanningError("compare: at least one run per planner");
         CentralizedProblem problem(scenario, settings.problem);
         const PlannerContext context{&problem, optimizers};
         std::vector<ob::PlannerPtr> planners;
         std::set<std::string> names;
         for (const std::string &spec : settings.planners)
         {
-            planners.push_back(allocatePlanner(spec, context));
+            planners.push_back(allocatePlanner(registry, spec, context));
             if (!names.insert(planners.back()->getName()).second)
-                throw std::invalid_argument("compare: planner '" + planners.back()->getName() +
-                                            "' is given twice; runs of one name would be merged");
+                throw PlanningError("compare: planner '" + planners.back()->getName() +
+                                    "' is given twice; runs of one name would be merged");
         }
 
         ot::Benchmark benchmark(problem.setup(), scenario.name);

@@ -1,5 +1,7 @@
 #include "junction/planners/DrrtStar.h"
+
 #include "junction/planners/StateSpaces.h"
+#include "junction/planners/scenario/PlanningError.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,10 +51,10 @@ namespace junction::planners
       , bestCost_(std::numeric_limits<double>::infinity())
     {
         if (robots_.size() != robotCount_ || robotCount_ == 0)
-            throw std::invalid_argument("dRRT*: needs one roadmap per robot and at least one robot");
+            throw PlanningError("dRRT*: needs one roadmap per robot and at least one robot");
         const auto *compound = si->getStateSpace()->as<ob::CompoundStateSpace>();
         if (!si->getStateSpace()->isCompound() || compound->getSubspaceCount() != robotCount_)
-            throw std::invalid_argument("dRRT*: the state space must be a compound of one SE2 space per robot");
+            throw PlanningError("dRRT*: the state space must be a compound of one SE2 space per robot");
         motions_.resize(robotCount_);
         specs_.optimizingPaths = true;
         specs_.directed = true;
@@ -81,14 +83,14 @@ namespace junction::planners
     void DrrtStar::setGoalBias(double bias)
     {
         if (!(bias >= 0.0 && bias <= 1.0))
-            throw std::invalid_argument("dRRT*: goal_bias must be in [0, 1]");
+            throw PlanningError("dRRT*: goal_bias must be in [0, 1]");
         goalBias_ = bias;
     }
 
     void DrrtStar::setMaxStep(double maxStep)
     {
         if (!(maxStep > 0.0))
-            throw std::invalid_argument("dRRT*: max_step must be positive");
+            throw PlanningError("dRRT*: max_step must be positive");
         maxStep_ = maxStep;
         conflicts_.reset();
     }

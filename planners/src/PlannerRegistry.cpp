@@ -1,11 +1,12 @@
 #include "junction/planners/PlannerRegistry.h"
 
 #include "junction/framework/Spec.h"
-#include "junction/planners/DefaultLattices.h"
 #include "junction/planners/DrrtStar.h"
-#include "junction/planners/OptimizerPlanner.h"
 #include "junction/planners/PrioritizedPlanner.h"
+#include "junction/planners/lattice/DefaultLattices.h"
+#include "junction/planners/scenario/PlanningError.h"
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <ompl/geometric/planners/est/BiEST.h>
@@ -41,6 +42,7 @@
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
+#include <ompl/util/Console.h>
 #include <sstream>
 #include <stdexcept>
 
@@ -91,299 +93,312 @@ namespace junction::planners
             }
         };
 
-        /** Parameters a Junction allocator takes out of the spec before the rest goes to OMPL. */
-        class Options
+        /** A space information on which planners can be constructed to read their parameters. */
+        const ob::SpaceInformationPtr &schemaSpace()
+        {
+            static const ob::SpaceInformationPtr si = []
+            {
+                auto space = std::make_shared<ob::SE2StateSpace>();
+                ob::RealVectorBounds bounds(2);
+                bounds.setLow(0.0);
+                bounds.setHigh(1.0);
+                space->setBounds(bounds);
+                return std::make_shared<ob::SpaceInformation>(space);
+            }();
+            return si;
+        }
+
+        /** OMPL's planner P with the values of its declared parameters. */
+        template <class P> class OmplPlannerFactory : public PlannerFactory
         {
         public:
-            Options(std::string planner, ParamValues values)
-              : planner_(std::move(planner))
-              , values_(std::move(values))
+            using PlannerFactory::PlannerFactory;
+
+            static ParamSet parameters()
             {
+                return omplParameters(P(schemaSpace()).params());
             }
 
-            bool take(const std::string &key, std::string &value)
+            ob::PlannerPtr allocate(const PlannerContext &context) const override
             {
-                for (auto it = values_.begin(); it != values_.end(); ++it)
-                    if (it->first == key)
-                    {
-                        value = it->second;
-                        values_.erase(it);
-                        return true;
-                    }
-                return false;
+                auto planner = std::make_shared<P>(context.problem->spaceInformation());
+                applyOmplParameters(*planner, params_);
+                return planner;
+            }
+        };
+
+        template <class P> void addOmpl(PlannerRegistry &registry, const std::string &name, std::string description)
+        {
+            registry.add<OmplPlannerFactory<P>>(name, std::move(description));
+        }
+
+        void declareLattice(ParamSet &p)
+        {
+            p.declareReal("base", defaultLatticeBase, 0.05, 1000.0, "lattice base b of every robot");
+            p.declareReal("height", defaultLatticeHeight, 0.01, 1000.0, "lattice height h of every robot");
+        }
+
+        std::vector<std::unique_ptr<LatticeRoadmap>> lattices(const PlannerContext &c, const ParamSet &p)
+        {
+            return buildLattices(c.problem->scenario(), *c.problem->map(), p.real("base"), p.real("height"),
+                                 c.problem->settings().maxStep);
+        }
+
+        /** A Junction planner P on default lattices: base and height, then P's own OMPL parameters
+            (max_step is the problem's, so it is not offered). */
+        template <class P> class LatticePlannerFactory : public PlannerFactory
+        {
+        public:
+            using PlannerFactory::PlannerFactory;
+
+            static ParamSet parameters()
+            {
+                ParamSet p;
+                declareLattice(p);
+                const CentralizedProblem &schema = *schemaProblem();
+                const ParamSet own =
+                    omplParameters(make(schema, buildLattices(schema.scenario(), *schema.map(), defaultLatticeBase,
+                                                              defaultLatticeHeight, schema.settings().maxStep))
+                                       ->params());
+                for (const ParamSpec &spec : own.specs())
+                    if (spec.name != "max_step")
+                        p.declare(spec);
+                return p;
             }
 
-            double positive(const std::string &key, double fallback)
+            ob::PlannerPtr allocate(const PlannerContext &context) const override
             {
-                std::string text;
-                if (!take(key, text))
-                    return fallback;
-                std::size_t used = 0;
-                double v = 0.0;
-                try
-                {
-                    v = std::stod(text, &used);
-                }
-                catch (const std::exception &)
-                {
-                    used = 0;
-                }
-                if (used != text.size() || !(v > 0.0))
-                    throw std::invalid_argument("planner " + planner_ + ": " + key +
-                                                " must be a positive number, not '" + text + "'");
-                return v;
-            }
-
-            /** Removes and returns every key that starts with prefix, without the prefix. */
-            ParamValues takePrefixed(const std::string &prefix)
-            {
-                ParamValues out;
-                for (auto it = values_.begin(); it != values_.end();)
-                    if (it->first.rfind(prefix, 0) == 0)
-                    {
-                        out.emplace_back(it->first.substr(prefix.size()), it->second);
-                        it = values_.erase(it);
-                    }
-                    else
-                        ++it;
-                return out;
-            }
-
-            ParamValues &rest()
-            {
-                return values_;
+                ParamSet latticeParams;
+                declareLattice(latticeParams);
+                latticeParams.set("base", params_.text("base"));
+                latticeParams.set("height", params_.text("height"));
+                auto planner = make(*context.problem, lattices(context, latticeParams));
+                applyOmplParameters(*planner, params_);
+                planner->setName(params_.owner());
+                return planner;
             }
 
         private:
-            std::string planner_;
-            ParamValues values_;
-        };
-
-        using Allocator = std::function<ob::PlannerPtr(const PlannerContext &, Options &)>;
-
-        struct Entry
-        {
-            PlannerInfo info;
-            Allocator allocate;
-        };
-
-        template <class P> Entry omplPlanner(const std::string &name, const std::string &description)
-        {
-            return {{name, description, false}, [](const PlannerContext &c, Options &) {
-                        return std::make_shared<P>(c.problem->spaceInformation());
-                    }};
-        }
-
-        std::vector<std::unique_ptr<LatticeRoadmap>> lattices(const PlannerContext &c, Options &o)
-        {
-            const double base = o.positive("base", defaultLatticeBase);
-            const double height = o.positive("height", defaultLatticeHeight);
-            return buildLattices(c.problem->scenario(), *c.problem->map(), base, height, c.problem->settings().maxStep);
-        }
-
-        std::string formatNumber(double v)
-        {
-            std::ostringstream out;
-            out << v;
-            return out.str();
-        }
-
-        ob::PlannerPtr optimizerPlanner(const PlannerContext &c, Options &o, const std::string &defaultOptimizer)
-        {
-            if (c.optimizers == nullptr)
-                throw std::invalid_argument("optimizer planners need the optimizer registry");
-            Spec optimizer{defaultOptimizer, {}};
-            o.take("optimizer", optimizer.name);
-            optimizer.params = o.takePrefixed("optimizer.");
-            ParamSet problem = LatticeRoadmapProblem::parameters();
-            problem.setOwner("lattice");
-            problem.set("max_step", formatNumber(c.problem->settings().maxStep));
-            std::vector<std::string> keys;
-            for (const ParamSpec &p : problem.specs())
-                if (p.name != "scenario")
-                    keys.push_back(p.name);
-            for (const std::string &key : keys)
+            static const CentralizedProblem *schemaProblem()
             {
-                std::string value;
-                if (o.take(key, value))
-                    problem.set(key, value);
-            }
-            return std::make_shared<OptimizerPlanner>(c.problem->spaceInformation(), c.problem->scenario(),
-                                                      c.optimizers->create(optimizer), problem);
-        }
-
-        const std::vector<Entry> &entries()
-        {
-            static const std::vector<Entry> table = []
-            {
-                std::vector<Entry> t = {
-                    omplPlanner<og::RRTConnect>("RRTConnect", "bidirectional RRT (Kuffner, LaValle 2000)"),
-                    omplPlanner<og::RRT>("RRT", "rapidly-exploring random tree (LaValle 1998)"),
-                    omplPlanner<og::RRTstar>("RRTstar", "asymptotically optimal RRT (Karaman, Frazzoli 2011)"),
-                    omplPlanner<og::InformedRRTstar>("InformedRRTstar",
-                                                     "RRT* with informed sampling (Gammell et al. 2014)"),
-                    omplPlanner<og::SORRTstar>("SORRTstar", "sorted informed RRT* (Gammell et al. 2018)"),
-                    omplPlanner<og::RRTsharp>("RRTsharp", "RRT# (Arslan, Tsiotras 2013)"),
-                    omplPlanner<og::RRTXstatic>("RRTXstatic", "RRTX for static environments (Otte, Frazzoli 2016)"),
-                    omplPlanner<og::LazyRRT>("LazyRRT", "RRT with lazy collision checking"),
-                    omplPlanner<og::TRRT>("TRRT", "transition-based RRT (Jaillet et al. 2010)"),
-                    omplPlanner<og::BiTRRT>("BiTRRT", "bidirectional T-RRT (Devaurs et al. 2013)"),
-                    omplPlanner<og::LBTRRT>("LBTRRT", "lower-bound tree RRT (Salzman, Halperin 2014)"),
-                    omplPlanner<og::LazyLBTRRT>("LazyLBTRRT", "lazy LBT-RRT"),
-                    omplPlanner<WithoutGraphProgress<og::BITstar>>("BITstar",
-                                                                   "batch informed trees (Gammell et al. 2015)"),
-                    omplPlanner<WithoutGraphProgress<og::ABITstar>>("ABITstar", "advanced BIT* (Strub, Gammell 2020)"),
-                    omplPlanner<og::AITstar>("AITstar", "adaptively informed trees (Strub, Gammell 2020)"),
-                    omplPlanner<og::PRM>("PRM", "probabilistic roadmap (Kavraki et al. 1996)"),
-                    omplPlanner<og::PRMstar>("PRMstar", "asymptotically optimal PRM (Karaman, Frazzoli 2011)"),
-                    omplPlanner<og::LazyPRM>("LazyPRM", "PRM with lazy collision checking (Bohlin, Kavraki 2000)"),
-                    omplPlanner<og::LazyPRMstar>("LazyPRMstar", "asymptotically optimal lazy PRM"),
-                    omplPlanner<og::SPARS>("SPARS", "sparse roadmap spanner (Dobson, Bekris 2012)"),
-                    omplPlanner<og::SPARStwo>("SPARStwo", "SPARS2 (Dobson, Bekris 2013)"),
-                    omplPlanner<og::FMT>("FMT", "fast marching tree (Janson et al. 2015)"),
-                    omplPlanner<og::BFMT>("BFMT", "bidirectional FMT* (Starek et al. 2015)"),
-                    omplPlanner<og::EST>("EST", "expansive space trees (Hsu et al. 1997)"),
-                    omplPlanner<og::BiEST>("BiEST", "bidirectional EST"),
-                    omplPlanner<og::ProjEST>("ProjEST", "EST on a projection (robots' xy)"),
-                    omplPlanner<og::KPIECE1>("KPIECE1", "KPIECE on a projection (Sucan, Kavraki 2009)"),
-                    omplPlanner<og::BKPIECE1>("BKPIECE1", "bidirectional KPIECE"),
-                    omplPlanner<og::LBKPIECE1>("LBKPIECE1", "lazy bidirectional KPIECE"),
-                    omplPlanner<og::SBL>("SBL", "single-query bidirectional lazy planner (Sanchez, Latombe 2003)"),
-                    omplPlanner<og::STRIDE>("STRIDE", "search tree with resolution-independent density estimation"),
-                    omplPlanner<og::PDST>("PDST", "path-directed subdivision tree (Ladd, Kavraki 2004)"),
-                    omplPlanner<og::SST>("SST", "stable sparse RRT (Li, Littlefield, Bekris 2016)"),
-                };
-                t.push_back({{"dRRT*", "dRRT* on the tensor product of default lattice roadmaps (base, height)", true},
-                             [](const PlannerContext &c, Options &o) -> ob::PlannerPtr
-                             {
-                                 auto p = std::make_shared<LatticeDrrtStar>(c.problem->spaceInformation(),
-                                                                            c.problem->scenario(), lattices(c, o));
-                                 p->setIterations(100000000); // the time limit ends the run
-                                 p->setMaxStep(c.problem->settings().maxStep);
-                                 return p;
-                             }});
-                t.push_back({{"OptimizerPlanner",
-                              "an optimizer over the lattices x = (b_i, h_i), dRRT* per evaluation "
-                              "(optimizer=rades, optimizer.<key>=..., fes=300)",
-                              true},
-                             [](const PlannerContext &c, Options &o) { return optimizerPlanner(c, o, "rades"); }});
-                t.push_back({{"RADES+dRRT*", "the paper's pipeline: OptimizerPlanner with optimizer=rades", true},
-                             [](const PlannerContext &c, Options &o) { return optimizerPlanner(c, o, "rades"); }});
-                const Allocator pp = [](const PlannerContext &c, Options &o) -> ob::PlannerPtr
+                // One robot on an empty map: enough for P to declare its parameters.
+                static const CentralizedProblem problem = []
                 {
-                    auto p = std::make_shared<PrioritizedPlanner>(c.problem->spaceInformation(), c.problem->scenario(),
-                                                                  lattices(c, o));
-                    p->setMaxStep(c.problem->settings().maxStep);
-                    return p;
-                };
-                t.push_back(
-                    {{"PP", "prioritized planning on default lattices with waiting (order=scenario|longest)", true},
-                     pp});
-                t.push_back({{"prioritized", "the same as PP", true}, pp});
-                return t;
-            }();
-            return table;
+                    Scenario s;
+                    s.name = "schema";
+                    s.map.width = s.map.height = 10.0;
+                    RobotSpec r;
+                    r.id = "r";
+                    r.start = {2.0, 5.0, 0.0};
+                    r.goal = {8.0, 5.0, 0.0};
+                    r.reference = {{2.0, 5.0}, {8.0, 5.0}};
+                    s.robots = {r};
+                    return CentralizedProblem(s);
+                }();
+                return &problem;
+            }
+
+            static std::shared_ptr<P> make(const CentralizedProblem &problem,
+                                           std::vector<std::unique_ptr<LatticeRoadmap>> lattices)
+            {
+                std::shared_ptr<P> planner;
+                if constexpr (std::is_same_v<P, LatticeDrrtStar>)
+                {
+                    planner = std::make_shared<P>(problem.spaceInformation(), problem.scenario(), std::move(lattices));
+                    planner->setIterations(100000000); // the time limit ends the run
+                }
+                else
+                    planner = std::make_shared<P>(problem.spaceInformation(), problem.scenario(), std::move(lattices));
+                planner->setMaxStep(problem.settings().maxStep);
+                return planner;
+            }
+        };
+
+        /** Numbers of an OMPL range suggestion "lo:step:hi" (or "lo,hi"). */
+        std::vector<double> suggestionNumbers(const std::string &suggestion)
+        {
+            std::vector<double> out;
+            std::string item;
+            std::stringstream in(suggestion);
+            while (std::getline(in, item, suggestion.find(':') != std::string::npos ? ':' : ','))
+            {
+                std::size_t used = 0;
+                try
+                {
+                    out.push_back(std::stod(item, &used));
+                }
+                catch (const std::exception &)
+                {
+                    return {};
+                }
+                if (used != item.size())
+                    return {};
+            }
+            return out;
+        }
+
+        bool isInteger(const std::string &text)
+        {
+            if (text.empty())
+                return false;
+            std::size_t i = text[0] == '-' ? 1 : 0;
+            return i < text.size() && text.find_first_not_of("0123456789", i) == std::string::npos;
         }
     } // namespace
 
-    const std::vector<PlannerInfo> &plannerCatalog()
+    ParamSet omplParameters(const ob::ParamSet &params)
     {
-        static const std::vector<PlannerInfo> catalog = []
+        // Reading a value runs the planner's getter; some warn about deprecated options.
+        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        struct Restore
         {
-            std::vector<PlannerInfo> out;
-            for (const Entry &e : entries())
-                out.push_back(e.info);
-            return out;
-        }();
-        return catalog;
-    }
-
-    ob::PlannerPtr allocatePlanner(const std::string &text, const PlannerContext &context)
-    {
-        if (context.problem == nullptr)
-            throw std::invalid_argument("allocatePlanner: no problem");
-        const Spec spec = parseSpec(text);
-        const Entry *entry = nullptr;
-        for (const Entry &e : entries())
-            if (e.info.name == spec.name)
-                entry = &e;
-        if (entry == nullptr)
-        {
-            std::string known;
-            for (const Entry &e : entries())
-                known += (known.empty() ? "" : ", ") + e.info.name;
-            throw std::invalid_argument("unknown planner '" + spec.name + "'; known: " + known);
-        }
-        Options options(spec.name, spec.params);
-        ob::PlannerPtr planner = entry->allocate(context, options);
-        for (const auto &[key, value] : options.rest())
-        {
-            if (!planner->params().hasParam(key))
+            ompl::msg::LogLevel level;
+            ~Restore()
             {
-                std::vector<std::string> names;
-                planner->params().getParamNames(names);
-                std::string known;
-                for (const std::string &n : names)
-                    known += (known.empty() ? "" : ", ") + n;
-                throw std::invalid_argument("planner " + spec.name + ": unknown parameter '" + key +
-                                            "'; known: " + (known.empty() ? "none" : known));
+                ompl::msg::setLogLevel(level);
             }
-            bool accepted = false;
-            try
-            {
-                accepted = planner->params().setParam(key, value);
-            }
-            catch (const std::exception &e)
-            {
-                throw std::invalid_argument("planner " + spec.name + ": parameter " + key + "=" + value + ": " +
-                                            e.what());
-            }
-            if (!accepted)
-                throw std::invalid_argument("planner " + spec.name + ": invalid value '" + value + "' for parameter " +
-                                            key + " (range " + planner->params()[key].getRangeSuggestion() + ")");
-        }
-        if (!spec.params.empty())
-            planner->setName(text);
-        else if (entry->info.junction)
-            planner->setName(spec.name); // presets and aliases keep the name they were asked by
-        return planner;
-    }
-
-    std::vector<std::string> splitPlannerList(const std::string &list)
-    {
-        std::vector<std::string> out;
-        std::size_t pos = 0;
-        while (pos <= list.size())
+        } restore{level};
+        ParamSet out;
+        std::vector<std::string> names;
+        params.getParamNames(names);
+        for (const std::string &name : names)
         {
-            const auto comma = list.find(',', pos);
-            std::string item = list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-            const auto b = item.find_first_not_of(" \t");
-            item = b == std::string::npos ? std::string() : item.substr(b, item.find_last_not_of(" \t") - b + 1);
-            if (!item.empty())
+            const ob::GenericParamPtr &param = params.getParams().at(name);
+            const std::string value = param->getValue();
+            const std::string suggestion = param->getRangeSuggestion();
+            const std::string help = "OMPL parameter" + (suggestion.empty() ? "" : " (suggested " + suggestion + ")");
+            const std::vector<double> numbers = suggestionNumbers(suggestion);
+            if (suggestion == "0,1")
+                out.declareBoolean(name, value == "1", help);
+            else if (numbers.empty() && suggestion.find(',') != std::string::npos)
             {
-                const bool continues = item.find('=') != std::string::npos && item.find(':') == std::string::npos;
-                if (continues && !out.empty())
-                    out.back() += "," + item;
+                std::vector<std::string> choices;
+                std::string item;
+                std::stringstream in(suggestion);
+                while (std::getline(in, item, ','))
+                    choices.push_back(item);
+                out.declareChoice(name, value, choices, help);
+            }
+            else
+            {
+                double lo = -1e12, hi = 1e12;
+                if (numbers.size() >= 2)
+                {
+                    lo = numbers.front();
+                    hi = numbers.back();
+                }
+                const bool integer = isInteger(value) && suggestion.find('.') == std::string::npos;
+                double v = 0.0;
+                try
+                {
+                    v = std::stod(value);
+                }
+                catch (const std::exception &)
+                {
+                    continue; // not a number: not offered
+                }
+                if (!std::isfinite(v))
+                    continue;         // e.g. cost_threshold=inf: ParamSet holds finite numbers only, OMPL keeps its own
+                lo = std::min(lo, v); // a default outside its own suggestion stays allowed
+                hi = std::max(hi, v);
+                if (integer)
+                    out.declareInteger(name, std::llround(v), std::llround(std::ceil(lo)), std::llround(std::floor(hi)),
+                                       help);
                 else
-                    out.push_back(item);
+                    out.declareReal(name, v, lo, hi, help);
             }
-            if (comma == std::string::npos)
-                break;
-            pos = comma + 1;
         }
         return out;
     }
 
+    void applyOmplParameters(ob::Planner &planner, const ParamSet &params)
+    {
+        ob::ParamSet &own = planner.params();
+        for (const ParamSpec &spec : params.specs())
+        {
+            if (!own.hasParam(spec.name))
+                continue;
+            const std::string current = own[spec.name].getValue();
+            std::string value = params.text(spec.name);
+            if (spec.type == ParamType::Boolean)
+                value = params.boolean(spec.name) ? "1" : "0";
+            else if (spec.type == ParamType::Real || spec.type == ParamType::Integer)
+            {
+                if (std::stod(current) == params.real(spec.name))
+                    continue; // unchanged: OMPL keeps its own value and formatting
+            }
+            if (value == current)
+                continue;
+            if (!own.setParam(spec.name, value))
+                throw ParamError(params.owner() + ": OMPL refused " + spec.name + "=" + value);
+        }
+    }
+
+    void registerOmplPlanners(PlannerRegistry &r)
+    {
+        addOmpl<og::RRTConnect>(r, "RRTConnect", "bidirectional RRT (Kuffner, LaValle 2000)");
+        addOmpl<og::RRT>(r, "RRT", "rapidly-exploring random tree (LaValle 1998)");
+        addOmpl<og::RRTstar>(r, "RRTstar", "asymptotically optimal RRT (Karaman, Frazzoli 2011)");
+        addOmpl<og::InformedRRTstar>(r, "InformedRRTstar", "RRT* with informed sampling (Gammell et al. 2014)");
+        addOmpl<og::SORRTstar>(r, "SORRTstar", "sorted informed RRT* (Gammell et al. 2018)");
+        addOmpl<og::RRTsharp>(r, "RRTsharp", "RRT# (Arslan, Tsiotras 2013)");
+        addOmpl<og::RRTXstatic>(r, "RRTXstatic", "RRTX for static environments (Otte, Frazzoli 2016)");
+        addOmpl<og::LazyRRT>(r, "LazyRRT", "RRT with lazy collision checking");
+        addOmpl<og::TRRT>(r, "TRRT", "transition-based RRT (Jaillet et al. 2010)");
+        addOmpl<og::BiTRRT>(r, "BiTRRT", "bidirectional T-RRT (Devaurs et al. 2013)");
+        addOmpl<og::LBTRRT>(r, "LBTRRT", "lower-bound tree RRT (Salzman, Halperin 2014)");
+        addOmpl<og::LazyLBTRRT>(r, "LazyLBTRRT", "lazy LBT-RRT");
+        addOmpl<WithoutGraphProgress<og::BITstar>>(r, "BITstar", "batch informed trees (Gammell et al. 2015)");
+        addOmpl<WithoutGraphProgress<og::ABITstar>>(r, "ABITstar", "advanced BIT* (Strub, Gammell 2020)");
+        addOmpl<og::AITstar>(r, "AITstar", "adaptively informed trees (Strub, Gammell 2020)");
+        addOmpl<og::PRM>(r, "PRM", "probabilistic roadmap (Kavraki et al. 1996)");
+        addOmpl<og::PRMstar>(r, "PRMstar", "asymptotically optimal PRM (Karaman, Frazzoli 2011)");
+        addOmpl<og::LazyPRM>(r, "LazyPRM", "PRM with lazy collision checking (Bohlin, Kavraki 2000)");
+        addOmpl<og::LazyPRMstar>(r, "LazyPRMstar", "asymptotically optimal lazy PRM");
+        addOmpl<og::SPARS>(r, "SPARS", "sparse roadmap spanner (Dobson, Bekris 2012)");
+        addOmpl<og::SPARStwo>(r, "SPARStwo", "SPARS2 (Dobson, Bekris 2013)");
+        addOmpl<og::FMT>(r, "FMT", "fast marching tree (Janson et al. 2015)");
+        addOmpl<og::BFMT>(r, "BFMT", "bidirectional FMT* (Starek et al. 2015)");
+        addOmpl<og::EST>(r, "EST", "expansive space trees (Hsu et al. 1997)");
+        addOmpl<og::BiEST>(r, "BiEST", "bidirectional EST");
+        addOmpl<og::ProjEST>(r, "ProjEST", "EST on a projection (robots' xy)");
+        addOmpl<og::KPIECE1>(r, "KPIECE1", "KPIECE on a projection (Sucan, Kavraki 2009)");
+        addOmpl<og::BKPIECE1>(r, "BKPIECE1", "bidirectional KPIECE");
+        addOmpl<og::LBKPIECE1>(r, "LBKPIECE1", "lazy bidirectional KPIECE");
+        addOmpl<og::SBL>(r, "SBL", "single-query bidirectional lazy planner (Sanchez, Latombe 2003)");
+        addOmpl<og::STRIDE>(r, "STRIDE", "search tree with resolution-independent density estimation");
+        addOmpl<og::PDST>(r, "PDST", "path-directed subdivision tree (Ladd, Kavraki 2004)");
+        addOmpl<og::SST>(r, "SST", "stable sparse RRT (Li, Littlefield, Bekris 2016)");
+    }
+
+    void registerLatticePlanners(PlannerRegistry &r)
+    {
+        r.add<LatticePlannerFactory<LatticeDrrtStar>>(
+            "dRRT*", "[junction] dRRT* on the tensor product of default lattice roadmaps (base, height)");
+        r.add<LatticePlannerFactory<PrioritizedPlanner>>(
+            "PP", "[junction] prioritized planning on default lattices with waiting (order=scenario|longest)");
+        r.add<LatticePlannerFactory<PrioritizedPlanner>>("prioritized", "[junction] the same as PP");
+    }
+
+    ob::PlannerPtr allocatePlanner(const PlannerRegistry &registry, const std::string &text,
+                                   const PlannerContext &context)
+    {
+        if (context.problem == nullptr)
+            throw PlanningError("allocatePlanner: no problem");
+        const Spec spec = parseSpec(text);
+        const std::shared_ptr<PlannerFactory> factory = registry.create(spec);
+        ob::PlannerPtr planner = factory->allocate(context);
+        if (!spec.params.empty())
+            planner->setName(text);
+        return planner;
+    }
+
     bool seedPlanner(ob::Planner &planner, std::uint64_t seed)
     {
-        if (auto *d = dynamic_cast<DrrtStar *>(&planner))
+        if (auto *seeded = dynamic_cast<SeededPlanner *>(&planner))
         {
-            d->setSeed(seed);
-            return true;
-        }
-        if (auto *o = dynamic_cast<OptimizerPlanner *>(&planner))
-        {
-            o->setSeed(seed);
+            seeded->setSeed(seed);
             return true;
         }
         return false;

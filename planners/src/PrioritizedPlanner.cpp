@@ -1,6 +1,7 @@
 #include "junction/planners/PrioritizedPlanner.h"
 
-#include "junction/planners/CentralizedPlanning.h"
+#include "junction/planners/CentralizedProblem.h"
+#include "junction/planners/scenario/PlanningError.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,11 +70,10 @@ namespace junction::planners
       , lattices_(std::move(lattices))
     {
         if (lattices_.size() != scenario_.robots.size() || lattices_.empty())
-            throw std::invalid_argument("prioritized planning: needs one lattice per robot and at least one robot");
+            throw PlanningError("prioritized planning: needs one lattice per robot and at least one robot");
         if (!si->getStateSpace()->isCompound() ||
             si->getStateSpace()->as<ob::CompoundStateSpace>()->getSubspaceCount() != scenario_.robots.size())
-            throw std::invalid_argument(
-                "prioritized planning: the state space must be the composite space of the robots");
+            throw PlanningError("prioritized planning: the state space must be the composite space of the robots");
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;
         declareParam<std::string>("order", this, &PrioritizedPlanner::setOrderName, &PrioritizedPlanner::getOrderName,
@@ -95,7 +95,7 @@ namespace junction::planners
         else if (name == "longest")
             order_ = Order::LongestFirst;
         else
-            throw std::invalid_argument("PP: order must be 'scenario' or 'longest', not '" + name + "'");
+            throw PlanningError("PP: order must be 'scenario' or 'longest', not '" + name + "'");
     }
 
     std::string PrioritizedPlanner::getOrderName() const
@@ -106,21 +106,21 @@ namespace junction::planners
     void PrioritizedPlanner::setTimeStep(double step)
     {
         if (!(step > 0.0))
-            throw std::invalid_argument("PP: time_step must be positive");
+            throw PlanningError("PP: time_step must be positive");
         timeStep_ = step;
     }
 
     void PrioritizedPlanner::setHorizon(double horizon)
     {
         if (!(horizon >= 0.0))
-            throw std::invalid_argument("PP: horizon must be >= 0");
+            throw PlanningError("PP: horizon must be >= 0");
         horizon_ = horizon;
     }
 
     void PrioritizedPlanner::setMaxStep(double maxStep)
     {
         if (!(maxStep > 0.0))
-            throw std::invalid_argument("PP: max_step must be positive");
+            throw PlanningError("PP: max_step must be positive");
         maxStep_ = maxStep;
     }
 

@@ -1,8 +1,8 @@
 #include "junction/planners/ReferencePlanner.h"
 
 #include "junction/framework/Rng.h"
-#include "junction/planners/MapChecker.h"
-#include "junction/planners/MotionChecks.h"
+#include "junction/planners/scenario/FootprintSweep.h"
+#include "junction/planners/scenario/ObstacleMap.h"
 
 #include <cmath>
 #include <limits>
@@ -23,7 +23,7 @@ namespace junction::planners
 
     namespace
     {
-        /** Sampling resolution of every footprint sweep here (MotionChecks.h guarantee). */
+        /** Sampling resolution of every footprint sweep here (FootprintSweep.h guarantee). */
         constexpr double sweepStep = 0.05;
         /** Spacing of the vertices the raw planner path is cut into before shortcutting. */
         constexpr double cutSpacing = 1.0;
@@ -52,7 +52,7 @@ namespace junction::planners
         class PolylineChecker
         {
         public:
-            PolylineChecker(const MapChecker &map, double length, double width)
+            PolylineChecker(const ObstacleMap &map, double length, double width)
               : map_(map)
               , length_(length)
               , width_(width)
@@ -85,7 +85,7 @@ namespace junction::planners
             }
 
         private:
-            const MapChecker &map_;
+            const ObstacleMap &map_;
             double length_;
             double width_;
         };
@@ -263,7 +263,7 @@ namespace junction::planners
             return out;
         }
 
-        std::vector<Vec2> planWithMargin(const MapChecker &map, const RobotSpec &robot, std::uint64_t seed,
+        std::vector<Vec2> planWithMargin(const ObstacleMap &map, const RobotSpec &robot, std::uint64_t seed,
                                          const ReferencePlannerSettings &settings, double margin)
         {
             const PolylineChecker checker(map, robot.length + 2.0 * margin, robot.width + 2.0 * margin);
@@ -383,7 +383,7 @@ namespace junction::planners
         return s;
     }
 
-    std::vector<Vec2> planReference(const MapChecker &map, const RobotSpec &robot, std::uint64_t seed,
+    std::vector<Vec2> planReference(const ObstacleMap &map, const RobotSpec &robot, std::uint64_t seed,
                                     const ReferencePlannerSettings &settings)
     {
         // The shortest of several independently seeded attempts: one RRT-Connect path can wander.
@@ -415,5 +415,21 @@ namespace junction::planners
                 unique.push_back(p);
         unique.back() = {robot.goal.x, robot.goal.y};
         return unique;
+    }
+
+    ReferenceSource referencePlanner()
+    {
+        return [](const Scenario &scenario, const ObstacleMap &map, std::size_t i, std::string &why)
+        {
+            const ReferencePlannerSettings settings = referencePlannerSettings(scenario);
+            const RobotSpec &robot = scenario.robots[i];
+            const std::uint64_t seed = deriveSeed(settings.seed, {hashName(scenario.name), hashName(robot.id)});
+            std::vector<Vec2> points = planReference(map, robot, seed, settings);
+            if (points.empty())
+                why = "the reference planner found no path for robot '" + robot.id + "' within " +
+                      std::to_string(settings.iterations) +
+                      " iterations (give one, or raise planner.reference_iterations)";
+            return points;
+        };
     }
 } // namespace junction::planners

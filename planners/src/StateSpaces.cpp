@@ -1,8 +1,8 @@
 #include "junction/planners/StateSpaces.h"
 
-#include "junction/planners/MapChecker.h"
-#include "junction/planners/MotionValidator.h"
+#include "junction/planners/MotionValidators.h"
 #include "junction/planners/ValidityCheckers.h"
+#include "junction/planners/scenario/ObstacleMap.h"
 
 #include <numbers>
 
@@ -75,20 +75,20 @@ namespace junction::planners
     }
 
     ob::SpaceInformationPtr makeRobotSpaceInformation(const Scenario &scenario, std::size_t robot,
-                                                      std::shared_ptr<const MapChecker> map, double maxStep,
+                                                      std::shared_ptr<const ObstacleMap> map, double maxStep,
                                                       double headingWeight)
     {
         const RobotSpec &r = scenario.robots.at(robot);
         auto si = std::make_shared<ob::SpaceInformation>(makeRobotSpace(scenario.map, "robot-" + r.id, headingWeight));
         const Footprint footprint{r.length, r.width};
-        si->setStateValidityChecker(std::make_shared<RobotMapValidityChecker>(si.get(), map, footprint));
-        si->setMotionValidator(std::make_shared<RobotMapMotionValidator>(si.get(), map, footprint, maxStep));
+        si->setStateValidityChecker(std::make_shared<MapValidityChecker>(si.get(), map, footprint));
+        si->setMotionValidator(std::make_shared<MapMotionValidator>(si.get(), map, footprint, maxStep));
         si->setup();
         return si;
     }
 
     ob::SpaceInformationPtr makeCompositeSpaceInformation(const Scenario &scenario,
-                                                          std::shared_ptr<const MapChecker> map, double maxStep,
+                                                          std::shared_ptr<const ObstacleMap> map, double maxStep,
                                                           double headingWeight)
     {
         auto si = std::make_shared<ob::SpaceInformation>(makeCompositeSpace(scenario, headingWeight));

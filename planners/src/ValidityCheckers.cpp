@@ -1,8 +1,8 @@
 #include "junction/planners/ValidityCheckers.h"
 
-#include "junction/planners/MapChecker.h"
-#include "junction/planners/MotionChecks.h"
 #include "junction/planners/StateSpaces.h"
+#include "junction/planners/scenario/FootprintSweep.h"
+#include "junction/planners/scenario/ObstacleMap.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,8 +17,8 @@ namespace junction::planners
         return result;
     }
 
-    RobotMapValidityChecker::RobotMapValidityChecker(ompl::base::SpaceInformation *si,
-                                                     std::shared_ptr<const MapChecker> map, Footprint footprint)
+    MapValidityChecker::MapValidityChecker(ompl::base::SpaceInformation *si, std::shared_ptr<const ObstacleMap> map,
+                                           Footprint footprint)
       : ompl::base::StateValidityChecker(si)
       , map_(std::move(map))
       , footprint_(footprint)
@@ -26,18 +26,18 @@ namespace junction::planners
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
     }
 
-    bool RobotMapValidityChecker::isValid(const ompl::base::State *state) const
+    bool MapValidityChecker::isValid(const ompl::base::State *state) const
     {
         return map_->isValid({poseOf(state), footprint_.length, footprint_.width});
     }
 
-    double RobotMapValidityChecker::clearance(const ompl::base::State *state) const
+    double MapValidityChecker::clearance(const ompl::base::State *state) const
     {
         return map_->clearance({poseOf(state), footprint_.length, footprint_.width});
     }
 
     CompositeValidityChecker::CompositeValidityChecker(ompl::base::SpaceInformation *si,
-                                                       std::shared_ptr<const MapChecker> map,
+                                                       std::shared_ptr<const ObstacleMap> map,
                                                        std::vector<Footprint> robots)
       : ompl::base::StateValidityChecker(si)
       , map_(std::move(map))

@@ -36,8 +36,11 @@ TEST_CASE("a comparison on paper-1 validates every path, writes an OMPL log that
     settings.timeLimit = 1.0;
     settings.runs = 2;
     std::vector<std::string> seen;
+    PlannerRegistry planners("planner");
+    registerOmplPlanners(planners);
+    registerLatticePlanners(planners);
     const ComparisonResult result =
-        runComparison(resolveScenario("paper-1"), settings, nullptr,
+        runComparison(resolveScenario("paper-1"), settings, planners, nullptr,
                       [&](const std::string &planner, unsigned int run, std::size_t done, std::size_t total)
                       {
                           CHECK(total == 6);

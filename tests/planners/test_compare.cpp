@@ -1,9 +1,10 @@
 #include "PlanningFixtures.h"
-#include "junction/planners/CentralizedPlanning.h"
+#include "junction/framework/Spec.h"
+#include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/DrrtStar.h"
-#include "junction/planners/OptimizerPlanner.h"
 #include "junction/planners/PlannerRegistry.h"
 #include "junction/planners/PrioritizedPlanner.h"
+#include "junction/problems/lattice/OptimizerPlanner.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -15,6 +16,7 @@
 
 using namespace junction;
 using namespace junction::planners;
+using namespace junction::problems;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -65,6 +67,19 @@ namespace
             ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         }
     };
+} // namespace
+
+namespace
+{
+    /** Every planner the command line offers, with the optimizer planners over `optimizers`. */
+    PlannerRegistry plannerRegistry(const Registry<Optimizer> &optimizers)
+    {
+        PlannerRegistry registry("planner");
+        registerOmplPlanners(registry);
+        registerLatticePlanners(registry);
+        registerOptimizerPlanners(registry, optimizers);
+        return registry;
+    }
 } // namespace
 
 TEST_CASE("the centralized problem: exact start and goal, a per-robot goal region, objective, projection", "[compare]")
@@ -164,42 +179,43 @@ TEST_CASE("planners by name, with parameters through OMPL's ParamSet", "[compare
     Registry<Optimizer> optimizers("optimizer");
     optimizers.add<UniformPoints>("uniform", "uniform random points");
     const PlannerContext context{&problem, &optimizers};
-    for (const PlannerInfo &info : plannerCatalog())
+    const PlannerRegistry registry = plannerRegistry(optimizers);
+    CHECK_FALSE(registry.contains("RADES+dRRT*")); // needs the registered rades (tested through the command line)
+    for (const auto *entry : registry.entries())
     {
-        if (info.name == "RADES+dRRT*")
-            continue; // needs the registered rades (tested through the command line)
-        const std::string spec = info.name == "OptimizerPlanner" ? "OptimizerPlanner:optimizer=uniform" : info.name;
+        const std::string spec = entry->name;
         INFO(spec);
-        const ob::PlannerPtr planner = allocatePlanner(spec, context);
+        const ob::PlannerPtr planner = allocatePlanner(registry, spec, context);
         REQUIRE(planner != nullptr);
         CHECK(planner->getSpaceInformation() == problem.spaceInformation());
     }
 
-    const ob::PlannerPtr rrtStar = allocatePlanner("RRTstar:range=5,goal_bias=0.1", context);
+    const ob::PlannerPtr rrtStar = allocatePlanner(registry, "RRTstar:range=5,goal_bias=0.1", context);
     CHECK(rrtStar->getName() == "RRTstar:range=5,goal_bias=0.1");
     CHECK(std::stod(rrtStar->params()["range"].getValue()) == Approx(5.0));
     CHECK(std::stod(rrtStar->params()["goal_bias"].getValue()) == Approx(0.1));
-    CHECK(allocatePlanner("RRTConnect", context)->getName() == "RRTConnect");
-    CHECK(allocatePlanner("prioritized", context)->getName() == "prioritized");
-    CHECK(allocatePlanner("OptimizerPlanner:optimizer=uniform", context)->getName() ==
+    CHECK(allocatePlanner(registry, "RRTConnect", context)->getName() == "RRTConnect");
+    CHECK(allocatePlanner(registry, "prioritized", context)->getName() == "prioritized");
+    CHECK(allocatePlanner(registry, "OptimizerPlanner:optimizer=uniform", context)->getName() ==
           "OptimizerPlanner:optimizer=uniform");
-    const ob::PlannerPtr pp = allocatePlanner("PP:order=longest,base=2", context);
+    const ob::PlannerPtr pp = allocatePlanner(registry, "PP:order=longest,base=2", context);
     CHECK(dynamic_cast<PrioritizedPlanner *>(pp.get())->getOrder() == PrioritizedPlanner::Order::LongestFirst);
-    const ob::PlannerPtr drrt = allocatePlanner("dRRT*:iterations=50", context);
+    const ob::PlannerPtr drrt = allocatePlanner(registry, "dRRT*:iterations=50", context);
     CHECK(dynamic_cast<DrrtStar *>(drrt.get())->getIterations() == 50);
 
-    CHECK_THROWS_WITH(allocatePlanner("RRTstr", context),
+    CHECK_THROWS_WITH(allocatePlanner(registry, "RRTstr", context),
                       Catch::Contains("unknown planner 'RRTstr'") && Catch::Contains("RRTstar"));
-    CHECK_THROWS_WITH(allocatePlanner("RRTstar:rnage=5", context),
+    CHECK_THROWS_WITH(allocatePlanner(registry, "RRTstar:rnage=5", context),
                       Catch::Contains("unknown parameter 'rnage'") && Catch::Contains("range"));
-    CHECK_THROWS_WITH(allocatePlanner("PP:order=random", context), Catch::Contains("order"));
-    CHECK_THROWS_WITH(allocatePlanner("dRRT*:base=-1", context), Catch::Contains("base must be a positive number"));
-    CHECK_THROWS_WITH(allocatePlanner("OptimizerPlanner:optimizer=nope", context), Catch::Contains("nope"));
+    CHECK_THROWS_WITH(allocatePlanner(registry, "PP:order=random", context), Catch::Contains("order"));
+    CHECK_THROWS_WITH(allocatePlanner(registry, "dRRT*:base=-1", context),
+                      Catch::Contains("base='-1'") && Catch::Contains("a real number in"));
+    CHECK_THROWS_WITH(allocatePlanner(registry, "OptimizerPlanner:optimizer=nope", context), Catch::Contains("nope"));
 
-    CHECK(splitPlannerList("RRTstar:range=5,goal_bias=0.1, RRTConnect,OptimizerPlanner:optimizer=rades,fes=10") ==
+    CHECK(splitSpecList("RRTstar:range=5,goal_bias=0.1, RRTConnect,OptimizerPlanner:optimizer=rades,fes=10") ==
           std::vector<std::string>{"RRTstar:range=5,goal_bias=0.1", "RRTConnect",
                                    "OptimizerPlanner:optimizer=rades,fes=10"});
-    CHECK(splitPlannerList("dRRT*") == std::vector<std::string>{"dRRT*"});
+    CHECK(splitSpecList("dRRT*") == std::vector<std::string>{"dRRT*"});
 }
 
 TEST_CASE("OMPL's planners on the composite problem, informed and projection-based ones included; every "
@@ -210,6 +226,8 @@ TEST_CASE("OMPL's planners on the composite problem, informed and projection-bas
     const Scenario s = resolveScenario("paper-1");
     const CentralizedProblem problem(s);
     const PlannerContext context{&problem, nullptr};
+    const Registry<Optimizer> noOptimizers("optimizer");
+    const PlannerRegistry registry = plannerRegistry(noOptimizers);
     // Must solve: RRTConnect, and the informed planners that abort on a compound space without our
     // objective. The others must run; when they solve, the validator must agree.
     const std::vector<std::pair<std::string, bool>> planners = {
@@ -218,7 +236,7 @@ TEST_CASE("OMPL's planners on the composite problem, informed and projection-bas
     for (const auto &[name, mustSolve] : planners)
     {
         INFO(name);
-        const ob::PlannerPtr planner = allocatePlanner(name, context);
+        const ob::PlannerPtr planner = allocatePlanner(registry, name, context);
         const ob::PlannerStatus status = solveOnce(problem, planner, mustSolve ? 3.0 : 0.5);
         CHECK(status != ob::PlannerStatus::CRASH);
         CHECK(status != ob::PlannerStatus::ABORT);
@@ -244,15 +262,17 @@ TEST_CASE("dRRT* on default lattices and the optimizer pipeline run as OMPL plan
     Registry<Optimizer> optimizers("optimizer");
     optimizers.add<UniformPoints>("uniform", "uniform random points");
     const PlannerContext context{&problem, &optimizers};
+    const PlannerRegistry registry = plannerRegistry(optimizers);
     const auto pdef = problem.setup().getProblemDefinition();
 
-    const ob::PlannerPtr drrt = allocatePlanner("dRRT*", context);
+    const ob::PlannerPtr drrt = allocatePlanner(registry, "dRRT*", context);
     REQUIRE(solveOnce(problem, drrt, 5.0) == ob::PlannerStatus::EXACT_SOLUTION);
     const PathCheck drrtCheck = checkCompositePath(problem, *pdef->getSolutionPath()->as<og::PathGeometric>());
     CHECK(drrtCheck.validated);
     CHECK(drrtCheck.sumLength == Approx(72.0)); // the straight lines are on the lattices
 
-    const ob::PlannerPtr pipeline = allocatePlanner("OptimizerPlanner:optimizer=uniform,fes=4,iterations=300", context);
+    const ob::PlannerPtr pipeline =
+        allocatePlanner(registry, "OptimizerPlanner:optimizer=uniform,fes=4,iterations=300", context);
     auto *op = dynamic_cast<OptimizerPlanner *>(pipeline.get());
     REQUIRE(op != nullptr);
     CHECK(pipeline->getName() == "OptimizerPlanner:optimizer=uniform,fes=4,iterations=300");

@@ -1,9 +1,9 @@
 #include "PlanningFixtures.h"
 #include "junction/framework/Rng.h"
 #include "junction/planners/DrrtStar.h"
-#include "junction/planners/LatticeRoadmapProblem.h"
 #include "junction/planners/StateSpaces.h"
-#include "junction/planners/Validator.h"
+#include "junction/planners/scenario/Validator.h"
+#include "junction/problems/lattice/LatticeRoadmapProblem.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -14,6 +14,7 @@
 
 using namespace junction;
 using namespace junction::planners;
+using namespace junction::problems;
 using namespace junction::planners::test;
 
 namespace
@@ -86,7 +87,7 @@ TEST_CASE("dRRT* solves a four-way crossing; the validator accepts the trajector
     for (std::size_t n : {1, 2, 4})
     {
         const Scenario s = crossScenario(n);
-        const LatticePlanner planner(s, {});
+        const LatticePipeline planner(s, {});
         std::vector<double> x;
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -113,7 +114,7 @@ TEST_CASE("dRRT* solves a four-way crossing; the validator accepts the trajector
 TEST_CASE("dRRT*: same seed and x give the same path; the seed changes the search", "[drrt]")
 {
     const Scenario s = crossScenario(4);
-    const LatticePlanner planner(s, {});
+    const LatticePipeline planner(s, {});
     const std::vector<double> x{2.5, 1.0, 3.5, 2.0, 2.0, 1.5, 4.0, 0.8};
     const LatticePlan a = planner.plan(x, 11);
     const LatticePlan b = planner.plan(x, 11);
@@ -130,7 +131,7 @@ TEST_CASE("dRRT*: same seed and x give the same path; the seed changes the searc
 TEST_CASE("dRRT* as an OMPL planner: parameters, progress properties, status", "[drrt]")
 {
     const Scenario s = crossScenario(2);
-    const MapChecker map(s.map);
+    const ObstacleMap map(s.map);
     std::vector<std::unique_ptr<LatticeRoadmap>> lattices;
     std::vector<const LatticeRoadmap *> ptrs;
     for (const auto &r : s.robots)
@@ -138,7 +139,7 @@ TEST_CASE("dRRT* as an OMPL planner: parameters, progress properties, status", "
         lattices.push_back(std::make_unique<LatticeRoadmap>(r, ReferencePath(r.reference), 3.0, 1.5, map, 0.1));
         ptrs.push_back(lattices.back().get());
     }
-    auto si = makeCompositeSpaceInformation(s, std::make_shared<MapChecker>(s.map));
+    auto si = makeCompositeSpaceInformation(s, std::make_shared<ObstacleMap>(s.map));
     DrrtStar planner(si, ptrs, s.robots);
     CHECK(planner.params().hasParam("iterations"));
     CHECK(planner.params().hasParam("goal_bias"));

@@ -1,8 +1,9 @@
-#include "junction/planners/LatticeRoadmapProblem.h"
+#include "junction/problems/lattice/LatticeRoadmapProblem.h"
 
 #include <catch2/catch.hpp>
 
 using namespace junction::planners;
+using namespace junction::problems;
 
 TEST_CASE("dRRT* solves paper-1 .. paper-9 at b = 3, h = 1.5 for every robot", "[drrt][suite]")
 {
@@ -10,7 +11,7 @@ TEST_CASE("dRRT* solves paper-1 .. paper-9 at b = 3, h = 1.5 for every robot", "
     {
         const Scenario s = resolveScenario("paper-" + std::to_string(k));
         REQUIRE(s.robots.size() == std::size_t(k) + 1); // the paper's instances: 2 .. 10 robots
-        const LatticePlanner planner(s, {});
+        const LatticePipeline planner(s, {});
         std::vector<double> x;
         for (std::size_t i = 0; i < s.robots.size(); ++i)
         {

@@ -1,11 +1,11 @@
 // OMPL layer: robot and composite spaces, validity checkers, and motion validators that never miss a
 // collision a dense exact check finds.
 
-#include "junction/planners/MapChecker.h"
-#include "junction/planners/MotionChecks.h"
-#include "junction/planners/MotionValidator.h"
+#include "junction/planners/MotionValidators.h"
 #include "junction/planners/StateSpaces.h"
 #include "junction/planners/ValidityCheckers.h"
+#include "junction/planners/scenario/FootprintSweep.h"
+#include "junction/planners/scenario/ObstacleMap.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -43,7 +43,7 @@ namespace
     }
 
     /** Dense exact reference: 4000 samples of the synchronized motion, exact tests, no inflation. */
-    bool denseCollides(const MapChecker &map, const std::vector<FootprintMotion> &motions)
+    bool denseCollides(const ObstacleMap &map, const std::vector<FootprintMotion> &motions)
     {
         const int samples = 4000;
         for (int k = 0; k <= samples; ++k)
@@ -116,7 +116,7 @@ TEST_CASE("ompl layer: composite space of SE(2) robots", "[ompl]")
 TEST_CASE("ompl layer: validity checkers", "[ompl]")
 {
     const Scenario s = resolveScenario("paper-9");
-    auto map = std::make_shared<MapChecker>(s.map);
+    auto map = std::make_shared<ObstacleMap>(s.map);
     auto si = makeCompositeSpaceInformation(s, map);
     ob::ScopedState<> state(si);
     setCompositeStart(s, state.get());
@@ -146,7 +146,7 @@ TEST_CASE("ompl layer: validity checkers", "[ompl]")
 TEST_CASE("ompl layer: composite motion validator never misses a dense exact collision", "[ompl]")
 {
     const Scenario s = crowdedScenario();
-    auto map = std::make_shared<MapChecker>(s.map);
+    auto map = std::make_shared<ObstacleMap>(s.map);
     auto si = makeCompositeSpaceInformation(s, map);
     std::mt19937_64 rng(42);
     ob::ScopedState<> a(si), b(si), last(si);
@@ -203,7 +203,7 @@ TEST_CASE("ompl layer: composite motion validator never misses a dense exact col
 TEST_CASE("ompl layer: robot motion validator never misses a dense exact collision", "[ompl]")
 {
     const Scenario s = crowdedScenario();
-    auto map = std::make_shared<MapChecker>(s.map);
+    auto map = std::make_shared<ObstacleMap>(s.map);
     auto si = makeRobotSpaceInformation(s, 0, map);
     std::mt19937_64 rng(7);
     ob::ScopedState<ob::SE2StateSpace> a(si), b(si);
@@ -246,7 +246,7 @@ TEST_CASE("ompl layer: grazing motions at clearance just above and below the ste
 TEST_CASE("ompl layer: RRT-Connect on the composite space of paper-1 finds a checked path", "[ompl]")
 {
     const Scenario s = resolveScenario("paper-1");
-    auto map = std::make_shared<MapChecker>(s.map);
+    auto map = std::make_shared<ObstacleMap>(s.map);
     auto si = makeCompositeSpaceInformation(s, map);
     ob::ScopedState<> start(si), goal(si);
     setCompositeStart(s, start.get());

@@ -1,8 +1,8 @@
 #include "PlanningFixtures.h"
-#include "junction/planners/CentralizedPlanning.h"
-#include "junction/planners/DefaultLattices.h"
+#include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/PrioritizedPlanner.h"
-#include "junction/planners/Validator.h"
+#include "junction/planners/lattice/DefaultLattices.h"
+#include "junction/planners/scenario/Validator.h"
 
 #include <catch2/catch.hpp>
 #include <ompl/base/ProblemDefinition.h>

@@ -1,12 +1,13 @@
 #include "PlanningFixtures.h"
 #include "junction/framework/Registry.h"
-#include "junction/planners/LatticeRoadmapProblem.h"
+#include "junction/problems/lattice/LatticeRoadmapProblem.h"
 
 #include <catch2/catch.hpp>
 #include <future>
 
 using namespace junction;
 using namespace junction::planners;
+using namespace junction::problems;
 using namespace junction::planners::test;
 
 namespace

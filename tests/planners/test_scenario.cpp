@@ -2,9 +2,10 @@
 // normalization; JSON round trip; computed references are deterministic.
 
 #include "junction/framework/AtomicFile.h"
-#include "junction/planners/MapChecker.h"
-#include "junction/planners/Scenario.h"
-#include "junction/planners/ScenarioJson.h"
+#include "junction/planners/ReferencePlanner.h"
+#include "junction/planners/scenario/ObstacleMap.h"
+#include "junction/planners/scenario/Scenario.h"
+#include "junction/planners/scenario/ScenarioJson.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -55,7 +56,7 @@ robots:
     {
         try
         {
-            parseScenario(text, "test.yaml");
+            parseScenario(text, "test.yaml", referencePlanner());
         }
         catch (const ScenarioError &e)
         {
@@ -68,7 +69,7 @@ robots:
 
 TEST_CASE("scenario: a valid file loads with defaults filled in", "[scenario]")
 {
-    const Scenario s = parseScenario(base, "test.yaml");
+    const Scenario s = parseScenario(base, "test.yaml", referencePlanner());
     CHECK(s.name == "small");
     CHECK(s.source == "test.yaml");
     CHECK(s.map.width == 60.0);
@@ -166,7 +167,7 @@ TEST_CASE("scenario: clockwise obstacles are reordered, closed rings accepted", 
 {
     const Scenario s = parseScenario(
         replace(base, "[[0, 0], [24, 0], [24, 24], [0, 24]]", "[[0, 0], [0, 24], [24, 24], [24, 0], [0, 0]]"),
-        "test.yaml");
+        "test.yaml", referencePlanner());
     REQUIRE(s.map.obstacles.size() == 1);
     const Polygon &p = s.map.obstacles[0];
     REQUIRE(p.size() == 4);
@@ -180,7 +181,7 @@ TEST_CASE("scenario: angles are normalized, not rejected", "[scenario]")
 {
     std::string text = replace(base, "start: [2, 27, 0]", "start: [2, 27, -3.141593]");
     text = replace(text, "goal: [58, 27, 0]", "goal: [58, 27, 12.566370614359172]");
-    const Scenario s = parseScenario(text, "test.yaml");
+    const Scenario s = parseScenario(text, "test.yaml", referencePlanner());
     CHECK(s.robots[0].start.theta > -std::numbers::pi);
     CHECK(s.robots[0].start.theta <= std::numbers::pi);
     CHECK(std::abs(std::abs(s.robots[0].start.theta) - std::numbers::pi) < 1e-5);
@@ -192,7 +193,7 @@ TEST_CASE("scenario: size [W, H], per-robot overrides, planner section", "[scena
     std::string text = replace(base, "size: 60", "size: [60, 40]");
     text = replace(text, "goal: [33, 58, 1.5707963]", "goal: [33, 38, 1.5707963]\n    length: 2\n    max_speed: 2.5");
     text += "robot_defaults: {width: 1.0}\nplanner: {iterations: 500, mode: fast}\n";
-    const Scenario s = parseScenario(text, "test.yaml");
+    const Scenario s = parseScenario(text, "test.yaml", referencePlanner());
     CHECK(s.map.height == 40.0);
     CHECK(s.robots[0].width == 1.0);
     CHECK(s.robots[1].length == 2.0);
@@ -203,13 +204,14 @@ TEST_CASE("scenario: size [W, H], per-robot overrides, planner section", "[scena
 
 TEST_CASE("scenario: JSON is accepted and the JSON writer round-trips", "[scenario]")
 {
-    const Scenario a = parseScenario(base + "planner: {iterations: 500, greedy: true, mode: fast}\n", "test.yaml");
+    const Scenario a =
+        parseScenario(base + "planner: {iterations: 500, greedy: true, mode: fast}\n", "test.yaml", referencePlanner());
     const nlohmann::json j = scenarioToJson(a);
     CHECK(j["map"]["size"] == nlohmann::json::array({60.0, 60.0}));
     CHECK(j["robots"][0]["length"] == 3.2);
     CHECK(j["planner"]["iterations"] == 500);
     CHECK(j["planner"]["greedy"] == true);
-    const Scenario b = parseScenario(j.dump(2), "test.json");
+    const Scenario b = parseScenario(j.dump(2), "test.json", referencePlanner());
     CHECK(scenarioToJson(b) == j);
     CHECK(b.robots[1].referenceComputed);
 }
@@ -234,14 +236,14 @@ TEST_CASE("scenario: files, built-in names and the JUNCTION_SCENARIO_PATH overri
 
 TEST_CASE("scenario: computed references are deterministic and independent of OMPL's global RNG", "[scenario]")
 {
-    const Scenario a = parseScenario(base, "test.yaml");
+    const Scenario a = parseScenario(base, "test.yaml", referencePlanner());
     // Consume seeds from OMPL's process-wide seed sequence: a planner seeded from it would change.
     for (int i = 0; i < 5; ++i)
     {
         ompl::RNG rng;
         rng.uniform01();
     }
-    const Scenario b = parseScenario(base, "test.yaml");
+    const Scenario b = parseScenario(base, "test.yaml", referencePlanner());
     REQUIRE(a.robots[1].reference.size() == b.robots[1].reference.size());
     for (std::size_t i = 0; i < a.robots[1].reference.size(); ++i)
     {
@@ -249,7 +251,15 @@ TEST_CASE("scenario: computed references are deterministic and independent of OM
         CHECK(a.robots[1].reference[i].y == b.robots[1].reference[i].y);
     }
     // A different seed in the planner section is honoured (and still valid).
-    const Scenario c = parseScenario(base + "planner: {reference_seed: 7}\n", "test.yaml");
+    const Scenario c = parseScenario(base + "planner: {reference_seed: 7}\n", "test.yaml", referencePlanner());
     CHECK(c.robots[1].reference.size() >= 2);
     CHECK_THAT(errorOf(base + "planner: {reference_iterations: lots}\n"), Contains("planner.reference_iterations"));
+}
+
+TEST_CASE("scenario: without a reference source a robot without reference keeps none", "[scenario]")
+{
+    const Scenario s = parseScenario(base, "test.yaml");
+    CHECK(s.robots[0].reference.size() >= 2);
+    CHECK(s.robots[1].reference.empty());
+    CHECK_FALSE(s.robots[1].referenceComputed);
 }

@@ -1,7 +1,8 @@
 // Every built-in scenario loads, is listed, and has valid starts, goals and references.
 
-#include "junction/planners/MapChecker.h"
-#include "junction/planners/Scenario.h"
+#include "junction/planners/ReferencePlanner.h"
+#include "junction/planners/scenario/ObstacleMap.h"
+#include "junction/planners/scenario/Scenario.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -22,7 +23,7 @@ namespace
 
     /** Footprints along the reference every `step` with the segment heading, plus the start and
         goal poses themselves: all must be valid on the map. Returns the first bad position. */
-    std::string firstInvalidReferencePose(const MapChecker &map, const RobotSpec &r, double step = 0.05)
+    std::string firstInvalidReferencePose(const ObstacleMap &map, const RobotSpec &r, double step = 0.05)
     {
         if (!map.isValid(r.footprint(r.start)) || !map.isValid(r.footprint(r.goal)))
             return "start or goal";
@@ -68,10 +69,10 @@ TEST_CASE("built-in suite: every scenario loads with valid poses and free refere
     for (const auto &name : builtinScenarioNames())
     {
         INFO("scenario " << name);
-        const Scenario s = resolveScenario(name);
+        const Scenario s = resolveScenario(name, referencePlanner());
         CHECK(s.name == name);
         largest = std::max(largest, s.robots.size());
-        const MapChecker map(s.map);
+        const ObstacleMap map(s.map);
         for (const RobotSpec &r : s.robots)
         {
             INFO("robot " << r.id);

@@ -1,8 +1,8 @@
 #include "PlanningFixtures.h"
 #include "junction/framework/AtomicFile.h"
-#include "junction/planners/LatticeRoadmapProblem.h"
-#include "junction/planners/Solution.h"
-#include "junction/planners/Validator.h"
+#include "junction/planners/scenario/Solution.h"
+#include "junction/planners/scenario/Validator.h"
+#include "junction/problems/lattice/LatticeRoadmapProblem.h"
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -12,15 +12,16 @@
 
 using namespace junction;
 using namespace junction::planners;
+using namespace junction::problems;
 using namespace junction::planners::test;
 
 namespace
 {
-    /** The independent Python validator (shared/tools/validate.py), or empty when it is absent. */
+    /** The independent Python validator beside the checkout ($JUNCTION_VALIDATE_PY overrides), or empty. */
     std::string pythonValidator()
     {
         const char *env = std::getenv("JUNCTION_VALIDATE_PY");
-        const std::string path = env != nullptr ? env : "/work/shared/tools/validate.py";
+        const std::string path = env != nullptr ? env : JUNCTION_SOURCE_DIR "/../shared/tools/validate.py";
         return std::filesystem::exists(path) ? path : std::string();
     }
 
@@ -63,7 +64,7 @@ namespace
 TEST_CASE("validator accepts a planned solution; so does the Python validator", "[validator]")
 {
     const Scenario s = crossScenario(4);
-    const LatticePlanner planner(s, {});
+    const LatticePipeline planner(s, {});
     const LatticePlan plan = planner.plan(std::vector<double>{3, 1.5, 3, 1.5, 3, 1.5, 3, 1.5}, 3);
     REQUIRE(plan.solved);
     const Solution sol = solutionOf(s, plan.trajectories);
@@ -174,7 +175,7 @@ TEST_CASE("validator measures clearance exactly", "[validator]")
 TEST_CASE("solution.json round trip and validateSolution", "[validator]")
 {
     const Scenario s = crossScenario(2);
-    const LatticePlanner planner(s, {});
+    const LatticePipeline planner(s, {});
     const LatticePlan plan = planner.plan(std::vector<double>{3, 1.5, 3, 1.5}, 5);
     REQUIRE(plan.solved);
     Solution sol = solutionOf(s, plan.trajectories);

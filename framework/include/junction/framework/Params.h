@@ -66,6 +66,9 @@ namespace junction
         void declareChoice(const std::string &name, const std::string &def, std::vector<std::string> choices,
                            std::string help);
 
+        /** Declares a parameter exactly as specified (to combine the schemas of two components). */
+        void declare(ParamSpec spec);
+
         /** Parses and validates one value; throws ParamError naming the parameter and what is allowed. */
         void set(const std::string &name, const std::string &value);
         /** All or nothing: on error no value is changed. */
@@ -91,7 +94,6 @@ namespace junction
     private:
         std::size_t indexOf(const std::string &name) const;
         std::size_t find(const std::string &name) const;
-        void declare(ParamSpec spec);
         std::string canonical(const ParamSpec &spec, const std::string &value) const;
 
         std::string owner_;

@@ -4,6 +4,7 @@
 #include "junction/framework/Params.h"
 
 #include <string>
+#include <vector>
 
 namespace YAML
 {
@@ -27,4 +28,9 @@ namespace junction
     Spec specFromYaml(const YAML::Node &node, const std::string &where);
 
     std::string toString(const Spec &spec);
+
+    /** The one list splitter: "a,b:k=v,k2=v2, c" -> {"a", "b:k=v,k2=v2", "c"}. Items are trimmed; an
+        item that holds '=' but no ':' continues the spec before it. Throws ParamError on an empty
+        item or a parameter with no spec before it. */
+    std::vector<std::string> splitSpecList(const std::string &list);
 } // namespace junction

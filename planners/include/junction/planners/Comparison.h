@@ -7,7 +7,8 @@
 
 #include "junction/framework/Optimizer.h"
 #include "junction/framework/Registry.h"
-#include "junction/planners/CentralizedPlanning.h"
+#include "junction/planners/CentralizedProblem.h"
+#include "junction/planners/PlannerRegistry.h"
 
 #include <cstdint>
 #include <functional>
@@ -69,8 +70,10 @@ namespace junction::planners
     /** Interval of OMPL's progress sampling, which times the first solutions of anytime planners. */
     constexpr double progressInterval = 0.05;
 
-    /** Runs every planner `runs` times on the scenario. `optimizers` is needed by optimizer planners.
-        Throws std::invalid_argument for bad planner specs before anything runs. */
+    /** Runs every planner of `planners` named in the settings `runs` times on the scenario; `optimizers` is
+        needed by optimizer planners.
+        Throws PlanningError for bad planner specs before anything runs. */
     ComparisonResult runComparison(const Scenario &scenario, const ComparisonSettings &settings,
-                                   const Registry<Optimizer> *optimizers, const ComparisonProgress &progress = {});
+                                   const PlannerRegistry &planners, const Registry<Optimizer> *optimizers,
+                                   const ComparisonProgress &progress = {});
 } // namespace junction::planners

@@ -5,8 +5,9 @@
 // roadmaps implicitly; details and interpretations in docs/planning.md.
 
 #include "junction/framework/Rng.h"
-#include "junction/planners/DrrtConflicts.h"
-#include "junction/planners/LatticeRoadmap.h"
+#include "junction/planners/SeededPlanner.h"
+#include "junction/planners/lattice/CompositeConflicts.h"
+#include "junction/planners/lattice/LatticeRoadmap.h"
 
 #include <atomic>
 #include <cstdint>
@@ -29,7 +30,7 @@ namespace junction::planners
         std::vector<std::uint32_t> vertex; // that node's lattice vertex of each robot
     };
 
-    class DrrtStar : public ompl::base::Planner
+    class DrrtStar : public ompl::base::Planner, public planners::SeededPlanner
     {
     public:
         /** `si` is the composite space: a CompoundStateSpace whose component i is an SE2 space (or
@@ -75,7 +76,7 @@ namespace junction::planners
             return maxStep_;
         }
         /** Seed of the planner's own random stream (OMPL's global generator is not used). */
-        void setSeed(std::uint64_t seed)
+        void setSeed(std::uint64_t seed) override
         {
             seed_ = seed;
         }

@@ -1,17 +1,18 @@
 #pragma once
-// Planners by name for one centralized problem: OMPL's geometric planners, each made by its own
-// constructor with OMPL's defaults, and Junction's (dRRT* on default lattices, an optimizer with
-// dRRT*, prioritized planning). A spec such as "RRTstar:range=5" sets parameters through the
-// planner's ompl::base::ParamSet.
+// Planners by name, in a Registry like optimizers and problems: OMPL's geometric planners and
+// Junction's (dRRT* and prioritized planning on default lattices; the optimizer planners register
+// themselves from problems/lattice, plugins through PluginRegistries::get<PlannerFactory>()).
+// Every parameter is a declared ParamSet entry, validated before any planner is made; an OMPL
+// planner's entries are read off its own ompl::base::ParamSet (names, defaults, suggested ranges).
 
 #include "junction/framework/Optimizer.h"
 #include "junction/framework/Registry.h"
-#include "junction/planners/CentralizedPlanning.h"
+#include "junction/planners/CentralizedProblem.h"
+#include "junction/planners/SeededPlanner.h"
 
 #include <cstdint>
 #include <ompl/base/Planner.h>
 #include <string>
-#include <vector>
 
 namespace junction::planners
 {
@@ -22,33 +23,48 @@ namespace junction::planners
         const Registry<Optimizer> *optimizers = nullptr;
     };
 
-    struct PlannerInfo
+    /** What the registry makes from a spec: validated parameters, and the planner they describe on
+        a given problem. */
+    class PlannerFactory
     {
-        std::string name;
-        std::string description;
-        /** Junction's own planner (not OMPL's). */
-        bool junction = false;
+    public:
+        explicit PlannerFactory(ParamSet params)
+          : params_(std::move(params))
+        {
+        }
+        virtual ~PlannerFactory() = default;
+
+        virtual ompl::base::PlannerPtr allocate(const PlannerContext &context) const = 0;
+
+        const ParamSet &params() const
+        {
+            return params_;
+        }
+
+    protected:
+        ParamSet params_;
     };
 
-    /** Every name allocatePlanner accepts, OMPL's first. */
-    const std::vector<PlannerInfo> &plannerCatalog();
+    using PlannerRegistry = Registry<PlannerFactory>;
 
-    /** The planner of a spec, "name" or "name:key=value,...", on the problem's space information.
-        Keys are the planner's OMPL parameters, and for Junction's planners also:
-        dRRT* and PP: base, height (the lattice of every robot; defaults in DefaultLattices.h);
-        OptimizerPlanner (and its presets such as RADES+dRRT*): optimizer (a registered name),
-        optimizer.<key> (its parameters), and LatticeRoadmapProblem's parameters (iterations,
-        b_min, ..., fast_waiting). A spec with parameters names the planner by its whole text;
-        without, OMPL's planners keep OMPL's name (BITstar is called kBITstar, its default
-        k-nearest variant) and Junction's take the name they were asked by.
-        Unknown names, keys and values are errors (std::invalid_argument) that say what is known. */
-    ompl::base::PlannerPtr allocatePlanner(const std::string &spec, const PlannerContext &context);
+    /** OMPL's 33 geometric planners, each with OMPL's defaults. */
+    void registerOmplPlanners(PlannerRegistry &registry);
+    /** dRRT* and prioritized planning (PP, prioritized) on default lattices (base, height). */
+    void registerLatticePlanners(PlannerRegistry &registry);
 
-    /** Splits "RRTstar:range=5,goal_bias=0.1,RRTConnect" into specs: an item that holds '=' but no
-        ':' continues the spec before it. */
-    std::vector<std::string> splitPlannerList(const std::string &list);
+    /** The ParamSet of an OMPL planner's declared parameters: booleans for "0,1" suggestions,
+        choices for comma lists, integers or reals otherwise, ranged by the suggestion's ends. */
+    ParamSet omplParameters(const ompl::base::ParamSet &params);
+    /** Pushes the values of `params` that differ from the planner's own into its OMPL ParamSet. */
+    void applyOmplParameters(ompl::base::Planner &planner, const ParamSet &params);
 
-    /** Seeds a Junction planner's own random stream (dRRT*, optimizer planners); false for planners
-        that draw from OMPL's global generator or are deterministic. */
+    /** The planner of a spec, "name" or "name:key=value,...", on the context's problem. A spec with
+        parameters names the planner by its whole text; without, OMPL's planners keep OMPL's name
+        (BITstar is called kBITstar, its default k-nearest variant) and Junction's the name they were
+        asked by. Unknown names, keys and values are RegistryError/ParamError naming what is known. */
+    ompl::base::PlannerPtr allocatePlanner(const PlannerRegistry &registry, const std::string &spec,
+                                           const PlannerContext &context);
+
+    /** Seeds a SeededPlanner; false for the others. */
     bool seedPlanner(ompl::base::Planner &planner, std::uint64_t seed);
 } // namespace junction::planners

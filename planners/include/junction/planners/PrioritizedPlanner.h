@@ -7,10 +7,10 @@
 // time-expanded A* (moves along edges and waits of one time step) against the timed trajectories
 // of the robots before it. Details and the time model in docs/comparison.md.
 
-#include "junction/planners/LatticeRoadmap.h"
-#include "junction/planners/MotionChecks.h"
-#include "junction/planners/Scenario.h"
-#include "junction/planners/Trajectory.h"
+#include "junction/planners/lattice/LatticeRoadmap.h"
+#include "junction/planners/scenario/FootprintSweep.h"
+#include "junction/planners/scenario/Scenario.h"
+#include "junction/planners/scenario/Trajectory.h"
 
 #include <memory>
 #include <ompl/base/Planner.h>
@@ -63,7 +63,7 @@ namespace junction::planners
         {
             return horizon_;
         }
-        /** Resolution of the conservative robot-robot checks (MotionChecks.h). */
+        /** Resolution of the conservative robot-robot checks (FootprintSweep.h). */
         void setMaxStep(double maxStep);
         double getMaxStep() const
         {

@@ -3,14 +3,14 @@
 // footprint against the map alone, planned with OMPL and made deterministic without OMPL's global
 // seed (see docs/scenarios.md, "Computed references").
 
-#include "junction/planners/Scenario.h"
+#include "junction/planners/scenario/Scenario.h"
 
 #include <cstdint>
 #include <vector>
 
 namespace junction::planners
 {
-    class MapChecker;
+    class ObstacleMap;
 
     struct ReferencePlannerSettings
     {
@@ -39,8 +39,12 @@ namespace junction::planners
         clear of the map: RRT-Connect in the plane with that swept-footprint motion check, a greedy
         deterministic shortcut, then corners rounded by arcs sampled every `spacing`; the shortest of
         `attempts` seeded runs. Every sweep is
-        checked conservatively (MotionChecks.h). Returns the polyline start -> goal, or an empty
+        checked conservatively (FootprintSweep.h). Returns the polyline start -> goal, or an empty
         vector when none was found within the iteration budget. Same inputs, same output. */
-    std::vector<Vec2> planReference(const MapChecker &map, const RobotSpec &robot, std::uint64_t seed,
+    std::vector<Vec2> planReference(const ObstacleMap &map, const RobotSpec &robot, std::uint64_t seed,
                                     const ReferencePlannerSettings &settings);
+
+    /** The loader's source of missing references (Scenario.h): planReference with the scenario's
+        settings, robot i's stream deriveSeed(reference_seed, {hash(scenario name), hash(robot id)}). */
+    ReferenceSource referencePlanner();
 } // namespace junction::planners

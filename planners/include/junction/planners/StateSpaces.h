@@ -2,8 +2,8 @@
 // OMPL state spaces of a scenario: one SE(2) space per robot (bounds = the map) and their compound,
 // plus configured SpaceInformation objects with Junction's validity checkers and motion validators.
 
-#include "junction/planners/Geometry.h"
-#include "junction/planners/Scenario.h"
+#include "junction/planners/scenario/Geometry.h"
+#include "junction/planners/scenario/Scenario.h"
 
 #include <memory>
 #include <ompl/base/SpaceInformation.h>
@@ -12,7 +12,7 @@
 
 namespace junction::planners
 {
-    class MapChecker;
+    class ObstacleMap;
 
     /** OMPL's SE(2) distance is |dxy| + headingWeight * |dtheta|; 0.5 is OMPL's default. */
     constexpr double defaultHeadingWeight = 0.5;
@@ -38,16 +38,16 @@ namespace junction::planners
     /** Every robot of the composite state at its pose, in order. */
     void setCompositePoses(ompl::base::State *composite, const std::vector<Pose> &poses);
 
-    /** One robot against the map: RobotMapValidityChecker and RobotMapMotionValidator installed,
+    /** One robot against the map: MapValidityChecker and MapMotionValidator installed,
         setup() done. */
     ompl::base::SpaceInformationPtr makeRobotSpaceInformation(const Scenario &scenario, std::size_t robot,
-                                                              std::shared_ptr<const MapChecker> map,
+                                                              std::shared_ptr<const ObstacleMap> map,
                                                               double maxStep = defaultMaxStep,
                                                               double headingWeight = defaultHeadingWeight);
 
     /** All robots: CompositeValidityChecker and CompositeMotionValidator installed, setup() done. */
     ompl::base::SpaceInformationPtr makeCompositeSpaceInformation(const Scenario &scenario,
-                                                                  std::shared_ptr<const MapChecker> map,
+                                                                  std::shared_ptr<const ObstacleMap> map,
                                                                   double maxStep = defaultMaxStep,
                                                                   double headingWeight = defaultHeadingWeight);
 

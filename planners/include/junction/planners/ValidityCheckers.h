@@ -2,7 +2,7 @@
 // OMPL state validity checkers: one robot against the map, and all robots of a composite state
 // against the map and each other. Exact (separating-axis tests); const methods are thread-safe.
 
-#include "junction/planners/Scenario.h"
+#include "junction/planners/scenario/Scenario.h"
 
 #include <memory>
 #include <ompl/base/StateValidityChecker.h>
@@ -10,7 +10,7 @@
 
 namespace junction::planners
 {
-    class MapChecker;
+    class ObstacleMap;
 
     /** Footprint size of a robot. */
     struct Footprint
@@ -22,18 +22,18 @@ namespace junction::planners
     std::vector<Footprint> footprints(const Scenario &scenario);
 
     /** An SE(2) state is valid when the robot's footprint is inside the map and off every obstacle. */
-    class RobotMapValidityChecker : public ompl::base::StateValidityChecker
+    class MapValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
-        RobotMapValidityChecker(ompl::base::SpaceInformation *si, std::shared_ptr<const MapChecker> map,
-                                Footprint footprint);
+        MapValidityChecker(ompl::base::SpaceInformation *si, std::shared_ptr<const ObstacleMap> map,
+                           Footprint footprint);
 
         bool isValid(const ompl::base::State *state) const override;
         /** Distance to the nearest obstacle or map border; 0 when invalid. */
         double clearance(const ompl::base::State *state) const override;
 
     private:
-        std::shared_ptr<const MapChecker> map_;
+        std::shared_ptr<const ObstacleMap> map_;
         Footprint footprint_;
     };
 
@@ -42,7 +42,7 @@ namespace junction::planners
     class CompositeValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
-        CompositeValidityChecker(ompl::base::SpaceInformation *si, std::shared_ptr<const MapChecker> map,
+        CompositeValidityChecker(ompl::base::SpaceInformation *si, std::shared_ptr<const ObstacleMap> map,
                                  std::vector<Footprint> robots);
 
         bool isValid(const ompl::base::State *state) const override;
@@ -55,7 +55,7 @@ namespace junction::planners
         }
 
     private:
-        std::shared_ptr<const MapChecker> map_;
+        std::shared_ptr<const ObstacleMap> map_;
         std::vector<Footprint> robots_;
         std::vector<double> reach_; // half diagonals
     };

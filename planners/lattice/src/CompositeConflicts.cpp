@@ -1,0 +1,112 @@
+#include "junction/planners/lattice/CompositeConflicts.h"
+
+#include "junction/planners/scenario/PlanningError.h"
+
+#include <algorithm>
+#include <bit>
+#include <stdexcept>
+
+namespace junction::planners
+{
+    namespace
+    {
+        constexpr int motionBits = 26;
+        constexpr int pairBits = 64 - 2 * motionBits;
+
+        /** closestCentreApproach(a, b) >= r (FootprintSweep.h) in squared form: this is the hot path
+            of every composite step, and hypot dominated it. */
+        bool centresStayApart(const FootprintMotion &a, const FootprintMotion &b, double r)
+        {
+            const double d0x = a.from.x - b.from.x, d0y = a.from.y - b.from.y;
+            const double vx = (a.to.x - a.from.x) - (b.to.x - b.from.x);
+            const double vy = (a.to.y - a.from.y) - (b.to.y - b.from.y);
+            const double vv = vx * vx + vy * vy;
+            const double t = vv > 0.0 ? std::clamp(-(d0x * vx + d0y * vy) / vv, 0.0, 1.0) : 0.0;
+            const double ex = d0x + t * vx, ey = d0y + t * vy;
+            return ex * ex + ey * ey >= r * r;
+        }
+    } // namespace
+
+    CompositeConflicts::CompositeConflicts(std::vector<RobotMotionTable> robots, double maxStep)
+      : robots_(std::move(robots))
+      , maxStep_(maxStep)
+    {
+        if (!(maxStep > 0.0))
+            throw PlanningError("composite conflicts: maxStep must be positive");
+        if (robots_.size() * robots_.size() >= (std::size_t(1) << pairBits))
+            throw PlanningError("composite conflicts: too many robots (at most 64)");
+        for (const auto &r : robots_)
+            if (r.motions.size() >= (std::size_t(1) << motionBits))
+                throw PlanningError("composite conflicts: too many roadmap motions for one robot");
+        keys_.assign(1024, 0);
+        values_.assign(1024, 0);
+    }
+
+    std::uint64_t CompositeConflicts::key(std::size_t i, std::uint32_t a, std::size_t j, std::uint32_t b) const
+    {
+        return (std::uint64_t(i * robots_.size() + j) << (2 * motionBits)) | (std::uint64_t(a) << motionBits) | b;
+    }
+
+    int CompositeConflicts::lookup(std::uint64_t k) const
+    {
+        const std::size_t mask = keys_.size() - 1;
+        for (std::size_t s = (k * 0x9E3779B97F4A7C15ULL) >> (64 - std::countr_zero(keys_.size()));; s = (s + 1) & mask)
+        {
+            if (keys_[s] == 0)
+                return -1;
+            if (keys_[s] == k + 1)
+                return values_[s];
+        }
+    }
+
+    void CompositeConflicts::store(std::uint64_t k, bool value)
+    {
+        if (2 * (used_ + 1) > keys_.size())
+        {
+            std::vector<std::uint64_t> oldKeys(2 * keys_.size(), 0);
+            std::vector<std::uint8_t> oldValues(2 * keys_.size(), 0);
+            oldKeys.swap(keys_);
+            oldValues.swap(values_);
+            used_ = 0;
+            for (std::size_t s = 0; s < oldKeys.size(); ++s)
+                if (oldKeys[s] != 0)
+                    store(oldKeys[s] - 1, oldValues[s] != 0);
+        }
+        const std::size_t mask = keys_.size() - 1;
+        std::size_t s = (k * 0x9E3779B97F4A7C15ULL) >> (64 - std::countr_zero(keys_.size()));
+        while (keys_[s] != 0)
+            s = (s + 1) & mask;
+        keys_[s] = k + 1;
+        values_[s] = value ? 1 : 0;
+        ++used_;
+    }
+
+    bool CompositeConflicts::conflict(std::size_t i, std::uint32_t a, std::size_t j, std::uint32_t b)
+    {
+        if (i > j)
+        {
+            std::swap(i, j);
+            std::swap(a, b);
+        }
+        ++stats_.queries;
+        const RobotMotionTable &ri = robots_[i];
+        const RobotMotionTable &rj = robots_[j];
+        const FootprintMotion &ma = ri.motions[a];
+        const FootprintMotion &mb = rj.motions[b];
+        if (centresStayApart(ma, mb, ri.reach + rj.reach))
+        {
+            ++stats_.broadRejects;
+            return false;
+        }
+        const std::uint64_t k = key(i, a, j, b);
+        if (const int cached = lookup(k); cached >= 0)
+        {
+            ++stats_.cacheHits;
+            return cached != 0;
+        }
+        ++stats_.narrowChecks;
+        const bool result = motionsMayCollide(ma, mb, maxStep_);
+        store(k, result);
+        return result;
+    }
+} // namespace junction::planners

@@ -1,0 +1,53 @@
+#pragma once
+// Time-parameterized trajectories (docs/file-formats.md, solution.json): waypoints
+// [t, x, y, theta]; between two waypoints the robot moves on the segment at constant speed and
+// turns linearly along the shorter arc; before the first it stands at the first, after the last at
+// the last.
+
+#include "junction/planners/scenario/Geometry.h"
+#include "junction/planners/scenario/Scenario.h"
+
+#include <string>
+#include <vector>
+
+namespace junction::planners
+{
+    struct Waypoint
+    {
+        double t = 0.0;
+        Pose pose;
+    };
+
+    struct RobotTrajectory
+    {
+        std::string id;
+        double length = 3.2;
+        double width = 0.8;
+        double maxSpeed = 1.0;
+        std::vector<Waypoint> waypoints;
+
+        /** Sum of the Euclidean lengths of the segments. */
+        double pathLength() const;
+        /** The pose at time t by the contract above (the validator has its own implementation). */
+        Pose poseAt(double t) const;
+        /** Time of the last waypoint (0 when empty). */
+        double arrival() const
+        {
+            return waypoints.empty() ? 0.0 : waypoints.back().t;
+        }
+    };
+
+    /** A composite path as poses: steps[k][i] is robot i's pose after k composite steps. */
+    using CompositePoses = std::vector<std::vector<Pose>>;
+
+    /** The trajectories of a composite path. Composite step k lasts T_k = max_i len_i / v_i (len_i
+        the length of robot i's segment, v_i its maximum speed); within it robot i moves at the
+        constant speed len_i / T_k <= v_i, so every robot is at the same fraction of its segment at
+        every instant (synchronized interpolation). A waypoint at every step boundary represents the
+        motion exactly; the standing still after a robot's last move is dropped (it stands at its
+        last waypoint). Throws PlanningError on mismatched sizes. */
+    std::vector<RobotTrajectory> buildTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps);
+
+    /** Composite steps in which robot i stood still before its last move. */
+    std::size_t waitCount(const RobotTrajectory &trajectory);
+} // namespace junction::planners

@@ -1,0 +1,133 @@
+#include "junction/planners/scenario/Geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <span>
+
+namespace junction::planners
+{
+    namespace
+    {
+        double dot(Vec2 a, Vec2 b)
+        {
+            return a.x * b.x + a.y * b.y;
+        }
+
+        Vec2 sub(Vec2 a, Vec2 b)
+        {
+            return {a.x - b.x, a.y - b.y};
+        }
+
+        /** Projects a polygon on an axis. */
+        std::pair<double, double> project(std::span<const Vec2> poly, Vec2 axis)
+        {
+            double lo = std::numeric_limits<double>::infinity();
+            double hi = -lo;
+            for (const Vec2 &p : poly)
+            {
+                const double d = dot(p, axis);
+                lo = std::min(lo, d);
+                hi = std::max(hi, d);
+            }
+            return {lo, hi};
+        }
+
+        /** True when some edge normal of `edges` separates a and b (touching counts as separated). */
+        bool separatedByEdgesOf(std::span<const Vec2> edges, std::span<const Vec2> a, std::span<const Vec2> b)
+        {
+            for (std::size_t i = 0; i < edges.size(); ++i)
+            {
+                const Vec2 e = sub(edges[(i + 1) % edges.size()], edges[i]);
+                const Vec2 axis{-e.y, e.x};
+                const auto [alo, ahi] = project(a, axis);
+                const auto [blo, bhi] = project(b, axis);
+                if (ahi <= blo || bhi <= alo)
+                    return true;
+            }
+            return false;
+        }
+
+        bool convexOverlap(std::span<const Vec2> a, std::span<const Vec2> b)
+        {
+            return !separatedByEdgesOf(a, a, b) && !separatedByEdgesOf(b, a, b);
+        }
+
+        double pointSegmentDistance(Vec2 p, Vec2 a, Vec2 b)
+        {
+            const Vec2 ab = sub(b, a);
+            const double len2 = dot(ab, ab);
+            const double t = len2 > 0.0 ? std::clamp(dot(sub(p, a), ab) / len2, 0.0, 1.0) : 0.0;
+            const Vec2 q{a.x + t * ab.x, a.y + t * ab.y};
+            return std::hypot(p.x - q.x, p.y - q.y);
+        }
+
+        /** Distance between disjoint convex polygons: the minimum over vertex-edge pairs. */
+        double convexDistance(std::span<const Vec2> a, std::span<const Vec2> b)
+        {
+            if (convexOverlap(a, b))
+                return 0.0;
+            double best = std::numeric_limits<double>::infinity();
+            for (int pass = 0; pass < 2; ++pass)
+            {
+                const auto &p = pass == 0 ? a : b;
+                const auto &q = pass == 0 ? b : a;
+                for (const Vec2 &v : p)
+                    for (std::size_t i = 0; i < q.size(); ++i)
+                        best = std::min(best, pointSegmentDistance(v, q[i], q[(i + 1) % q.size()]));
+            }
+            return best;
+        }
+    } // namespace
+
+    std::array<Vec2, 4> corners(const OrientedBox &box)
+    {
+        const double c = std::cos(box.pose.theta);
+        const double s = std::sin(box.pose.theta);
+        const double hl = 0.5 * box.length;
+        const double hw = 0.5 * box.width;
+        const Vec2 u{c * hl, s * hl};  // half extent along the heading
+        const Vec2 v{-s * hw, c * hw}; // half extent along the left normal
+        const Vec2 o{box.pose.x, box.pose.y};
+        return {Vec2{o.x - u.x - v.x, o.y - u.y - v.y}, Vec2{o.x + u.x - v.x, o.y + u.y - v.y},
+                Vec2{o.x + u.x + v.x, o.y + u.y + v.y}, Vec2{o.x - u.x + v.x, o.y - u.y + v.y}};
+    }
+
+    bool overlaps(const OrientedBox &a, const OrientedBox &b)
+    {
+        const auto ca = corners(a);
+        const auto cb = corners(b);
+        return convexOverlap(ca, cb);
+    }
+
+    bool overlaps(const OrientedBox &box, const Polygon &convex)
+    {
+        const auto c = corners(box);
+        return convexOverlap(c, convex);
+    }
+
+    double distance(const OrientedBox &a, const OrientedBox &b)
+    {
+        const auto ca = corners(a);
+        const auto cb = corners(b);
+        return convexDistance(ca, cb);
+    }
+
+    double distance(const OrientedBox &box, const Polygon &convex)
+    {
+        const auto c = corners(box);
+        return convexDistance(c, convex);
+    }
+
+    double normalizeAngle(double a)
+    {
+        a = std::remainder(a, 2.0 * std::numbers::pi); // in [-pi, pi]
+        return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
+    }
+
+    double angleDifference(double a, double b)
+    {
+        return normalizeAngle(b - a);
+    }
+} // namespace junction::planners

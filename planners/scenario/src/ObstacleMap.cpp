@@ -1,0 +1,96 @@
+#include "junction/planners/scenario/ObstacleMap.h"
+
+#include <algorithm>
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+#include <limits>
+#include <vector>
+
+namespace junction::planners
+{
+    namespace bg = boost::geometry;
+    namespace bgi = boost::geometry::index;
+
+    namespace
+    {
+        using BgPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+        using BgBox = bg::model::box<BgPoint>;
+        using Entry = std::pair<BgBox, std::size_t>;
+
+        template <typename Points> BgBox boundingBox(const Points &points)
+        {
+            double xlo = std::numeric_limits<double>::infinity(), ylo = xlo;
+            double xhi = -xlo, yhi = -xlo;
+            for (const Vec2 &p : points)
+            {
+                xlo = std::min(xlo, p.x);
+                xhi = std::max(xhi, p.x);
+                ylo = std::min(ylo, p.y);
+                yhi = std::max(yhi, p.y);
+            }
+            return {BgPoint(xlo, ylo), BgPoint(xhi, yhi)};
+        }
+    } // namespace
+
+    struct ObstacleMap::Index
+    {
+        bgi::rtree<Entry, bgi::quadratic<16>> tree;
+    };
+
+    ObstacleMap::ObstacleMap(const MapSpec &map)
+      : map_(map)
+      , index_(std::make_unique<Index>())
+    {
+        std::vector<Entry> entries;
+        entries.reserve(map_.obstacles.size());
+        for (std::size_t i = 0; i < map_.obstacles.size(); ++i)
+            entries.emplace_back(boundingBox(map_.obstacles[i]), i);
+        index_->tree = bgi::rtree<Entry, bgi::quadratic<16>>(entries.begin(), entries.end()); // bulk load
+    }
+
+    ObstacleMap::~ObstacleMap() = default;
+
+    bool ObstacleMap::insideMap(const OrientedBox &box) const
+    {
+        for (const Vec2 &c : corners(box))
+            if (c.x < 0.0 || c.y < 0.0 || c.x > map_.width || c.y > map_.height)
+                return false;
+        return true;
+    }
+
+    int ObstacleMap::overlappingObstacle(const OrientedBox &box) const
+    {
+        const auto c = corners(box);
+        const BgBox query = boundingBox(c);
+        for (auto it = index_->tree.qbegin(bgi::intersects(query)); it != index_->tree.qend(); ++it)
+            if (overlaps(box, map_.obstacles[it->second]))
+                return static_cast<int>(it->second);
+        return -1;
+    }
+
+    bool ObstacleMap::isValid(const OrientedBox &box) const
+    {
+        return insideMap(box) && overlappingObstacle(box) < 0;
+    }
+
+    double ObstacleMap::clearance(const OrientedBox &box) const
+    {
+        if (!isValid(box))
+            return 0.0;
+        const auto c = corners(box);
+        double best = std::numeric_limits<double>::infinity();
+        for (const Vec2 &p : c) // the box is convex, so its corners are nearest to the border
+            best = std::min({best, p.x, p.y, map_.width - p.x, map_.height - p.y});
+        // Obstacles by increasing bounding-box distance; a box distance is a lower bound of the
+        // true distance, so the search stops once it exceeds the best found.
+        const BgBox query = boundingBox(c);
+        for (auto it = index_->tree.qbegin(bgi::nearest(query, static_cast<unsigned>(map_.obstacles.size())));
+             it != index_->tree.qend(); ++it)
+        {
+            if (bg::distance(query, it->first) >= best)
+                break;
+            best = std::min(best, distance(box, map_.obstacles[it->second]));
+        }
+        return best;
+    }
+} // namespace junction::planners

@@ -1,0 +1,550 @@
+// Scenario loader: YAML (or JSON, a subset of YAML) -> Scenario, with messages that name the file,
+// the line and the field of every error.
+
+#include "junction/planners/scenario/Scenario.h"
+
+#include "junction/framework/AtomicFile.h"
+#include "junction/framework/Rng.h"
+#include "junction/planners/scenario/ObstacleMap.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <yaml-cpp/yaml.h>
+
+namespace junction::planners
+{
+    namespace
+    {
+        /** Points closer than this are the same point (references, polygon vertices). */
+        constexpr double samePointTolerance = 1e-9;
+        /** A reference must start and end within this distance of the start and goal positions. */
+        constexpr double endpointTolerance = 1e-3;
+
+        std::string formatNumber(double v)
+        {
+            std::ostringstream out;
+            out << v;
+            return out.str();
+        }
+
+        std::string formatPoint(Vec2 p)
+        {
+            return "(" + formatNumber(p.x) + ", " + formatNumber(p.y) + ")";
+        }
+
+        class Parser
+        {
+        public:
+            explicit Parser(std::string source)
+              : source_(std::move(source))
+            {
+            }
+
+            const std::string &source() const
+            {
+                return source_;
+            }
+
+            /** "file:line:column: field 'f': message", the place taken from the node (1-based). */
+            [[noreturn]] void fail(const YAML::Mark &mark, const std::string &field, const std::string &message) const
+            {
+                std::string where = source_;
+                if (mark.line >= 0)
+                    where += ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+                throw ScenarioError(where + (field.empty() ? "" : ": field '" + field + "'") + ": " + message);
+            }
+
+            /** A required key of a map; a missing key is reported at the map. */
+            YAML::Node required(const YAML::Node &map, const std::string &key, const std::string &field) const
+            {
+                YAML::Node node = map[key];
+                if (!node.IsDefined() || node.IsNull())
+                    fail(map.Mark(), field, "missing (required)");
+                return node;
+            }
+
+            void expectMap(const YAML::Node &node, const std::string &field) const
+            {
+                if (!node.IsMap())
+                    fail(node.Mark(), field, "expected a mapping of keys to values");
+            }
+
+            void expectSequence(const YAML::Node &node, const std::string &field, const std::string &what) const
+            {
+                if (!node.IsSequence())
+                    fail(node.Mark(), field, "expected " + what);
+            }
+
+            std::string text(const YAML::Node &node, const std::string &field) const
+            {
+                if (!node.IsScalar())
+                    fail(node.Mark(), field, "expected a string");
+                return node.Scalar();
+            }
+
+            double number(const YAML::Node &node, const std::string &field) const
+            {
+                if (!node.IsScalar())
+                    fail(node.Mark(), field, "expected a number");
+                double value = 0.0;
+                if (!YAML::convert<double>::decode(node, value) || !std::isfinite(value))
+                    fail(node.Mark(), field, "expected a finite number, got '" + node.Scalar() + "'");
+                return value;
+            }
+
+            bool boolean(const YAML::Node &node, const std::string &field) const
+            {
+                bool value = false;
+                if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
+                    fail(node.Mark(), field, "expected true or false");
+                return value;
+            }
+
+            double positive(const YAML::Node &node, const std::string &field) const
+            {
+                const double value = number(node, field);
+                if (value <= 0.0)
+                    fail(node.Mark(), field, "expected a positive number, got " + formatNumber(value));
+                return value;
+            }
+
+            std::vector<double> numbers(const YAML::Node &node, const std::string &field, std::size_t count,
+                                        const std::string &what) const
+            {
+                if (!node.IsSequence() || node.size() != count)
+                    fail(node.Mark(), field, "expected " + what);
+                std::vector<double> values;
+                for (std::size_t i = 0; i < count; ++i)
+                    values.push_back(number(node[i], field + "[" + std::to_string(i) + "]"));
+                return values;
+            }
+
+            Vec2 point(const YAML::Node &node, const std::string &field) const
+            {
+                const auto v = numbers(node, field, 2, "a point [x, y]");
+                return {v[0], v[1]};
+            }
+
+            Pose pose(const YAML::Node &node, const std::string &field) const
+            {
+                const auto v = numbers(node, field, 3, "a pose [x, y, theta] (theta in radians)");
+                return {v[0], v[1], normalizeAngle(v[2])};
+            }
+
+        private:
+            std::string source_;
+        };
+
+        double cross(Vec2 o, Vec2 a, Vec2 b)
+        {
+            return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+        }
+
+        bool samePoint(Vec2 a, Vec2 b, double tolerance)
+        {
+            return std::hypot(a.x - b.x, a.y - b.y) <= tolerance;
+        }
+
+        /** Convex polygon, returned counter-clockwise: a clockwise one is reversed (documented in
+            docs/scenarios.md), a non-convex, self-intersecting or degenerate one is rejected. */
+        Polygon parseObstacle(const Parser &p, const YAML::Node &node, const std::string &field)
+        {
+            p.expectSequence(node, field, "a polygon: a list of at least 3 points [x, y]");
+            Polygon poly;
+            for (std::size_t i = 0; i < node.size(); ++i)
+                poly.push_back(p.point(node[i], field + "[" + std::to_string(i) + "]"));
+            if (poly.size() > 3 && samePoint(poly.front(), poly.back(), samePointTolerance))
+                poly.pop_back(); // an explicitly closed ring
+            if (poly.size() < 3)
+                p.fail(node.Mark(), field, "a polygon needs at least 3 vertices, got " + std::to_string(poly.size()));
+            for (std::size_t i = 0; i < poly.size(); ++i)
+                if (samePoint(poly[i], poly[(i + 1) % poly.size()], samePointTolerance))
+                    p.fail(node.Mark(), field, "repeated vertex " + formatPoint(poly[i]));
+            double area2 = 0.0;
+            for (std::size_t i = 0; i < poly.size(); ++i)
+                area2 += poly[i].x * poly[(i + 1) % poly.size()].y - poly[(i + 1) % poly.size()].x * poly[i].y;
+            if (std::abs(area2) <= 1e-12)
+                p.fail(node.Mark(), field, "degenerate polygon (zero area)");
+            if (area2 < 0.0)
+                std::reverse(poly.begin(), poly.end());
+            double turning = 0.0;
+            const std::size_t n = poly.size();
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const Vec2 a = poly[i], b = poly[(i + 1) % n], c = poly[(i + 2) % n];
+                const double scale = std::hypot(b.x - a.x, b.y - a.y) * std::hypot(c.x - b.x, c.y - b.y);
+                if (cross(a, b, c) < -1e-12 * scale)
+                    p.fail(node.Mark(), field, "polygon is not convex (reflex vertex " + formatPoint(b) + ")");
+                turning += angleDifference(std::atan2(b.y - a.y, b.x - a.x), std::atan2(c.y - b.y, c.x - b.x));
+            }
+            if (turning > 2.0 * std::numbers::pi + 1e-6)
+                p.fail(node.Mark(), field, "polygon is self-intersecting (it winds more than once)");
+            return poly;
+        }
+
+        /** Removes repeated points and checks the ends against the start and goal positions. */
+        std::vector<Vec2> parseReference(const Parser &p, const YAML::Node &node, const std::string &field,
+                                         const RobotSpec &robot)
+        {
+            p.expectSequence(node, field, "a polyline: a list of points [x, y] from start to goal");
+            std::vector<Vec2> points;
+            for (std::size_t i = 0; i < node.size(); ++i)
+            {
+                const Vec2 q = p.point(node[i], field + "[" + std::to_string(i) + "]");
+                if (points.empty() || !samePoint(points.back(), q, samePointTolerance))
+                    points.push_back(q);
+            }
+            if (node.size() < 2)
+                p.fail(node.Mark(), field, "a reference needs at least 2 points, got " + std::to_string(node.size()));
+            if (points.size() < 2)
+                p.fail(node.Mark(), field, "the reference has zero length");
+            const Vec2 start{robot.start.x, robot.start.y};
+            const Vec2 goal{robot.goal.x, robot.goal.y};
+            if (!samePoint(points.front(), start, endpointTolerance))
+                p.fail(node[0].Mark(), field + "[0]",
+                       "first point " + formatPoint(points.front()) + " is not at the start " + formatPoint(start));
+            if (!samePoint(points.back(), goal, endpointTolerance))
+                p.fail(node[node.size() - 1].Mark(), field + "[" + std::to_string(node.size() - 1) + "]",
+                       "last point " + formatPoint(points.back()) + " is not at the goal " + formatPoint(goal));
+            points.front() = start; // exact, so lattice point q^1 is the start and q^R the goal
+            points.back() = goal;
+            return points;
+        }
+
+        struct RobotDefaults
+        {
+            double length = 3.2;
+            double width = 0.8;
+            double maxSpeed = 1.0;
+        };
+
+        RobotDefaults parseDefaults(const Parser &p, const YAML::Node &node)
+        {
+            RobotDefaults d;
+            if (!node.IsDefined() || node.IsNull())
+                return d;
+            p.expectMap(node, "robot_defaults");
+            if (node["length"])
+                d.length = p.positive(node["length"], "robot_defaults.length");
+            if (node["width"])
+                d.width = p.positive(node["width"], "robot_defaults.width");
+            if (node["max_speed"])
+                d.maxSpeed = p.positive(node["max_speed"], "robot_defaults.max_speed");
+            return d;
+        }
+
+        std::string describePose(const Pose &pose)
+        {
+            return "(" + formatNumber(pose.x) + ", " + formatNumber(pose.y) + ", " + formatNumber(pose.theta) + ")";
+        }
+
+        /** Semantic checks of start and goal footprints, reported at the robot's entry. */
+        void checkPoses(const Parser &p, const Scenario &s, const ObstacleMap &checker,
+                        const std::vector<YAML::Node> &robotNodes)
+        {
+            for (std::size_t i = 0; i < s.robots.size(); ++i)
+            {
+                const RobotSpec &r = s.robots[i];
+                const std::string field = "robots[" + std::to_string(i) + "]";
+                for (const char *which : {"start", "goal"})
+                {
+                    const bool isStart = std::string(which) == "start";
+                    const Pose &pose = isStart ? r.start : r.goal;
+                    const YAML::Mark mark = robotNodes[i][which].Mark();
+                    const OrientedBox box = r.footprint(pose);
+                    if (!checker.insideMap(box))
+                        p.fail(mark, field + "." + which,
+                               "robot '" + r.id + "' " + which + " " + describePose(pose) +
+                                   ": the footprint leaves the map [0, " + formatNumber(s.map.width) + "] x [0, " +
+                                   formatNumber(s.map.height) + "]");
+                    const int k = checker.overlappingObstacle(box);
+                    if (k >= 0)
+                        p.fail(mark, field + "." + which,
+                               "robot '" + r.id + "' " + which + " " + describePose(pose) +
+                                   ": the footprint overlaps obstacle map.obstacles[" + std::to_string(k) + "]");
+                    for (std::size_t j = 0; j < i; ++j)
+                    {
+                        const RobotSpec &o = s.robots[j];
+                        if (overlaps(box, o.footprint(isStart ? o.start : o.goal)))
+                            p.fail(mark, field + "." + which,
+                                   "robot '" + r.id + "' " + which + " overlaps the " + which + " of robot '" + o.id +
+                                       "' (robots[" + std::to_string(j) + "])");
+                    }
+                }
+            }
+        }
+
+        std::string plannerValue(const Parser &p, const YAML::Node &node, const std::string &field)
+        {
+            if (!node.IsScalar())
+                p.fail(node.Mark(), field, "expected a scalar value (number, string or boolean)");
+            return node.Scalar();
+        }
+
+        std::string fileStem(const std::string &source)
+        {
+            return std::filesystem::path(source).stem().string();
+        }
+    } // namespace
+
+    Scenario parseScenario(const std::string &text, const std::string &source, const ReferenceSource &references)
+    {
+        const Parser p(source);
+        YAML::Node root;
+        try
+        {
+            root = YAML::Load(text);
+        }
+        catch (const YAML::Exception &e)
+        {
+            p.fail(e.mark, "", "not valid YAML or JSON: " + e.msg);
+        }
+        if (!root.IsMap())
+            p.fail(root.Mark(), "", "expected at the top level a mapping with keys name, map, robots, ...");
+
+        Scenario s;
+        s.source = source;
+        s.name = root["name"] ? p.text(root["name"], "name") : fileStem(source);
+        if (s.name.empty())
+            p.fail(root["name"].Mark(), "name", "must not be empty");
+        if (root["description"])
+            s.description = p.text(root["description"], "description");
+
+        const YAML::Node map = p.required(root, "map", "map");
+        p.expectMap(map, "map");
+        const YAML::Node size = p.required(map, "size", "map.size");
+        if (size.IsSequence())
+        {
+            const auto wh = p.numbers(size, "map.size", 2, "a number or [width, height]");
+            s.map.width = wh[0];
+            s.map.height = wh[1];
+            if (s.map.width <= 0.0 || s.map.height <= 0.0)
+                p.fail(size.Mark(), "map.size", "width and height must be positive");
+        }
+        else
+            s.map.width = s.map.height = p.positive(size, "map.size");
+        if (const YAML::Node obstacles = map["obstacles"]; obstacles && !obstacles.IsNull())
+        {
+            p.expectSequence(obstacles, "map.obstacles", "a list of convex polygons");
+            for (std::size_t i = 0; i < obstacles.size(); ++i)
+                s.map.obstacles.push_back(parseObstacle(p, obstacles[i], "map.obstacles[" + std::to_string(i) + "]"));
+        }
+
+        const RobotDefaults defaults = parseDefaults(p, root["robot_defaults"]);
+        const YAML::Node robots = p.required(root, "robots", "robots");
+        p.expectSequence(robots, "robots", "a list of robots");
+        if (robots.size() == 0)
+            p.fail(robots.Mark(), "robots", "at least one robot is needed");
+        std::vector<YAML::Node> robotNodes;
+        std::set<std::string> ids;
+        for (std::size_t i = 0; i < robots.size(); ++i)
+        {
+            const YAML::Node node = robots[i];
+            const std::string field = "robots[" + std::to_string(i) + "]";
+            p.expectMap(node, field);
+            RobotSpec r;
+            r.id = p.text(p.required(node, "id", field + ".id"), field + ".id");
+            if (r.id.empty())
+                p.fail(node["id"].Mark(), field + ".id", "must not be empty");
+            if (!ids.insert(r.id).second)
+                p.fail(node["id"].Mark(), field + ".id", "duplicate robot id '" + r.id + "'");
+            r.length = node["length"] ? p.positive(node["length"], field + ".length") : defaults.length;
+            r.width = node["width"] ? p.positive(node["width"], field + ".width") : defaults.width;
+            r.maxSpeed = node["max_speed"] ? p.positive(node["max_speed"], field + ".max_speed") : defaults.maxSpeed;
+            r.start = p.pose(p.required(node, "start", field + ".start"), field + ".start");
+            r.goal = p.pose(p.required(node, "goal", field + ".goal"), field + ".goal");
+            if (const YAML::Node ref = node["reference"]; ref && !ref.IsNull())
+                r.reference = parseReference(p, ref, field + ".reference", r);
+            if (const YAML::Node computed = node["reference_computed"]; computed && !r.reference.empty())
+                r.referenceComputed = p.boolean(computed, field + ".reference_computed");
+            s.robots.push_back(std::move(r));
+            robotNodes.push_back(node);
+        }
+
+        if (const YAML::Node planner = root["planner"]; planner && !planner.IsNull())
+        {
+            p.expectMap(planner, "planner");
+            for (const auto &kv : planner)
+            {
+                const std::string key = p.text(kv.first, "planner");
+                s.planner[key] = plannerValue(p, kv.second, "planner." + key);
+            }
+        }
+
+        const ObstacleMap checker(s.map);
+        checkPoses(p, s, checker, robotNodes);
+
+        for (std::size_t i = 0; i < s.robots.size() && references; ++i)
+        {
+            RobotSpec &r = s.robots[i];
+            if (!r.reference.empty())
+                continue;
+            std::string why;
+            r.reference = references(s, checker, i, why);
+            if (r.reference.empty())
+                p.fail(robotNodes[i].Mark(), "robots[" + std::to_string(i) + "].reference",
+                       "no reference given and " + why);
+            r.referenceComputed = true;
+        }
+        return s;
+    }
+
+    Scenario loadScenario(const std::string &path, const ReferenceSource &references)
+    {
+        std::string text;
+        try
+        {
+            text = readFile(path);
+        }
+        catch (const std::exception &e)
+        {
+            throw ScenarioError(path + ": cannot read the scenario file: " + e.what());
+        }
+        return parseScenario(text, path, references);
+    }
+
+    std::string scenarioDirectory()
+    {
+        if (const char *env = std::getenv("JUNCTION_SCENARIO_PATH"); env && *env)
+            return env;
+        if (std::filesystem::is_directory(JUNCTION_SCENARIO_SOURCE_DIR))
+            return JUNCTION_SCENARIO_SOURCE_DIR;
+        return JUNCTION_SCENARIO_INSTALL_DIR;
+    }
+
+    namespace
+    {
+        bool isScenarioFile(const std::filesystem::path &path)
+        {
+            const std::string ext = path.extension().string();
+            return ext == ".yaml" || ext == ".yml" || ext == ".json";
+        }
+
+        /** Natural order: "paper-2" before "paper-10". */
+        bool naturalLess(const std::string &a, const std::string &b)
+        {
+            std::size_t i = 0, j = 0;
+            while (i < a.size() && j < b.size())
+            {
+                if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j])))
+                {
+                    std::size_t ie = i, je = j;
+                    while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie])))
+                        ++ie;
+                    while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je])))
+                        ++je;
+                    const unsigned long long na = std::stoull(a.substr(i, ie - i));
+                    const unsigned long long nb = std::stoull(b.substr(j, je - j));
+                    if (na != nb)
+                        return na < nb;
+                    i = ie;
+                    j = je;
+                }
+                else
+                {
+                    if (a[i] != b[j])
+                        return a[i] < b[j];
+                    ++i;
+                    ++j;
+                }
+            }
+            return a.size() - i < b.size() - j;
+        }
+
+        /** Built-in files by name (stem), in suite order. */
+        std::vector<std::pair<std::string, std::string>> builtinFiles()
+        {
+            namespace fs = std::filesystem;
+            const fs::path dir = scenarioDirectory();
+            std::vector<std::pair<std::string, std::string>> files;
+            if (!fs::is_directory(dir))
+                return files;
+            for (const auto &entry : fs::directory_iterator(dir))
+                if (entry.is_regular_file() && isScenarioFile(entry.path()))
+                    files.emplace_back(entry.path().stem().string(), entry.path().string());
+            std::sort(files.begin(), files.end(),
+                      [](const auto &a, const auto &b) { return naturalLess(a.first, b.first); });
+            std::vector<std::string> order; // suite.txt: one name a line, '#' starts a comment
+            if (std::ifstream in(dir / "suite.txt"); in)
+                for (std::string line; std::getline(in, line);)
+                {
+                    line = line.substr(0, line.find('#'));
+                    line.erase(0, line.find_first_not_of(" \t\r"));
+                    line.erase(line.find_last_not_of(" \t\r") + 1);
+                    if (!line.empty())
+                        order.push_back(line);
+                }
+            auto rank = [&](const std::string &name)
+            { return static_cast<std::size_t>(std::find(order.begin(), order.end(), name) - order.begin()); };
+            std::stable_sort(files.begin(), files.end(),
+                             [&](const auto &a, const auto &b) { return rank(a.first) < rank(b.first); });
+            return files;
+        }
+    } // namespace
+
+    std::vector<std::string> builtinScenarioNames()
+    {
+        std::vector<std::string> names;
+        for (const auto &[name, path] : builtinFiles())
+            names.push_back(name);
+        return names;
+    }
+
+    std::vector<BuiltinScenarioInfo> builtinScenarios()
+    {
+        std::vector<BuiltinScenarioInfo> infos;
+        for (const auto &[stem, path] : builtinFiles())
+        {
+            BuiltinScenarioInfo info{stem, "", path};
+            try
+            {
+                const YAML::Node root = YAML::LoadFile(path);
+                if (root.IsMap() && root["description"] && root["description"].IsScalar())
+                    info.description = root["description"].Scalar();
+            }
+            catch (const YAML::Exception &e)
+            {
+                info.description = "(unreadable: " + e.msg + ")";
+            }
+            infos.push_back(std::move(info));
+        }
+        return infos;
+    }
+
+    std::vector<Pose> startPoses(const Scenario &scenario)
+    {
+        std::vector<Pose> poses;
+        for (const RobotSpec &r : scenario.robots)
+            poses.push_back(r.start);
+        return poses;
+    }
+
+    std::vector<Pose> goalPoses(const Scenario &scenario)
+    {
+        std::vector<Pose> poses;
+        for (const RobotSpec &r : scenario.robots)
+            poses.push_back(r.goal);
+        return poses;
+    }
+
+    Scenario resolveScenario(const std::string &nameOrPath, const ReferenceSource &references)
+    {
+        if (std::filesystem::is_regular_file(nameOrPath))
+            return loadScenario(nameOrPath, references);
+        const auto files = builtinFiles();
+        for (const auto &[name, path] : files)
+            if (name == nameOrPath)
+                return loadScenario(path, references);
+        std::string known;
+        for (const auto &[name, path] : files)
+            known += (known.empty() ? "" : ", ") + name;
+        throw ScenarioError("'" + nameOrPath + "' is neither a scenario file nor a built-in scenario (built-ins in " +
+                            scenarioDirectory() + ": " + (known.empty() ? "none" : known) + ")");
+    }
+} // namespace junction::planners

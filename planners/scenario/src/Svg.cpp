@@ -1,0 +1,224 @@
+#include "junction/planners/scenario/Svg.h"
+
+#include "junction/framework/AtomicFile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace junction::planners
+{
+    namespace
+    {
+        std::string fmt(double v)
+        {
+            std::ostringstream out;
+            out << std::fixed << std::setprecision(2) << v;
+            std::string s = out.str();
+            s.erase(s.find_last_not_of('0') + 1);
+            if (s.back() == '.')
+                s.pop_back();
+            return s == "-0" ? "0" : s;
+        }
+    } // namespace
+
+    std::string xmlEscape(const std::string &text)
+    {
+        std::string out;
+        for (char c : text)
+            switch (c)
+            {
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            case '\'':
+                out += "&apos;";
+                break;
+            default:
+                out += c;
+            }
+        return out;
+    }
+
+    SvgCanvas::SvgCanvas(double width, double height, double scale, double margin, double titleHeight)
+      : width_(width)
+      , height_(height)
+      , scale_(scale)
+      , margin_(margin)
+      , titleHeight_(titleHeight)
+    {
+    }
+
+    std::string SvgCanvas::point(Vec2 p) const
+    {
+        std::ostringstream out;
+        out << fmt(margin_ + p.x * scale_) << ',' << fmt(titleHeight_ + margin_ + (height_ - p.y) * scale_);
+        return out.str();
+    }
+
+    std::string SvgCanvas::styleAttributes(const SvgStyle &style) const
+    {
+        std::ostringstream a;
+        a << "fill=\"" << xmlEscape(style.fill) << "\" stroke=\"" << xmlEscape(style.stroke) << "\" stroke-width=\""
+          << fmt(style.strokeWidth) << '"';
+        if (style.opacity < 1.0)
+            a << " opacity=\"" << fmt(style.opacity) << '"';
+        if (!style.dash.empty())
+            a << " stroke-dasharray=\"" << xmlEscape(style.dash) << '"';
+        a << " stroke-linejoin=\"round\"";
+        return a.str();
+    }
+
+    void SvgCanvas::polygon(const std::vector<Vec2> &points, const SvgStyle &style)
+    {
+        std::ostringstream e;
+        e << "<polygon points=\"";
+        for (std::size_t i = 0; i < points.size(); ++i)
+            e << (i ? " " : "") << point(points[i]);
+        e << "\" " << styleAttributes(style) << "/>";
+        elements_.push_back(e.str());
+    }
+
+    void SvgCanvas::polyline(const std::vector<Vec2> &points, const SvgStyle &style)
+    {
+        std::ostringstream e;
+        e << "<polyline points=\"";
+        for (std::size_t i = 0; i < points.size(); ++i)
+            e << (i ? " " : "") << point(points[i]);
+        e << "\" " << styleAttributes(style) << "/>";
+        elements_.push_back(e.str());
+    }
+
+    void SvgCanvas::circle(Vec2 centre, double radius, const SvgStyle &style)
+    {
+        std::ostringstream e;
+        e << "<circle cx=\"" << fmt(margin_ + centre.x * scale_) << "\" cy=\""
+          << fmt(titleHeight_ + margin_ + (height_ - centre.y) * scale_) << "\" r=\"" << fmt(radius * scale_) << "\" "
+          << styleAttributes(style) << "/>";
+        elements_.push_back(e.str());
+    }
+
+    void SvgCanvas::box(const OrientedBox &b, const SvgStyle &style)
+    {
+        const auto c = corners(b);
+        polygon({c.begin(), c.end()}, style);
+        const Vec2 front{b.pose.x + 0.5 * b.length * std::cos(b.pose.theta),
+                         b.pose.y + 0.5 * b.length * std::sin(b.pose.theta)};
+        SvgStyle marker = style;
+        marker.fill = "none";
+        marker.dash.clear();
+        marker.stroke = style.fill != "none" ? "#ffffff" : style.stroke;
+        polyline({{b.pose.x, b.pose.y}, front}, marker);
+    }
+
+    void SvgCanvas::text(Vec2 at, const std::string &content, double size, const std::string &colour,
+                         const std::string &anchor)
+    {
+        std::ostringstream e;
+        e << "<text x=\"" << fmt(margin_ + at.x * scale_) << "\" y=\""
+          << fmt(titleHeight_ + margin_ + (height_ - at.y) * scale_) << "\" font-family=\"sans-serif\" font-size=\""
+          << fmt(size) << "\" fill=\"" << xmlEscape(colour) << "\" text-anchor=\"" << xmlEscape(anchor)
+          << "\" dominant-baseline=\"middle\">" << xmlEscape(content) << "</text>";
+        elements_.push_back(e.str());
+    }
+
+    void SvgCanvas::title(const std::string &content, double size)
+    {
+        std::ostringstream e;
+        e << "<text x=\"" << fmt(margin_) << "\" y=\"" << fmt(margin_ + 0.5 * titleHeight_)
+          << "\" font-family=\"sans-serif\" font-size=\"" << fmt(size) << "\" dominant-baseline=\"middle\">"
+          << xmlEscape(content) << "</text>";
+        elements_.push_back(e.str());
+    }
+
+    std::string SvgCanvas::str() const
+    {
+        const double w = width_ * scale_ + 2.0 * margin_;
+        const double h = height_ * scale_ + 2.0 * margin_ + titleHeight_;
+        std::ostringstream out;
+        out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
+            << fmt(w) << "\" height=\"" << fmt(h) << "\" viewBox=\"0 0 " << fmt(w) << ' ' << fmt(h) << "\">\n"
+            << "<rect x=\"0\" y=\"0\" width=\"" << fmt(w) << "\" height=\"" << fmt(h) << "\" fill=\"#ffffff\"/>\n";
+        for (const std::string &e : elements_)
+            out << e << '\n';
+        out << "</svg>\n";
+        return out.str();
+    }
+
+    void SvgCanvas::save(const std::string &path) const
+    {
+        writeFileAtomically(path, str());
+    }
+
+    std::string robotColour(std::size_t i)
+    {
+        static const char *palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
+                                        "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#393b79", "#ad494a"};
+        return palette[i % std::size(palette)];
+    }
+
+    void drawMap(SvgCanvas &canvas, const MapSpec &map)
+    {
+        canvas.polygon({{0, 0}, {map.width, 0}, {map.width, map.height}, {0, map.height}},
+                       {"#f4f4f4", "#333333", 1.5, 1.0, ""});
+        for (const Polygon &p : map.obstacles)
+            canvas.polygon(p, {"#9a9a9a", "#6a6a6a", 1.0, 1.0, ""});
+    }
+
+    void drawRobot(SvgCanvas &canvas, const RobotSpec &robot, const Pose &pose, const std::string &colour, bool filled)
+    {
+        canvas.box(robot.footprint(pose), {filled ? colour : "none", colour, filled ? 0.8 : 1.4, 1.0, ""});
+    }
+
+    SvgCanvas drawScenario(const Scenario &s, double pixels)
+    {
+        const double scale = pictureScale(s.map, pixels);
+        SvgCanvas canvas(s.map.width, s.map.height, scale, 12.0, 24.0);
+        const std::string title = s.description.empty() ? s.name : s.name + ": " + s.description;
+        // Sans-serif glyphs average about 0.55 em: shrink the title to fit the picture's width.
+        const double fit = (s.map.width * scale + 12.0) / (0.55 * static_cast<double>(title.size()));
+        canvas.title(title, std::clamp(fit, 7.0, 13.0));
+        drawMap(canvas, s.map);
+        for (std::size_t i = 0; i < s.robots.size(); ++i)
+            canvas.polyline(s.robots[i].reference, {"none", robotColour(i), 1.2, 0.8, "4 3"});
+        for (std::size_t i = 0; i < s.robots.size(); ++i)
+        {
+            const RobotSpec &r = s.robots[i];
+            drawRobot(canvas, r, r.goal, robotColour(i), false);
+            drawRobot(canvas, r, r.start, robotColour(i), true);
+        }
+        for (std::size_t i = 0; i < s.robots.size(); ++i)
+        {
+            const RobotSpec &r = s.robots[i];
+            // The id beside the start, on the left of its heading.
+            const double off = 0.5 * r.width + 1.2;
+            canvas.text({r.start.x - off * std::sin(r.start.theta), r.start.y + off * std::cos(r.start.theta)}, r.id,
+                        std::clamp(1.6 * scale, 6.0, 11.0), robotColour(i));
+        }
+        return canvas;
+    }
+
+    double pictureScale(const MapSpec &map, double pixels)
+    {
+        return pixels / std::max(map.width, map.height);
+    }
+
+    void drawStartsAndGoals(SvgCanvas &canvas, const Scenario &s)
+    {
+        for (std::size_t i = 0; i < s.robots.size(); ++i)
+        {
+            drawRobot(canvas, s.robots[i], s.robots[i].goal, robotColour(i), false);
+            drawRobot(canvas, s.robots[i], s.robots[i].start, robotColour(i), true);
+        }
+    }
+} // namespace junction::planners

@@ -1,0 +1,93 @@
+#include "junction/planners/scenario/Trajectory.h"
+
+#include "junction/planners/scenario/PlanningError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace junction::planners
+{
+    namespace
+    {
+        bool samePose(const Pose &a, const Pose &b)
+        {
+            return a.x == b.x && a.y == b.y && a.theta == b.theta;
+        }
+    } // namespace
+
+    double RobotTrajectory::pathLength() const
+    {
+        double total = 0.0;
+        for (std::size_t k = 1; k < waypoints.size(); ++k)
+            total += std::hypot(waypoints[k].pose.x - waypoints[k - 1].pose.x,
+                                waypoints[k].pose.y - waypoints[k - 1].pose.y);
+        return total;
+    }
+
+    Pose RobotTrajectory::poseAt(double t) const
+    {
+        if (waypoints.empty())
+            throw std::logic_error("trajectory of robot " + id + " is empty");
+        if (t <= waypoints.front().t)
+            return waypoints.front().pose;
+        if (t >= waypoints.back().t)
+            return waypoints.back().pose;
+        const auto next = std::upper_bound(waypoints.begin(), waypoints.end(), t,
+                                           [](double v, const Waypoint &w) { return v < w.t; });
+        const Waypoint &a = *(next - 1);
+        const Waypoint &b = *next;
+        const double s = (t - a.t) / (b.t - a.t);
+        return {a.pose.x + s * (b.pose.x - a.pose.x), a.pose.y + s * (b.pose.y - a.pose.y),
+                normalizeAngle(a.pose.theta + s * angleDifference(a.pose.theta, b.pose.theta))};
+    }
+
+    std::vector<RobotTrajectory> buildTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps)
+    {
+        const std::size_t n = robots.size();
+        if (steps.empty())
+            throw PlanningError("trajectories: empty composite path");
+        for (const auto &step : steps)
+            if (step.size() != n)
+                throw PlanningError("trajectories: a composite step does not have one pose per robot");
+        std::vector<RobotTrajectory> out(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            out[i].id = robots[i].id;
+            out[i].length = robots[i].length;
+            out[i].width = robots[i].width;
+            out[i].maxSpeed = robots[i].maxSpeed;
+            out[i].waypoints.reserve(steps.size());
+            out[i].waypoints.push_back({0.0, steps[0][i]});
+        }
+        double t = 0.0;
+        for (std::size_t k = 1; k < steps.size(); ++k)
+        {
+            double duration = 0.0;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const double len = std::hypot(steps[k][i].x - steps[k - 1][i].x, steps[k][i].y - steps[k - 1][i].y);
+                duration = std::max(duration, len / robots[i].maxSpeed);
+            }
+            t += duration;
+            for (std::size_t i = 0; i < n; ++i)
+                out[i].waypoints.push_back({t, steps[k][i]});
+        }
+        for (auto &trajectory : out)
+        {
+            auto &w = trajectory.waypoints;
+            while (w.size() > 1 && samePose(w[w.size() - 1].pose, w[w.size() - 2].pose))
+                w.pop_back();
+        }
+        return out;
+    }
+
+    std::size_t waitCount(const RobotTrajectory &trajectory)
+    {
+        std::size_t waits = 0;
+        const auto &w = trajectory.waypoints;
+        for (std::size_t k = 1; k < w.size(); ++k)
+            waits += samePose(w[k].pose, w[k - 1].pose) ? 1 : 0;
+        return waits;
+    }
+} // namespace junction::planners

@@ -1,0 +1,265 @@
+#include "junction/planners/scenario/Validator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+namespace junction::planners
+{
+    namespace
+    {
+        constexpr double contactTolerance = 1e-9;
+
+        std::string at(double t)
+        {
+            std::ostringstream out;
+            out << std::fixed << std::setprecision(3) << t;
+            return out.str();
+        }
+
+        /** The pose on a trajectory at time t (the contract of Trajectory.h, implemented anew). */
+        Pose poseAt(const std::vector<Waypoint> &w, double t)
+        {
+            if (t <= w.front().t)
+                return w.front().pose;
+            if (t >= w.back().t)
+                return w.back().pose;
+            const auto hi =
+                std::upper_bound(w.begin(), w.end(), t, [](double v, const Waypoint &p) { return v < p.t; });
+            const Waypoint &b = *hi;
+            const Waypoint &a = *(hi - 1);
+            const double s = b.t > a.t ? (t - a.t) / (b.t - a.t) : 1.0;
+            return {a.pose.x + s * (b.pose.x - a.pose.x), a.pose.y + s * (b.pose.y - a.pose.y),
+                    a.pose.theta + s * angleDifference(a.pose.theta, b.pose.theta)};
+        }
+
+        /** One robot over one interval of the merged timeline: a single linear motion. */
+        struct Leg
+        {
+            Pose from;
+            Pose to;
+            double rate = 0.0; // largest speed of any footprint point
+
+            Pose pose(double s) const
+            {
+                return {from.x + s * (to.x - from.x), from.y + s * (to.y - from.y),
+                        from.theta + s * angleDifference(from.theta, to.theta)};
+            }
+        };
+
+        struct Robot
+        {
+            const RobotTrajectory *trajectory;
+            const RobotSpec *spec;
+            double reach;
+        };
+
+        /** Conservative advancement over [t0, t1]: probe(t) returns the exact gap at t, or a negative
+            value on a violation; the next instant is gap / rate later. Returns the violation time or
+            NaN. A zero rate means nothing moves: one probe decides. */
+        template <class Probe>
+        double advance(double t0, double t1, double rate, double minStep, std::size_t &samples, Probe probe)
+        {
+            for (double t = t0;;)
+            {
+                ++samples;
+                const double gap = probe(t);
+                if (gap < 0.0)
+                    return t;
+                if (t >= t1 || rate <= 0.0)
+                    return std::nan("");
+                t = std::min(t1, t + std::max(gap / rate, minStep));
+            }
+        }
+
+        double closestApproach(const Leg &a, const Leg &b)
+        {
+            const double dx = a.from.x - b.from.x;
+            const double dy = a.from.y - b.from.y;
+            const double vx = (a.to.x - a.from.x) - (b.to.x - b.from.x);
+            const double vy = (a.to.y - a.from.y) - (b.to.y - b.from.y);
+            const double vv = vx * vx + vy * vy;
+            const double s = vv > 0.0 ? std::clamp(-(dx * vx + dy * vy) / vv, 0.0, 1.0) : 0.0;
+            return std::hypot(dx + s * vx, dy + s * vy);
+        }
+
+        struct Box2
+        {
+            double xlo, ylo, xhi, yhi;
+        };
+
+        bool apart(const Box2 &a, const Box2 &b)
+        {
+            return a.xhi < b.xlo || b.xhi < a.xlo || a.yhi < b.ylo || b.yhi < a.ylo;
+        }
+    } // namespace
+
+    ValidationReport validateTrajectories(const Scenario &scenario, const std::vector<RobotTrajectory> &trajectories,
+                                          const ValidationSettings &settings)
+    {
+        ValidationReport report;
+        auto fail = [&](std::string reason)
+        {
+            report.valid = false;
+            report.reason = std::move(reason);
+            return report;
+        };
+        if (trajectories.size() != scenario.robots.size())
+            return fail(std::to_string(trajectories.size()) + " trajectories for " +
+                        std::to_string(scenario.robots.size()) + " robots");
+        std::map<std::string, const RobotSpec *> specs;
+        for (const RobotSpec &r : scenario.robots)
+            specs[r.id] = &r;
+        std::vector<Robot> robots;
+        std::vector<double> times;
+        for (const RobotTrajectory &tr : trajectories)
+        {
+            const auto it = specs.find(tr.id);
+            if (it == specs.end())
+                return fail("robot " + tr.id + " is not in the scenario");
+            const RobotSpec &spec = *it->second;
+            specs.erase(it);
+            const std::string who = "robot " + tr.id + ": ";
+            if (std::abs(tr.length - spec.length) > 1e-9 || std::abs(tr.width - spec.width) > 1e-9 ||
+                std::abs(tr.maxSpeed - spec.maxSpeed) > 1e-9)
+                return fail(who + "footprint or maximum speed differs from the scenario's");
+            const auto &w = tr.waypoints;
+            if (w.empty())
+                return fail(who + "empty trajectory");
+            for (const Waypoint &p : w)
+                if (!std::isfinite(p.t) || !std::isfinite(p.pose.x) || !std::isfinite(p.pose.y) ||
+                    !std::isfinite(p.pose.theta))
+                    return fail(who + "a waypoint is not finite");
+            for (std::size_t k = 1; k < w.size(); ++k)
+            {
+                const double dt = w[k].t - w[k - 1].t;
+                if (dt < 0.0)
+                    return fail(who + "time goes back at t=" + at(w[k].t));
+                const double d = std::hypot(w[k].pose.x - w[k - 1].pose.x, w[k].pose.y - w[k - 1].pose.y);
+                if (d > settings.poseTolerance && (dt <= 0.0 || d / dt > spec.maxSpeed * (1.0 + 1e-9)))
+                    return fail(who + "faster than its maximum speed " + std::to_string(spec.maxSpeed) +
+                                " after t=" + at(w[k - 1].t));
+                if (dt <= 0.0 &&
+                    std::abs(angleDifference(w[k - 1].pose.theta, w[k].pose.theta)) > settings.poseTolerance)
+                    return fail(who + "turns in zero time at t=" + at(w[k].t));
+            }
+            auto matches = [&](const Pose &p, const Pose &q)
+            {
+                return std::hypot(p.x - q.x, p.y - q.y) <= settings.poseTolerance &&
+                       std::abs(angleDifference(p.theta, q.theta)) <= settings.poseTolerance;
+            };
+            if (!matches(w.front().pose, spec.start))
+                return fail(who + "does not start at its start pose");
+            if (!matches(w.back().pose, spec.goal))
+                return fail(who + "does not end at its goal pose");
+            robots.push_back({&tr, &spec, 0.5 * std::hypot(spec.length, spec.width)});
+            for (const Waypoint &p : w)
+                times.push_back(p.t);
+            report.makespan = std::max(report.makespan, w.back().t);
+            report.totalLength += tr.pathLength();
+        }
+        std::sort(times.begin(), times.end());
+        times.erase(std::unique(times.begin(), times.end()), times.end());
+        if (times.size() == 1)
+            times.push_back(times.front()); // a static scene: one interval of zero length
+
+        std::vector<Box2> obstacleBoxes;
+        for (const Polygon &poly : scenario.map.obstacles)
+        {
+            Box2 b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+            for (const Vec2 &v : poly)
+                b = {std::min(b.xlo, v.x), std::min(b.ylo, v.y), std::max(b.xhi, v.x), std::max(b.yhi, v.y)};
+            obstacleBoxes.push_back(b);
+        }
+        const double width = scenario.map.width;
+        const double height = scenario.map.height;
+        const double horizon = settings.clearanceHorizon;
+        const std::size_t n = robots.size();
+        std::vector<Leg> legs(n);
+        for (std::size_t k = 0; k + 1 < times.size(); ++k)
+        {
+            const double t0 = times[k];
+            const double t1 = times[k + 1];
+            const double span = t1 - t0;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const auto &w = robots[i].trajectory->waypoints;
+                Leg &leg = legs[i];
+                leg.from = poseAt(w, t0);
+                leg.to = poseAt(w, t1);
+                const double sweep = std::hypot(leg.to.x - leg.from.x, leg.to.y - leg.from.y) +
+                                     std::abs(angleDifference(leg.from.theta, leg.to.theta)) * robots[i].reach;
+                leg.rate = span > 0.0 ? sweep / span : 0.0;
+            }
+            auto poseAtTime = [&](std::size_t i, double t) { return legs[i].pose(span > 0.0 ? (t - t0) / span : 0.0); };
+
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const RobotSpec &spec = *robots[i].spec;
+                const Leg &leg = legs[i];
+                const double r = robots[i].reach + horizon;
+                const Box2 swept{std::min(leg.from.x, leg.to.x) - r, std::min(leg.from.y, leg.to.y) - r,
+                                 std::max(leg.from.x, leg.to.x) + r, std::max(leg.from.y, leg.to.y) + r};
+                if (swept.xlo < 0.0 || swept.ylo < 0.0 || swept.xhi > width || swept.yhi > height)
+                {
+                    const double bad = advance(t0, t1, leg.rate, settings.minTimeStep, report.samples,
+                                               [&](double t)
+                                               {
+                                                   double gap = INFINITY;
+                                                   for (const Vec2 &c : corners(spec.footprint(poseAtTime(i, t))))
+                                                       gap = std::min({gap, c.x, c.y, width - c.x, height - c.y});
+                                                   report.minMapClearance =
+                                                       std::min(report.minMapClearance, std::max(gap, 0.0));
+                                                   return gap < -contactTolerance ? -1.0 : std::max(gap, 0.0);
+                                               });
+                    if (!std::isnan(bad))
+                        return fail("robot " + spec.id + " leaves the map at t=" + at(bad));
+                }
+                for (std::size_t o = 0; o < obstacleBoxes.size(); ++o)
+                {
+                    if (apart(swept, obstacleBoxes[o]))
+                        continue;
+                    const Polygon &poly = scenario.map.obstacles[o];
+                    const double bad = advance(t0, t1, leg.rate, settings.minTimeStep, report.samples,
+                                               [&](double t)
+                                               {
+                                                   const OrientedBox box = spec.footprint(poseAtTime(i, t));
+                                                   if (overlaps(box, poly))
+                                                       return -1.0;
+                                                   const double gap = distance(box, poly);
+                                                   report.minMapClearance = std::min(report.minMapClearance, gap);
+                                                   return gap;
+                                               });
+                    if (!std::isnan(bad))
+                        return fail("robot " + spec.id + " overlaps obstacle " + std::to_string(o) +
+                                    " at t=" + at(bad));
+                }
+            }
+            for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t j = i + 1; j < n; ++j)
+                {
+                    if (closestApproach(legs[i], legs[j]) >= robots[i].reach + robots[j].reach + horizon)
+                        continue;
+                    const RobotSpec &a = *robots[i].spec;
+                    const RobotSpec &b = *robots[j].spec;
+                    const double bad =
+                        advance(t0, t1, legs[i].rate + legs[j].rate, settings.minTimeStep, report.samples,
+                                [&](double t)
+                                {
+                                    const OrientedBox boxA = a.footprint(poseAtTime(i, t));
+                                    const OrientedBox boxB = b.footprint(poseAtTime(j, t));
+                                    if (overlaps(boxA, boxB))
+                                        return -1.0;
+                                    const double gap = distance(boxA, boxB);
+                                    report.minClearance = std::min(report.minClearance, gap);
+                                    return gap;
+                                });
+                    if (!std::isnan(bad))
+                        return fail("robots " + a.id + " and " + b.id + " overlap at t=" + at(bad));
+                }
+        }
+        return report;
+    }
+} // namespace junction::planners

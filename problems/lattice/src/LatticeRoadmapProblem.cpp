@@ -1,0 +1,263 @@
+#include "junction/problems/lattice/LatticeRoadmapProblem.h"
+
+#include "junction/framework/Rng.h"
+#include "junction/planners/ReferencePlanner.h"
+#include "junction/planners/StateSpaces.h"
+#include "junction/planners/scenario/PlanningError.h"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <stdexcept>
+
+namespace junction::problems
+{
+    using namespace planners;
+    namespace ob = ompl::base;
+
+    namespace
+    {
+        std::vector<Vec2> referenceOf(const RobotSpec &robot)
+        {
+            if (!robot.reference.empty())
+                return robot.reference;
+            return {{robot.start.x, robot.start.y}, {robot.goal.x, robot.goal.y}};
+        }
+    } // namespace
+
+    LatticePipeline::LatticePipeline(Scenario scenario, LatticePipelineSettings settings)
+      : scenario_(std::move(scenario))
+      , settings_(settings)
+    {
+        if (scenario_.robots.empty())
+            throw PlanningError("lattice planner: scenario " + scenario_.name + " has no robots");
+        for (const RobotSpec &robot : scenario_.robots)
+            references_.emplace_back(referenceOf(robot));
+        map_ = std::make_shared<ObstacleMap>(scenario_.map);
+        si_ = makeCompositeSpaceInformation(scenario_, map_, settings_.maxStep);
+    }
+
+    LatticePipeline::~LatticePipeline() = default;
+
+    LatticePlan LatticePipeline::plan(std::span<const double> x, std::uint64_t seed) const
+    {
+        using Clock = std::chrono::steady_clock;
+        const auto started = Clock::now();
+        auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+        const std::size_t n = scenario_.robots.size();
+        if (x.size() != 2 * n)
+            throw PlanningError("lattice planner: x has " + std::to_string(x.size()) + " values, " +
+                                std::to_string(2 * n) + " expected (b_i, h_i per robot)");
+        LatticePlan out;
+        std::vector<const LatticeRoadmap *> roadmaps;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            out.roadmaps.push_back(std::make_unique<LatticeRoadmap>(scenario_.robots[i], references_[i], x[2 * i],
+                                                                    x[2 * i + 1], *map_, settings_.maxStep));
+            roadmaps.push_back(out.roadmaps.back().get());
+            const LatticeRoadmap &r = *out.roadmaps.back();
+            out.connected = out.connected && r.costToGo()[r.start()] < LatticeRoadmap::unreachable;
+        }
+        out.latticeSeconds = since(started);
+        auto finish = [&]
+        {
+            out.seconds = since(started);
+            return std::move(out);
+        };
+        if (!out.connected)
+            return finish();
+
+        const auto searchStarted = Clock::now();
+        std::vector<Pose> starts, goals;
+        for (const auto *r : roadmaps)
+        {
+            starts.push_back(r->vertex(r->start()).pose);
+            goals.push_back(r->vertex(r->goal()).pose);
+        }
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
+        ob::ScopedState<> start(si_), goal(si_);
+        setCompositePoses(start.get(), starts);
+        setCompositePoses(goal.get(), goals);
+        pdef->setStartAndGoalStates(start, goal);
+
+        DrrtStar planner(si_, roadmaps, scenario_.robots);
+        planner.setIterations(settings_.iterations);
+        planner.setGoalBias(settings_.goalBias);
+        planner.setFastWaiting(settings_.fastWaiting);
+        planner.setMaxStep(settings_.maxStep);
+        planner.setSeed(seed);
+        planner.setProblemDefinition(pdef);
+        planner.setup();
+        const ob::PlannerStatus status = planner.solve(ob::plannerNonTerminatingCondition());
+        out.iterations = planner.iterationsDone();
+        out.firstSolutionIteration = planner.firstSolutionIteration();
+        out.treeSize = planner.treeSize();
+        out.lowerBound = planner.lowerBound();
+        out.progress = planner.progress();
+        out.conflicts = planner.conflictStats();
+        out.searchSeconds = since(searchStarted);
+        if (status != ob::PlannerStatus::EXACT_SOLUTION)
+            return finish();
+
+        for (const CompositeVertex &v : planner.solutionVertices())
+        {
+            std::vector<Pose> poses(n);
+            for (std::size_t i = 0; i < n; ++i)
+                poses[i] = roadmaps[i]->vertex(v[i]).pose;
+            out.steps.push_back(std::move(poses));
+        }
+        const auto validationStarted = Clock::now();
+        out.trajectories = buildTrajectories(scenario_.robots, out.steps);
+        out.validation = validateTrajectories(scenario_, out.trajectories);
+        out.validationSeconds = since(validationStarted);
+        out.solved = out.validation.valid;
+        for (const RobotTrajectory &t : out.trajectories)
+            out.cost += t.pathLength();
+        return finish();
+    }
+
+    ParamSet LatticeRoadmapProblem::parameters()
+    {
+        ParamSet p;
+        std::vector<std::string> names = builtinScenarioNames();
+        if (names.empty())
+            names.push_back("paper-1"); // resolveScenario then reports where it looked
+        const std::string def = std::find(names.begin(), names.end(), "paper-1") != names.end() ? "paper-1" : names[0];
+        p.declareChoice("scenario", def, names, "built-in scenario (junction list scenarios)");
+        p.declareInteger("iterations", 500, 1, 100000000, "dRRT* iteration budget of one evaluation");
+        p.declareReal("goal_bias", 0.2, 0.0, 1.0, "probability of a greedy expansion towards the goal");
+        p.declareBoolean("fast_waiting", true, "fast-dRRT: robots in conflict wait instead of dropping the expansion");
+        p.declareReal("max_step", 0.1, 0.001, 1.0,
+                      "largest displacement of a footprint point between collision-check samples");
+        p.declareReal("b_min", 1.0, 0.05, 1000.0, "lower bound of every lattice base b_i");
+        p.declareReal("b_max", 6.0, 0.05, 1000.0, "upper bound of every lattice base b_i");
+        p.declareReal("h_min", 0.5, 0.01, 1000.0, "lower bound of every lattice height h_i");
+        p.declareReal("h_max", 5.0, 0.01, 1000.0, "upper bound of every lattice height h_i");
+        return p;
+    }
+
+    LatticeRoadmapProblem::LatticeRoadmapProblem(const ParamSet &params)
+      : LatticeRoadmapProblem(resolveScenario(params.choice("scenario"), referencePlanner()), params)
+    {
+    }
+
+    LatticeRoadmapProblem::LatticeRoadmapProblem(Scenario scenario, const ParamSet &params)
+    {
+        const double bMin = params.real("b_min"), bMax = params.real("b_max");
+        const double hMin = params.real("h_min"), hMax = params.real("h_max");
+        const std::string owner = params.owner().empty() ? "lattice" : params.owner();
+        if (!(bMin < bMax))
+            throw ParamError(owner + ": b_min must be below b_max");
+        if (!(hMin < hMax))
+            throw ParamError(owner + ": h_min must be below h_max");
+        LatticePipelineSettings settings;
+        settings.iterations = static_cast<unsigned int>(params.integer("iterations"));
+        settings.goalBias = params.real("goal_bias");
+        settings.fastWaiting = params.boolean("fast_waiting");
+        settings.maxStep = params.real("max_step");
+        ParamValues values = params.values();
+        for (auto &[key, value] : values)
+            if (key == "scenario")
+                value = scenario.name;
+        name_ = owner;
+        for (const auto &[key, value] : values)
+            name_ += (key == values.front().first ? ":" : ",") + key + "=" + value;
+        planner_ = std::make_unique<LatticePipeline>(std::move(scenario), settings);
+
+        const std::size_t n = planner_->scenario().robots.size();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            bounds_.lower.insert(bounds_.lower.end(), {bMin, hMin});
+            bounds_.upper.insert(bounds_.upper.end(), {bMax, hMax});
+        }
+        // A path in G_i has at most 2(R-1) edges (each raises the station) and each edge is at most
+        // its arc advance plus 2h long; q^1 and q^R may sit off the polyline's ends.
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const RobotSpec &r = planner_->scenario().robots[i];
+            const ReferencePath &path = planner_->references()[i];
+            const Vec2 a = path.point(0.0), b = path.point(path.length());
+            const double ends =
+                std::hypot(a.x - r.start.x, a.y - r.start.y) + std::hypot(b.x - r.goal.x, b.y - r.goal.y);
+            penaltyBase_ += path.length() + 2.0 * ends + 4.0 * hMax * std::ceil(path.length() / bMin);
+            referenceTotal_ += path.length();
+        }
+        penaltyBase_ = std::ceil(penaltyBase_ + 1.0);
+    }
+
+    std::uint64_t LatticeRoadmapProblem::plannerSeed(std::span<const double> x) const
+    {
+        std::uint64_t seed = deriveSeed(runSeed_, {hashName("lattice-drrt")});
+        for (double v : x)
+            seed = deriveSeed(seed, {std::bit_cast<std::uint64_t>(v == 0.0 ? 0.0 : v)});
+        return seed;
+    }
+
+    LatticePlan LatticeRoadmapProblem::plan(std::span<const double> x) const
+    {
+        return planner_->plan(x, plannerSeed(x));
+    }
+
+    Evaluation LatticeRoadmapProblem::grade(const LatticePlan &plan) const
+    {
+        Evaluation e;
+        e.feasible = plan.solved;
+        std::size_t waits = 0, vertices = 0, edges = 0;
+        for (const RobotTrajectory &t : plan.trajectories)
+            waits += waitCount(t);
+        for (const auto &r : plan.roadmaps)
+        {
+            vertices += r->numVertices();
+            edges += r->numEdges();
+        }
+        if (plan.solved)
+            e.cost = plan.cost;
+        else if (!plan.connected)
+        {
+            // Worst level: some lattice cannot reach its goal; graded by those robots' path lengths.
+            e.cost = penaltyBase_ + referenceTotal_;
+            for (const auto &r : plan.roadmaps)
+                if (!(r->costToGo()[r->start()] < LatticeRoadmap::unreachable))
+                    e.cost += r->pathLength();
+        }
+        else if (!plan.trajectories.empty())
+            e.cost = penaltyBase_ + referenceTotal_; // the validator rejected the planner's path
+        else
+            e.cost = penaltyBase_ + std::min(plan.progress.remainingArc, referenceTotal_);
+        e.metrics = {
+            {"feasible", plan.solved ? 1.0 : 0.0},
+            {"connected", plan.connected ? 1.0 : 0.0},
+            {"validator_rejected", !plan.solved && !plan.trajectories.empty() ? 1.0 : 0.0},
+            {"makespan", plan.solved ? plan.validation.makespan : 0.0},
+            {"waits", static_cast<double>(waits)},
+            {"min_clearance", plan.solved ? plan.validation.minClearance : 0.0},
+            {"iterations", static_cast<double>(plan.iterations)},
+            {"first_solution_iteration", static_cast<double>(plan.firstSolutionIteration)},
+            {"tree_size", static_cast<double>(plan.treeSize)},
+            {"lower_bound", plan.lowerBound},
+            {"robots_at_goal", static_cast<double>(plan.solved ? plan.roadmaps.size() : plan.progress.robotsAtGoal)},
+            {"remaining_arc", plan.solved ? 0.0 : plan.progress.remainingArc},
+            {"lattice_vertices", static_cast<double>(vertices)},
+            {"lattice_edges", static_cast<double>(edges)},
+            {"narrow_checks", static_cast<double>(plan.conflicts.narrowChecks)},
+            {"time", plan.seconds}};
+        return e;
+    }
+
+    Evaluation LatticeRoadmapProblem::evaluate(std::span<const double> x) const
+    {
+        return grade(plan(x));
+    }
+
+    void registerPlanningProblems(Registry<Problem> &registry)
+    {
+        registry.add<LatticeRoadmapProblem>(
+            "lattice", "Parque's lattice-roadmap planning cost: x = (b_1, h_1, ..., b_N, h_N), f = sum of path lengths "
+                       "found by dRRT*, a graded penalty when infeasible");
+    }
+} // namespace junction::problems

@@ -1,0 +1,227 @@
+#include "junction/problems/lattice/OptimizerPlanner.h"
+
+#include "junction/framework/ObservedProblem.h"
+#include "junction/planners/CentralizedProblem.h"
+#include "junction/planners/scenario/PlanningError.h"
+
+#include <algorithm>
+#include <limits>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <sstream>
+#include <stdexcept>
+
+namespace junction::problems
+{
+    using namespace planners;
+    namespace ob = ompl::base;
+
+    /** The lattice problem behind the evaluation boundary: refuses evaluations once the
+        termination condition fires (as a spent budget, so the optimizer stops normally) and keeps
+        the composite path of the best feasible evaluation. */
+    class OptimizerPlanner::BoundedProblem : public Problem
+    {
+    public:
+        BoundedProblem(OptimizerPlanner &owner, const ob::PlannerTerminationCondition &ptc)
+          : owner_(owner)
+          , ptc_(ptc)
+        {
+        }
+
+        std::string name() const override
+        {
+            return owner_.problem_->name();
+        }
+        const Bounds &bounds() const override
+        {
+            return owner_.problem_->bounds();
+        }
+        ThreadSafety threadSafety() const override
+        {
+            return ThreadSafety::None;
+        }
+        Evaluation evaluate(std::span<const double> x) const override
+        {
+            if (ptc_())
+                throw BudgetExhausted(owner_.getName() + ": planner time is up");
+            const LatticePlan plan = owner_.problem_->plan(x);
+            Evaluation e = owner_.problem_->grade(plan);
+            ++owner_.evaluations_;
+            if (e.feasible && e.cost < owner_.bestCost_.load())
+            {
+                std::lock_guard<std::mutex> lock(owner_.bestMutex_);
+                owner_.bestX_.assign(x.begin(), x.end());
+                owner_.bestSteps_ = plan.steps;
+                owner_.bestCost_ = e.cost;
+            }
+            return e;
+        }
+
+    private:
+        OptimizerPlanner &owner_;
+        const ob::PlannerTerminationCondition &ptc_;
+    };
+
+    OptimizerPlanner::OptimizerPlanner(const ob::SpaceInformationPtr &si, const Scenario &scenario,
+                                       OptimizerPtr optimizer, const ParamSet &problemParams)
+      : ob::Planner(si, (optimizer ? optimizer->name() : std::string("?")) + "+dRRT*")
+      , optimizer_(std::move(optimizer))
+      , bestCost_(std::numeric_limits<double>::infinity())
+    {
+        if (!optimizer_)
+            throw PlanningError("optimizer planner: no optimizer");
+        problem_ = std::make_unique<LatticeRoadmapProblem>(scenario, problemParams);
+        specs_.approximateSolutions = false;
+        specs_.optimizingPaths = true;
+        declareParam<unsigned int>("fes", this, &OptimizerPlanner::setBudget, &OptimizerPlanner::getBudget,
+                                   "1:1:100000000");
+        addPlannerProgressProperty("best cost REAL",
+                                   [this]
+                                   {
+                                       std::ostringstream out;
+                                       out << bestCost();
+                                       return out.str();
+                                   });
+        addPlannerProgressProperty("evaluations INTEGER", [this] { return std::to_string(evaluations()); });
+    }
+
+    OptimizerPlanner::~OptimizerPlanner() = default;
+
+    void OptimizerPlanner::setBudget(unsigned int fes)
+    {
+        if (fes == 0)
+            throw PlanningError(getName() + ": fes must be >= 1");
+        budget_ = fes;
+    }
+
+    std::vector<double> OptimizerPlanner::bestX() const
+    {
+        std::lock_guard<std::mutex> lock(bestMutex_);
+        return bestX_;
+    }
+
+    void OptimizerPlanner::clear()
+    {
+        ob::Planner::clear();
+        std::lock_guard<std::mutex> lock(bestMutex_);
+        evaluations_ = 0;
+        bestCost_ = std::numeric_limits<double>::infinity();
+        bestX_.clear();
+        bestSteps_.clear();
+    }
+
+    ob::PlannerStatus OptimizerPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        const Scenario &s = problem_->planner().scenario();
+        const std::vector<Pose> starts = startPoses(s), goals = goalPoses(s);
+        const ob::State *start = pis_.nextStart();
+        if (start == nullptr || !atPoses(start, starts))
+        {
+            OMPL_ERROR("%s: the start state is not the scenario's start", getName().c_str());
+            return ob::PlannerStatus::INVALID_START;
+        }
+        ob::ScopedState<> goal(si_);
+        setCompositePoses(goal.get(), goals);
+        if (!pdef_->getGoal()->isSatisfied(goal.get()))
+        {
+            OMPL_ERROR("%s: the scenario's goal does not satisfy the problem's goal", getName().c_str());
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
+        clear();
+        problem_->setRunSeed(seed_);
+        BoundedProblem bounded(*this, ptc);
+        ObservedProblem observed(bounded, budget_);
+        Rng rng(seed_);
+        optimizer_->minimize(observed, rng);
+
+        std::lock_guard<std::mutex> lock(bestMutex_);
+        if (bestSteps_.empty())
+            return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
+        auto path = std::make_shared<ompl::geometric::PathGeometric>(compositePath(si_, bestSteps_));
+        pdef_->addSolutionPath(path, false, 0.0, getName());
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+
+    void OptimizerPlanner::getPlannerData(ob::PlannerData &data) const
+    {
+        ob::Planner::getPlannerData(data);
+        data.properties["evaluations INTEGER"] = std::to_string(evaluations());
+    }
+
+    namespace
+    {
+        /** The lattice problem's parameters without the scenario (the planner's problem gives it). */
+        void declareProblem(ParamSet &p)
+        {
+            const ParamSet problem = LatticeRoadmapProblem::parameters();
+            for (const ParamSpec &spec : problem.specs())
+                if (spec.name != "scenario")
+                    p.declare(spec);
+        }
+
+        class OptimizerPlannerFactory : public PlannerFactory
+        {
+        public:
+            OptimizerPlannerFactory(const ParamSet &params, const Registry<Optimizer> &optimizers)
+              : PlannerFactory(params)
+              , optimizers_(optimizers)
+            {
+            }
+
+            ob::PlannerPtr allocate(const PlannerContext &context) const override
+            {
+                ParamSet problem = LatticeRoadmapProblem::parameters();
+                problem.setOwner(params_.owner());
+                problem.set("max_step", std::to_string(context.problem->settings().maxStep));
+                for (const auto &[key, value] : params_.values())
+                    if (problem.contains(key) && params_.text(key) != defaultText(key))
+                        problem.set(key, value);
+                auto planner =
+                    std::make_shared<OptimizerPlanner>(context.problem->spaceInformation(), context.problem->scenario(),
+                                                       optimizers_.create(params_.choice("optimizer")), problem);
+                planner->setBudget(static_cast<unsigned int>(params_.integer("fes")));
+                planner->setName(params_.owner());
+                return planner;
+            }
+
+        private:
+            std::string defaultText(const std::string &key) const
+            {
+                for (const ParamSpec &spec : params_.specs())
+                    if (spec.name == key)
+                        return spec.defaultValue;
+                return {};
+            }
+
+            const Registry<Optimizer> &optimizers_;
+        };
+    } // namespace
+
+    void registerOptimizerPlanners(PlannerRegistry &registry, const Registry<Optimizer> &optimizers)
+    {
+        const auto schema = [&optimizers]
+        {
+            ParamSet p;
+            std::vector<std::string> names;
+            for (const auto *entry : optimizers.entries())
+                names.push_back(entry->name);
+            if (names.empty())
+                names.push_back("rades"); // create() then says that no optimizer is registered
+            const bool hasRades = std::find(names.begin(), names.end(), "rades") != names.end();
+            p.declareChoice("optimizer", hasRades ? "rades" : names.front(), names,
+                            "registered optimizer searching x = (b_i, h_i)");
+            p.declareInteger("fes", 300, 1, 100000000, "evaluation budget (MaxFEs) of one solve");
+            declareProblem(p);
+            return p;
+        };
+        const auto build = [&optimizers](const ParamSet &params)
+        { return std::make_unique<OptimizerPlannerFactory>(params, optimizers); };
+        registry.add("OptimizerPlanner",
+                     "[junction] an optimizer over the lattices x = (b_i, h_i), dRRT* per evaluation", schema, build);
+        if (optimizers.contains("rades"))
+            registry.add("RADES+dRRT*", "[junction] the paper's pipeline: OptimizerPlanner with optimizer=rades",
+                         schema, build, {{"optimizer", "rades"}});
+    }
+} // namespace junction::problems

@@ -4,7 +4,7 @@
 #include "Commands.h"
 #include "Progress.h"
 #include "junction/framework/AtomicFile.h"
-#include "junction/framework/Statistics.h"
+#include "junction/framework/study/Statistics.h"
 
 #include <algorithm>
 #include <atomic>

@@ -2,6 +2,6 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(junction ${cli_sources})
 target_compile_definitions(junction PRIVATE JUNCTION_VERSION="${PROJECT_VERSION}")
-target_link_libraries(junction PRIVATE junction::optimizers junction::problems junction::planners CLI11::CLI11
-                                       nlohmann_json::nlohmann_json yaml-cpp junction_warnings)
+target_link_libraries(junction PRIVATE junction::study junction::optimizers junction::problems junction::planners
+                                       CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp junction_warnings)
 install(TARGETS junction RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

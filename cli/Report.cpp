@@ -3,7 +3,7 @@
 #include "ReportCharts.h"
 #include "ReportLattice.h"
 #include "junction/framework/AtomicFile.h"
-#include "junction/framework/ResultsAnalysis.h"
+#include "junction/framework/study/ResultsAnalysis.h"
 
 #include <cmath>
 #include <cstdio>

@@ -3,7 +3,7 @@
 // <report>/charts/ and runs gnuplot in the report folder, so every figure can be redrawn by hand with
 // `gnuplot charts/<name>.gp`. Colours: one per optimizer in study order, the same in every chart.
 
-#include "junction/framework/ResultsAnalysis.h"
+#include "junction/framework/study/ResultsAnalysis.h"
 
 #include <string>
 #include <vector>

@@ -3,7 +3,7 @@
 // with its reference paths, the trajectories of the best runs, and snapshots of one run.
 
 #include "Context.h"
-#include "junction/framework/ResultsAnalysis.h"
+#include "junction/framework/study/ResultsAnalysis.h"
 
 #include <string>
 

@@ -1,6 +1,6 @@
 #include "Commands.h"
 #include "Progress.h"
-#include "junction/framework/StudyRunner.h"
+#include "junction/framework/study/StudyRunner.h"
 #include "junction/planners/Scenario.h"
 
 #include <iomanip>

@@ -1,6 +1,6 @@
 // Worked values: each case is derived by hand (or from a textbook table) in docs/statistics.md.
 #include "junction/framework/Rng.h"
-#include "junction/framework/Statistics.h"
+#include "junction/framework/study/Statistics.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

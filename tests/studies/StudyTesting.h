@@ -4,7 +4,7 @@
 #include "junction/framework/Optimizer.h"
 #include "junction/framework/Problem.h"
 #include "junction/framework/Registry.h"
-#include "junction/framework/Results.h"
+#include "junction/framework/study/Results.h"
 
 #include <algorithm>
 #include <atomic>

@@ -1,6 +1,6 @@
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
-#include "junction/framework/Results.h"
+#include "junction/framework/study/Results.h"
 
 #include <catch2/catch.hpp>
 #include <fstream>

@@ -1,8 +1,8 @@
 // The report's numbers on hand-made records whose verdicts are known in advance.
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
-#include "junction/framework/ResultsAnalysis.h"
-#include "junction/framework/StudyRunner.h"
+#include "junction/framework/study/ResultsAnalysis.h"
+#include "junction/framework/study/StudyRunner.h"
 
 #include <catch2/catch.hpp>
 

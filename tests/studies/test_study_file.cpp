@@ -1,5 +1,5 @@
 #include "StudyTesting.h"
-#include "junction/framework/Study.h"
+#include "junction/framework/study/Study.h"
 #include "junction/optimizers/Builtins.h"
 #include "junction/problems/Builtins.h"
 

@@ -2,7 +2,7 @@
 // final results equal those of an uninterrupted run: nothing lost, nothing duplicated.
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
-#include "junction/framework/StudyRunner.h"
+#include "junction/framework/study/StudyRunner.h"
 
 #include <catch2/catch.hpp>
 #include <chrono>

@@ -1,6 +1,6 @@
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
-#include "junction/framework/StudyRunner.h"
+#include "junction/framework/study/StudyRunner.h"
 #include "junction/optimizers/Builtins.h"
 #include "junction/problems/Builtins.h"
 

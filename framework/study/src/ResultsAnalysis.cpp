@@ -1,6 +1,6 @@
-#include "junction/framework/ResultsAnalysis.h"
+#include "junction/framework/study/ResultsAnalysis.h"
 
-#include "junction/framework/StudyRunner.h"
+#include "junction/framework/study/StudyRunner.h"
 
 #include <algorithm>
 #include <cmath>

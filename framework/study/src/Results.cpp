@@ -1,4 +1,4 @@
-#include "junction/framework/Results.h"
+#include "junction/framework/study/Results.h"
 
 #include <cerrno>
 #include <cmath>

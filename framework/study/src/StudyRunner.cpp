@@ -1,7 +1,7 @@
-#include "junction/framework/StudyRunner.h"
+#include "junction/framework/study/StudyRunner.h"
 
 #include "junction/framework/AtomicFile.h"
-#include "junction/framework/Results.h"
+#include "junction/framework/study/Results.h"
 
 #include <atomic>
 #include <cerrno>

@@ -1,4 +1,4 @@
-#include "junction/framework/Study.h"
+#include "junction/framework/study/Study.h"
 
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Rng.h"

@@ -4,7 +4,7 @@
 // study killed at any moment and started again skips what is done, loses no finished run and
 // duplicates none. A cell's result depends only on the study and the cell, not on --jobs or order.
 
-#include "junction/framework/Study.h"
+#include "junction/framework/study/Study.h"
 
 #include <cstddef>
 #include <functional>

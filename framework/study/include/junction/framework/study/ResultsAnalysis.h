@@ -3,8 +3,8 @@
 // convergence bands, per-problem pairwise rank-sum verdicts (+/=/-), win/tie/loss totals, and the
 // Friedman ranking with Holm post-hoc. Conventions: docs/statistics.md.
 
-#include "junction/framework/Results.h"
-#include "junction/framework/Statistics.h"
+#include "junction/framework/study/Results.h"
+#include "junction/framework/study/Statistics.h"
 
 #include <cstddef>
 #include <optional>

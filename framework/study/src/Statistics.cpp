@@ -1,4 +1,4 @@
-#include "junction/framework/Statistics.h"
+#include "junction/framework/study/Statistics.h"
 
 #include <algorithm>
 #include <boost/math/distributions/chi_squared.hpp>

@@ -4,6 +4,7 @@
 #include "Commands.h"
 #include "Progress.h"
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/Spec.h"
 #include "junction/framework/study/Statistics.h"
 
 #include <algorithm>
@@ -44,25 +45,19 @@ namespace junction::cli
             std::size_t budget;
         };
 
-        /** Splits "a,b:k=v,k2=v2,c" into specs: a piece with '=' but no ':' continues the spec before it. */
         std::vector<std::string> splitSpecs(const std::vector<std::string> &lists)
         {
             std::vector<std::string> specs;
             for (const auto &list : lists)
-            {
-                std::stringstream in(list);
-                std::string piece;
-                while (std::getline(in, piece, ','))
+                try
                 {
-                    if (piece.empty())
-                        throw UsageError("--optimizers: empty entry in '" + list + "'");
-                    const bool continues = piece.find('=') != std::string::npos && piece.find(':') == std::string::npos;
-                    if (continues && !specs.empty() && specs.back().find(':') != std::string::npos)
-                        specs.back() += "," + piece;
-                    else
-                        specs.push_back(piece);
+                    for (auto &spec : splitSpecList(list))
+                        specs.push_back(std::move(spec));
                 }
-            }
+                catch (const ParamError &e)
+                {
+                    throw UsageError(std::string("--optimizers: ") + e.what());
+                }
             return specs;
         }
 

@@ -89,6 +89,33 @@ namespace junction
         return spec;
     }
 
+    std::vector<std::string> splitSpecList(const std::string &list)
+    {
+        std::vector<std::string> specs;
+        if (trim(list).empty())
+            return specs;
+        std::size_t pos = 0;
+        while (true)
+        {
+            const auto comma = list.find(',', pos);
+            const std::string item =
+                trim(list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+            if (item.empty())
+                throw ParamError("spec list '" + list + "': empty entry");
+            const bool continues = item.find('=') != std::string::npos && item.find(':') == std::string::npos;
+            if (!continues)
+                specs.push_back(item);
+            else if (!specs.empty() && specs.back().find(':') != std::string::npos)
+                specs.back() += "," + item;
+            else
+                throw ParamError("spec list '" + list + "': '" + item +
+                                 "' is a parameter with no 'name:' before it, e.g. 'rades:" + item + "'");
+            if (comma == std::string::npos)
+                return specs;
+            pos = comma + 1;
+        }
+    }
+
     std::string toString(const Spec &spec)
     {
         std::string out = spec.name;

@@ -4,6 +4,7 @@
 #include "junction/framework/Params.h"
 
 #include <string>
+#include <vector>
 
 namespace YAML
 {
@@ -27,4 +28,10 @@ namespace junction
     Spec specFromYaml(const YAML::Node &node, const std::string &where);
 
     std::string toString(const Spec &spec);
+
+    /** Splits a comma-separated list of specs, "a,b:k=v,k2=v2,c" -> {"a", "b:k=v,k2=v2", "c"}: an
+        item that holds '=' but no ':' continues the spec before it, since a spec's own parameters are
+        comma-separated too. Items are trimmed; "" gives no spec. Throws ParamError for an empty item
+        ("a,,b") or a k=v item with no "name:" spec before it to continue. */
+    std::vector<std::string> splitSpecList(const std::string &list);
 } // namespace junction

@@ -1,5 +1,6 @@
 #include "Commands.h"
-#include "Report.h"
+#include "ReportLattice.h"
+#include "junction/framework/study/Report.h"
 
 #include <iostream>
 
@@ -24,7 +25,9 @@ namespace junction::cli
             o->command = "junction report " + o->results + (o->out.empty() ? "" : " --out " + o->out);
             if (o->alpha != 0.05)
                 o->command += " --alpha " + std::to_string(o->alpha);
-            std::cout << "report: " << writeReport(*o, context) << "\n";
+            o->problemSection = [&context](const std::string &folder, const ResultsSet &results, std::size_t problem)
+            { return latticeFigures(folder, results, problem, context); };
+            std::cout << "report: " << writeReport(*o) << "\n";
         };
     }
 } // namespace junction::cli

@@ -5,3 +5,4 @@ junction_add_part(framework PRIVATE_LIBS yaml-cpp ${CMAKE_DL_LIBS})
 # never includes it.
 junction_add_part(study FOLDER study PUBLIC_LIBS junction::framework
                   PRIVATE_LIBS yaml-cpp nlohmann_json::nlohmann_json Boost::headers)
+target_compile_definitions(junction_study PRIVATE JUNCTION_VERSION="${PROJECT_VERSION}") # quoted in reports

@@ -1,7 +1,7 @@
-#include "ReportCharts.h"
+#include "junction/framework/study/ReportCharts.h"
 
-#include "Context.h"
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/study/Report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace junction::cli
+namespace junction
 {
     namespace
     {
@@ -77,7 +77,7 @@ namespace junction::cli
             const std::string logPath = folder + "/" + log;
             const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
             if (code == 127)
-                throw UsageError("gnuplot not found: " + std::string(kInstall));
+                throw ReportError("gnuplot not found: " + std::string(kInstall));
             if (code != 0)
             {
                 std::string message;
@@ -115,7 +115,7 @@ namespace junction::cli
         while (!out.empty() && (out.back() == '\n' || out.back() == ' '))
             out.pop_back();
         if (out.rfind("gnuplot", 0) != 0)
-            throw UsageError("gnuplot not found: the report draws its charts with it; " + std::string(kInstall));
+            throw ReportError("gnuplot not found: the report draws its charts with it; " + std::string(kInstall));
         return out;
     }
 
@@ -259,4 +259,4 @@ namespace junction::cli
         s << "\n";
         return draw(name, data.str(), s.str());
     }
-} // namespace junction::cli
+} // namespace junction

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace junction::cli
+namespace junction
 {
-    /** "gnuplot 5.4 patchlevel 4"; throws UsageError naming the Debian package when gnuplot is missing. */
+    /** "gnuplot 5.4 patchlevel 4"; throws ReportError naming the Debian package when gnuplot is missing. */
     std::string gnuplotVersion();
 
     class ReportCharts
@@ -39,4 +39,4 @@ namespace junction::cli
 
     /** A colour per index (tab10 palette, cycling). */
     std::string seriesColour(std::size_t index);
-} // namespace junction::cli
+} // namespace junction

@@ -1,16 +1,14 @@
-#include "Report.h"
+#include "junction/framework/study/Report.h"
 
-#include "ReportCharts.h"
-#include "ReportLattice.h"
 #include "junction/framework/AtomicFile.h"
-#include "junction/framework/study/ResultsAnalysis.h"
+#include "junction/framework/study/ReportCharts.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
 
-namespace junction::cli
+namespace junction
 {
     namespace
     {
@@ -146,7 +144,7 @@ namespace junction::cli
         }
 
         void perProblem(std::ostream &md, const ResultsSet &r, const StudyAnalysis &a, ReportCharts &charts,
-                        const std::string &folder, const Context &context)
+                        const std::string &folder, const ReportProblemSection &section)
         {
             md << "## Pairwise comparisons per problem (Fig. 3)\n\n"
                << "![Pairwise +/=/- matrices](" << charts.pairwiseMatrices() << ")\n\n"
@@ -195,16 +193,17 @@ namespace junction::cli
                 md << "\n![Convergence on problem " << p + 1 << "](" << charts.convergence(p) << ")\n\n"
                    << "Median (line) and interquartile range (band) over the runs of the best cost found after "
                       "each number of evaluations (Fig. 5).\n\n";
-                md << latticeFigures(folder, r, p, context);
+                if (section)
+                    md << section(folder, r, p);
             }
         }
     } // namespace
 
-    std::string writeReport(const ReportOptions &options, const Context &context)
+    std::string writeReport(const ReportOptions &options)
     {
         const ResultsSet results = loadResultsSet(options.results);
         if (results.records == 0)
-            throw UsageError("'" + options.results + "' holds no finished runs yet");
+            throw ReportError("'" + options.results + "' holds no finished runs yet");
         const std::string folder =
             options.out.empty()
                 ? (std::filesystem::path(results.folder.empty() ? "." : results.folder) / "report").string()
@@ -232,10 +231,10 @@ namespace junction::cli
         }
         protocol(md, results, options.alpha);
         overall(md, results, analysis, charts);
-        perProblem(md, results, analysis, charts, folder, context);
+        perProblem(md, results, analysis, charts, folder, options.problemSection);
 
         const std::string path = (std::filesystem::path(folder) / "report.md").string();
         writeFileAtomically(path, md.str());
         return path;
     }
-} // namespace junction::cli
+} // namespace junction

@@ -1,0 +1,77 @@
+// The report rendered by the library function from a study run in-process (no junction binary).
+#include "StudyTesting.h"
+#include "junction/framework/AtomicFile.h"
+#include "junction/framework/study/Report.h"
+#include "junction/framework/study/StudyRunner.h"
+#include "junction/optimizers/Builtins.h"
+#include "junction/problems/Builtins.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+using namespace junction;
+using namespace junction::testing;
+
+namespace
+{
+    bool contains(const std::string &text, const std::string &part)
+    {
+        return text.find(part) != std::string::npos;
+    }
+} // namespace
+
+TEST_CASE("writeReport renders a report folder from a results folder, with a caller's extra section",
+          "[studies][report]")
+{
+    Registry<Problem> problems{"problem"};
+    Registry<Optimizer> optimizers{"optimizer"};
+    registerBuiltinProblems(problems);
+    registerBuiltinOptimizers(optimizers);
+    ScratchDir dir("report-library");
+    const StudyDefinition study = parseStudy("name: tiny\nproblems: ['sphere:dim=3', 'ackley:dim=2']\n"
+                                             "optimizers: [{label: RADES, name: rades}, random-search]\n"
+                                             "runs: 6\nbudget: 300\nseed: 11\n",
+                                             "tiny.yaml", {});
+    StudyRunOptions run;
+    run.output = dir.file("results");
+    run.jobs = 2;
+    REQUIRE(runStudy(study, problems, optimizers, run).completed == 24);
+
+    ReportOptions options;
+    options.results = dir.file("results");
+    options.command = "test";
+    std::vector<std::size_t> sections;
+    options.problemSection = [&](const std::string &folder, const ResultsSet &results, std::size_t problem)
+    {
+        CHECK(folder == dir.file("results/report"));
+        CHECK(results.records == 24);
+        sections.push_back(problem);
+        return "Extra section of problem " + std::to_string(problem + 1) + ".\n\n";
+    };
+    const std::string path = writeReport(options);
+    CHECK(path == dir.file("results/report/report.md"));
+    CHECK(sections == std::vector<std::size_t>{0, 1});
+
+    const std::string md = readFile(path);
+    CHECK(contains(md, "# Study report: tiny"));
+    CHECK(contains(md, "| records | 24 of 24 |"));
+    CHECK(contains(md, "Made with `test` by Junction"));
+    // The ranking table lists each optimizer, RADES first: it is separated from random search on the
+    // sphere in every run (exact p = 2 / C(12,6)); on ackley-2 six runs need not tell them apart.
+    CHECK(contains(md, "| 1 | RADES | "));
+    CHECK(contains(md, "| 2 | random-search | "));
+    CHECK(contains(md, "| RADES | · | + |"));
+    CHECK(contains(md, "| random-search | − | · |"));
+    CHECK(contains(md, "### 1. `sphere:dim=3`"));
+    CHECK(contains(md, "### 2. `ackley:dim=2`"));
+    CHECK(contains(md, "Extra section of problem 2."));
+    CHECK(md.find("Extra section of problem 1.") < md.find("### 2. `ackley:dim=2`"));
+    for (const char *figure : {"win-tie-loss", "pairwise", "convergence-1", "convergence-2"})
+        CHECK(contains(readFile(dir.file(std::string("results/report/figures/") + figure + ".svg")), "<svg"));
+
+    ReportOptions empty;
+    empty.results = dir.file("nothing");
+    std::filesystem::create_directories(empty.results);
+    writeFileAtomically(resultsFilePath(empty.results), "");
+    CHECK_THROWS_AS(writeReport(empty), ReportError);
+}

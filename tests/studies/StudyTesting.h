@@ -159,7 +159,7 @@ namespace junction::testing
         optimizers.add<ProbeOptimizer>("probe-search", "test random search");
     }
 
-    /** The records as JSON lines without wall time (the only field that may differ between runs),
+    /** The records as JSON lines without wall and CPU time (the only fields that may differ between runs),
         sorted by cell, so that two result files can be compared whatever order the runs finished in. */
     inline std::vector<std::string> canonicalRecords(const std::string &resultsPath)
     {
@@ -167,6 +167,7 @@ namespace junction::testing
         for (RunRecord r : readResults(resultsPath).records)
         {
             r.wallTime = 0.0;
+            r.cpuTime.reset();
             rows.emplace_back(r.problem, r.optimizer, r.run, toJsonLine(r));
         }
         std::sort(rows.begin(), rows.end());

@@ -1,5 +1,7 @@
 #include "junction/framework/study/Results.h"
 
+#include "junction/framework/study/JsonLines.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -90,20 +92,22 @@ namespace junction
         ordered trace = ordered::array();
         for (const auto &[k, value] : r.improvements)
             trace.push_back(ordered::array({ordered(k), number(value)}));
-        const ordered j = {{"problem", r.problem},
-                           {"optimizer", r.optimizer},
-                           {"spec", r.spec},
-                           {"run", r.run},
-                           {"seed", r.seed},
-                           {"problem_seed", r.problemSeed},
-                           {"budget", r.budget},
-                           {"evaluations", r.evaluations},
-                           {"best_cost", number(r.bestCost)},
-                           {"feasible", r.feasible},
-                           {"best_x", r.bestX},
-                           {"wall_time", r.wallTime},
-                           {"metrics", metrics},
-                           {"trace", trace}};
+        ordered j = {{"problem", r.problem},
+                     {"optimizer", r.optimizer},
+                     {"spec", r.spec},
+                     {"run", r.run},
+                     {"seed", r.seed},
+                     {"problem_seed", r.problemSeed},
+                     {"budget", r.budget},
+                     {"evaluations", r.evaluations},
+                     {"best_cost", number(r.bestCost)},
+                     {"feasible", r.feasible},
+                     {"best_x", r.bestX},
+                     {"wall_time", r.wallTime}};
+        if (r.cpuTime)
+            j["cpu_time"] = *r.cpuTime;
+        j["metrics"] = metrics;
+        j["trace"] = trace;
         return j.dump();
     }
 
@@ -112,10 +116,16 @@ namespace junction
         ordered optimizers = ordered::array();
         for (const auto &o : m.optimizers)
             optimizers.push_back(ordered{{"label", o.label}, {"spec", o.spec}, {"canonical", o.canonical}});
-        const ordered j = {{"name", m.name},           {"description", m.description},
-                           {"source", m.source},       {"problems", m.problems},
-                           {"optimizers", optimizers}, {"runs", m.runs},
-                           {"budget", m.budget},       {"seed", m.seed}};
+        ordered j = {{"name", m.name},           {"description", m.description},
+                     {"source", m.source},       {"problems", m.problems},
+                     {"optimizers", optimizers}, {"runs", m.runs},
+                     {"budget", m.budget},       {"seed", m.seed}};
+        if (m.seeding != "derived")
+            j["seeding"] = m.seeding;
+        if (!m.instanceParameter.empty())
+            j["instance_parameter"] = m.instanceParameter;
+        if (!m.budgets.empty())
+            j["budgets"] = m.budgets;
         return j.dump(2) + "\n";
     }
 
@@ -145,6 +155,12 @@ namespace junction
         m.runs = field<std::size_t>(j, "runs", path);
         m.budget = field<std::size_t>(j, "budget", path);
         m.seed = field<std::uint64_t>(j, "seed", path);
+        if (j.contains("seeding"))
+            m.seeding = field<std::string>(j, "seeding", path);
+        if (j.contains("instance_parameter"))
+            m.instanceParameter = field<std::string>(j, "instance_parameter", path);
+        if (j.contains("budgets"))
+            m.budgets = field<std::vector<std::size_t>>(j, "budgets", path);
         return m;
     }
 
@@ -174,6 +190,8 @@ namespace junction
         r.feasible = field<bool>(j, "feasible", where);
         r.bestX = field<std::vector<double>>(j, "best_x", where);
         r.wallTime = field<double>(j, "wall_time", where);
+        if (j.contains("cpu_time"))
+            r.cpuTime = field<double>(j, "cpu_time", where);
         const json metrics = field<json>(j, "metrics", where);
         for (const auto &[key, value] : metrics.items())
         {
@@ -200,43 +218,17 @@ namespace junction
 
     ResultsFile readResults(const std::string &path)
     {
+        const JsonLinesFile file = readJsonLines(path);
         ResultsFile out;
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-        {
-            if (errno == ENOENT)
-                return out;
-            throw ResultsError("cannot read '" + path + "': " + std::strerror(errno));
-        }
-        std::ostringstream buffer;
-        buffer << in.rdbuf();
-        const std::string text = buffer.str();
-        std::size_t start = 0, lineNumber = 0;
-        while (start < text.size())
-        {
-            ++lineNumber;
-            const auto end = text.find('\n', start);
-            if (end == std::string::npos)
-            {
-                out.truncatedTail = true; // the write of this line was cut: the run did not finish
-                break;
-            }
-            const std::string line = text.substr(start, end - start);
-            if (!line.empty())
-                out.records.push_back(recordFromJson(line, path + ":" + std::to_string(lineNumber)));
-            start = end + 1;
-            out.completeBytes = start;
-        }
+        out.completeBytes = file.completeBytes;
+        out.truncatedTail = file.truncatedTail; // the write of the last line was cut: its run did not finish
+        for (const JsonLine &line : file.lines)
+            out.records.push_back(recordFromJson(line.text, path + ":" + std::to_string(line.number)));
         return out;
     }
 
     bool repairResults(const std::string &path)
     {
-        const ResultsFile file = readResults(path);
-        if (!file.truncatedTail)
-            return false;
-        if (::truncate(path.c_str(), static_cast<off_t>(file.completeBytes)) != 0)
-            throw ResultsError("cannot truncate '" + path + "': " + std::strerror(errno));
-        return true;
+        return repairJsonLines(path);
     }
 } // namespace junction

@@ -260,12 +260,34 @@ namespace junction
             for (std::size_t p = 0; p < study.problems.size(); ++p)
                 for (std::size_t o = 0; o < study.optimizers.size(); ++o)
                 {
-                    const std::uint64_t problemHash = hashName(study.problems[p].key);
-                    cells.push_back({p, o, run,
-                                     deriveSeed(study.seed, {problemHash, hashName(toString(study.optimizers[o].spec)),
-                                                             std::uint64_t(run)}),
-                                     deriveSeed(study.seed, {problemHash, std::uint64_t(run)})});
+                    StudyCell cell{p, o, run, 0, 0, study.problems[p].budget ? study.problems[p].budget : study.budget};
+                    if (study.seeding == StudySeeding::RunIndex)
+                        cell.seed = cell.problemSeed = std::uint64_t(run) + 1;
+                    else
+                    {
+                        const std::uint64_t problemHash = hashName(study.problems[p].key);
+                        cell.seed = deriveSeed(study.seed, {problemHash, hashName(toString(study.optimizers[o].spec)),
+                                                            std::uint64_t(run)});
+                        cell.problemSeed = deriveSeed(study.seed, {problemHash, std::uint64_t(run)});
+                    }
+                    cells.push_back(cell);
                 }
         return cells;
+    }
+
+    Spec cellProblemSpec(const StudyDefinition &study, const StudyCell &cell)
+    {
+        Spec spec = study.problems[cell.problem].spec;
+        if (study.instanceParameter.empty())
+            return spec;
+        const std::string value = std::to_string(cell.run + 1);
+        for (auto &[key, v] : spec.params)
+            if (key == study.instanceParameter)
+            {
+                v = value;
+                return spec;
+            }
+        spec.params.emplace_back(study.instanceParameter, value);
+        return spec;
     }
 } // namespace junction

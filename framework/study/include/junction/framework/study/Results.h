@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -34,6 +35,7 @@ namespace junction
         bool feasible = false;
         std::vector<double> bestX;
         double wallTime = 0.0;                 // seconds
+        std::optional<double> cpuTime;         // seconds of the run's thread; absent in older records
         std::map<std::string, double> metrics; // of the best evaluation
         /** Best-so-far trace, run-length encoded: (k, c) means the best of the first k evaluations
             is c, until the next entry. The first entry has k = 1; one entry per improvement. */
@@ -64,6 +66,10 @@ namespace junction
         std::size_t runs = 0;
         std::size_t budget = 0;
         std::uint64_t seed = 0;
+        // Written only when they differ from the defaults, so older study.json files read the same.
+        std::string seeding = "derived";  // or "run-index" (StudySeeding)
+        std::string instanceParameter;    // see StudyDefinition::instanceParameter
+        std::vector<std::size_t> budgets; // per problem when one differs from `budget`, else empty
     };
 
     std::string toJson(const StudyManifest &manifest);

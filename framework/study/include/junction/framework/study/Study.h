@@ -25,8 +25,19 @@ namespace junction
     struct StudyProblem
     {
         Spec spec;
-        std::string key;   // toString(spec): the problem's name in records and reports
-        std::string where; // "file:line" of its entry, for messages
+        std::string key;        // toString(spec): the problem's name in records and reports
+        std::string where;      // "file:line" of its entry, for messages
+        std::size_t budget = 0; // evaluations per run on this problem; 0: the study's budget
+    };
+
+    /** How a cell's seeds are chosen. */
+    enum class StudySeeding
+    {
+        /** From the master seed and the cell (see StudyCell): the rule of study files. */
+        Derived,
+        /** Run r gets optimizer seed r + 1 and problem seed r + 1 whatever the master seed: the rule
+            of `junction bench optimizers` ("run k uses seed k"), so its figures stay comparable. */
+        RunIndex,
     };
 
     struct StudyOptimizer
@@ -47,6 +58,11 @@ namespace junction
         std::size_t budget = 0;
         std::uint64_t seed = 0;
         std::string output; // results folder (relative paths are relative to the working directory)
+        StudySeeding seeding = StudySeeding::Derived;
+        /** When set, run r creates its problem with this parameter = r + 1 (bench: `instance`, so run
+            k is problem instance k); else every run uses the spec as written and an instance varies
+            only through Problem::setRunSeed. */
+        std::string instanceParameter;
     };
 
     /** Expands a suite name (`suite: paper`) into problem specs; throws StudyError for an unknown suite. */
@@ -63,10 +79,10 @@ namespace junction
     /** The optimizer with every parameter value filled in: "rades:F=0.7,CR=0.5,...". */
     std::string canonicalSpec(const Registry<Optimizer> &optimizers, const Spec &spec);
 
-    /** One (problem, optimizer, run) cell and its seeds. The optimizer seed is
-        deriveSeed(master, {hashName(problem key), hashName(optimizer spec text), run}); the problem
-        seed is deriveSeed(master, {hashName(problem key), run}), common to all optimizers, so each
-        run index sees the same problem instance whichever optimizer runs it. */
+    /** One (problem, optimizer, run) cell and its seeds. With StudySeeding::Derived the optimizer
+        seed is deriveSeed(master, {hashName(problem key), hashName(optimizer spec text), run}) and the
+        problem seed deriveSeed(master, {hashName(problem key), run}), common to all optimizers, so
+        each run index sees the same problem instance whichever optimizer runs it. */
     struct StudyCell
     {
         std::size_t problem = 0;   // index into StudyDefinition::problems
@@ -74,8 +90,13 @@ namespace junction
         std::size_t run = 0;
         std::uint64_t seed = 0;
         std::uint64_t problemSeed = 0;
+        std::size_t budget = 0; // the problem's budget, else the study's
     };
 
     /** Every cell, run-major (all cells of run 0 first), so a study stopped early has balanced runs. */
     std::vector<StudyCell> studyCells(const StudyDefinition &study);
+
+    /** The spec the cell's problem is created from: the problem's, with the study's instance
+        parameter set to run + 1 when it has one. */
+    Spec cellProblemSpec(const StudyDefinition &study, const StudyCell &cell);
 } // namespace junction

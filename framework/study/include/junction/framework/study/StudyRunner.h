@@ -1,9 +1,11 @@
 #pragma once
-// Runs every (problem, optimizer, run) cell of a study on a pool of threads. Each finished run is
-// appended to <output>/results.jsonl and flushed to disk before its worker takes the next cell, so a
-// study killed at any moment and started again skips what is done, loses no finished run and
-// duplicates none. A cell's result depends only on the study and the cell, not on --jobs or order.
+// Runs every (problem, optimizer, run) cell of a study through the cell runner (CellRunner.h): each
+// finished run is appended to <output>/results.jsonl and flushed to disk before its worker takes the
+// next cell, so a study killed at any moment and started again skips what is done, loses no finished
+// run and duplicates none. A cell's result depends only on the study and the cell, not on --jobs or
+// order.
 
+#include "junction/framework/study/CellRunner.h"
 #include "junction/framework/study/Study.h"
 
 #include <cstddef>
@@ -39,9 +41,8 @@ namespace junction
         double seconds = 0.0;
     };
 
-    /** <folder>/results.jsonl and <folder>/study.json (the study as run: problems, optimizer labels
-        and full parameter values, runs, budget, seed; the report reads it). */
-    std::string resultsFilePath(const std::string &folder);
+    /** <folder>/study.json beside resultsFilePath(folder): the study as run (problems, optimizer labels
+        and full parameter values, runs, budget, seed); the report reads it. */
     std::string studyManifestPath(const std::string &folder);
 
     /** Runs the cells missing from the results file. Throws StudyError when the folder holds

@@ -1,24 +1,25 @@
-// junction bench optimizers: runs optimizers on the analytic suite and writes Markdown tables of
-// medians and IQRs per (problem, dimension, optimizer), each cell compared with random search.
+// junction bench optimizers: runs optimizers on the analytic suite as a study of the one runner
+// (resumable records in a folder) and writes Markdown tables of medians and IQRs per (problem,
+// dimension, optimizer), each cell compared with random search.
 
 #include "Commands.h"
 #include "Progress.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Spec.h"
+#include "junction/framework/study/ResultsAnalysis.h"
 #include "junction/framework/study/Statistics.h"
+#include "junction/framework/study/StudyRunner.h"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cstdio>
-#include <ctime>
-#include <exception>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <mutex>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 namespace junction::cli
 {
@@ -36,13 +37,7 @@ namespace junction::cli
             std::vector<std::string> optimizers;
             std::size_t jobs = 1;
             std::string out;
-        };
-
-        struct Cell
-        {
-            std::string function;
-            std::size_t dim;
-            std::size_t budget;
+            std::string results; // folder of the run records; empty: a temporary one
         };
 
         std::vector<std::string> splitSpecs(const std::vector<std::string> &lists)
@@ -59,15 +54,6 @@ namespace junction::cli
                     throw UsageError(std::string("--optimizers: ") + e.what());
                 }
             return specs;
-        }
-
-        /** CPU time of the calling thread: unlike wall time, it leaves out waits for other jobs (NLopt
-            serializes its stochastic runs) and the machine's load. */
-        double threadCpuSeconds()
-        {
-            timespec t{};
-            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-            return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
         }
 
         std::string duration(double seconds)
@@ -95,80 +81,88 @@ namespace junction::cli
             return text;
         }
 
-        class Bench
+        /** The bench as a study of the one runner: each (function, D) is a problem, run k (1-based)
+            is problem instance k with optimizer seed k, the budget is per problem. */
+        StudyDefinition benchStudy(const BenchOptions &o, const std::vector<std::string> &specs)
+        {
+            StudyDefinition study;
+            study.name = "bench-optimizers";
+            study.description = "junction bench optimizers: the analytic suite, shifted and rotated";
+            study.source = "junction bench optimizers";
+            for (std::size_t dim : o.dims)
+                for (const char *function : suite)
+                {
+                    StudyProblem p;
+                    p.spec =
+                        parseSpec(std::string(function) + ":dim=" + std::to_string(dim) + ",shift=true,rotate=true");
+                    p.key = toString(p.spec);
+                    p.where = "--dims " + std::to_string(dim);
+                    p.budget = o.fes != 0 ? o.fes : evaluationsPerDimension * dim;
+                    study.problems.push_back(std::move(p));
+                }
+            for (const auto &spec : specs)
+            {
+                StudyOptimizer opt;
+                opt.spec = parseSpec(spec);
+                opt.label = spec;
+                opt.where = "--optimizers";
+                study.optimizers.push_back(std::move(opt));
+            }
+            study.runs = o.seeds;
+            study.budget = study.problems.front().budget;
+            study.seeding = StudySeeding::RunIndex;
+            study.instanceParameter = "instance";
+            return study;
+        }
+
+        /** A folder for the records when --results is not given, removed with its records at the end. */
+        class ScratchFolder
         {
         public:
-            Bench(const BenchOptions &o, Context &context)
-              : o_(o)
-              , context_(context)
+            ScratchFolder()
             {
-                specs_ = o.optimizers.empty() ? registeredNames() : splitSpecs(o.optimizers);
-                if (std::find(specs_.begin(), specs_.end(), baseline) == specs_.end())
-                    specs_.insert(specs_.begin(), baseline);
-                for (const auto &spec : specs_)
-                    optimizers_.push_back(context.optimizers.create(spec)); // bad specs fail before any run
-                for (std::size_t dim : o.dims)
-                    for (const char *function : suite)
-                        cells_.push_back({function, dim, o.fes != 0 ? o.fes : evaluationsPerDimension * dim});
-                best_.assign(cells_.size() * specs_.size() * o.seeds, 0.0);
-                seconds_.assign(specs_.size(), 0.0);
+                std::string pattern = (std::filesystem::temp_directory_path() / "junction-bench-XXXXXX").string();
+                if (::mkdtemp(pattern.data()) == nullptr)
+                    throw std::runtime_error("cannot create a temporary folder for the bench records");
+                path_ = pattern;
+            }
+            ~ScratchFolder()
+            {
+                std::error_code ignored;
+                std::filesystem::remove_all(path_, ignored);
+            }
+            ScratchFolder(const ScratchFolder &) = delete;
+            ScratchFolder &operator=(const ScratchFolder &) = delete;
+            const std::string &path() const
+            {
+                return path_;
             }
 
-            void run()
+        private:
+            std::string path_;
+        };
+
+        /** The Markdown tables, computed from the records alone (a resumed bench gives the same). */
+        class BenchTables
+        {
+        public:
+            BenchTables(const BenchOptions &o, const ResultsSet &results, const StudySummary &summary)
+              : o_(o)
+              , results_(results)
+              , summary_(summary)
             {
-                const std::size_t total = best_.size();
-                Progress progress("bench", total);
-                std::atomic<std::size_t> next{0};
-                std::size_t done = 0;
-                std::mutex mutex;
-                std::exception_ptr error;
-                auto worker = [&]
-                {
-                    for (std::size_t task = next++; task < total; task = next++)
-                    {
-                        const std::size_t seed = task % o_.seeds + 1;
-                        const std::size_t optimizer = task / o_.seeds % specs_.size();
-                        const std::size_t cell = task / o_.seeds / specs_.size();
-                        double seconds = 0.0;
-                        try
-                        {
-                            best_[task] = runOne(cells_[cell], *optimizers_[optimizer], seed, seconds);
-                        }
-                        catch (const std::exception &e)
-                        {
-                            const std::lock_guard<std::mutex> guard(mutex);
-                            if (!error)
-                                error = std::make_exception_ptr(
-                                    std::runtime_error(specs_[optimizer] + " on " + cells_[cell].function +
-                                                       " (D = " + std::to_string(cells_[cell].dim) + ", run " +
-                                                       std::to_string(seed) + "): " + e.what()));
-                            next = total; // the other workers stop after their current run
-                            return;
-                        }
-                        const std::lock_guard<std::mutex> guard(mutex);
-                        seconds_[optimizer] += seconds;
-                        progress.update(++done, specs_[optimizer] + " on " + cells_[cell].function + "-" +
-                                                    std::to_string(cells_[cell].dim));
-                    }
-                };
-                const auto start = std::chrono::steady_clock::now();
-                std::vector<std::thread> threads;
-                for (std::size_t j = 1; j < o_.jobs; ++j)
-                    threads.emplace_back(worker);
-                worker();
-                for (auto &t : threads)
-                    t.join();
-                progress.finish();
-                if (error)
-                    std::rethrow_exception(error);
-                wallSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                const auto it = std::find(results.optimizers.begin(), results.optimizers.end(), baseline);
+                baseline_ = std::size_t(it - results.optimizers.begin());
             }
 
             std::string markdown() const
             {
                 std::ostringstream md;
                 md << "Command: `" << command() << "` (Junction " JUNCTION_VERSION ", wall time "
-                   << duration(wallSeconds_) << ").\n\n"
+                   << duration(summary_.seconds);
+                if (summary_.skipped > 0)
+                    md << "; " << summary_.skipped << " of the " << summary_.cells << " runs were already recorded";
+                md << ").\n\n"
                    << "Problems: " << suiteList() << " from the analytic suite, shifted and rotated "
                    << "(`shift=true,rotate=true`, box [-5, 5]^D); run k (k = 1.." << o_.seeds
                    << ") uses problem instance k and optimizer seed k, so every optimizer sees the same instances. "
@@ -178,90 +172,71 @@ namespace junction::cli
                    << "comparison of medians, not a significance test. Ranks order the optimizers of a cell by "
                    << "median (ties share their mean rank).\n\n";
                 writeSummary(md);
-                for (std::size_t c = 0; c < cells_.size(); ++c)
+                for (std::size_t c = 0; c < results_.problems.size(); ++c)
                     writeCell(md, c);
                 return md.str();
             }
 
-            double wallSeconds() const
-            {
-                return wallSeconds_;
-            }
-            std::size_t runs() const
-            {
-                return best_.size();
-            }
-
         private:
-            std::vector<std::string> registeredNames() const
+            std::size_t optimizers() const
             {
-                std::vector<std::string> names;
-                for (const auto *entry : context_.optimizers.entries())
-                    names.push_back(entry->name);
-                return names;
-            }
-
-            double runOne(const Cell &cell, const Optimizer &optimizer, std::size_t seed, double &seconds) const
-            {
-                const auto problem =
-                    context_.problems.create(cell.function + ":dim=" + std::to_string(cell.dim) +
-                                             ",shift=true,rotate=true,instance=" + std::to_string(seed));
-                problem->setRunSeed(seed);
-                ObservedProblem observed(*problem, cell.budget);
-                Rng rng(seed);
-                const double start = threadCpuSeconds();
-                const double cost = optimizer.minimize(observed, rng).cost;
-                seconds = threadCpuSeconds() - start;
-                return cost;
+                return results_.optimizers.size();
             }
 
             std::vector<double> sample(std::size_t cell, std::size_t optimizer) const
             {
-                const auto begin =
-                    best_.begin() + static_cast<std::ptrdiff_t>((cell * specs_.size() + optimizer) * o_.seeds);
-                return {begin, begin + static_cast<std::ptrdiff_t>(o_.seeds)};
+                std::vector<double> out;
+                for (const RunRecord &r : results_.runs[cell][optimizer])
+                    out.push_back(r.bestCost);
+                return out;
             }
 
             std::vector<double> medians(std::size_t cell) const
             {
                 std::vector<double> m;
-                for (std::size_t k = 0; k < specs_.size(); ++k)
+                for (std::size_t k = 0; k < optimizers(); ++k)
                     m.push_back(stats::median(sample(cell, k)));
                 return m;
             }
 
-            std::size_t baselineIndex() const
+            /** Summed CPU time of the optimizer's runs over all cells. */
+            double cpuSeconds(std::size_t optimizer) const
             {
-                return static_cast<std::size_t>(std::find(specs_.begin(), specs_.end(), baseline) - specs_.begin());
+                double sum = 0.0;
+                for (const auto &cell : results_.runs)
+                    for (const RunRecord &r : cell[optimizer])
+                        sum += r.cpuTime.value_or(0.0);
+                return sum;
             }
 
             void writeSummary(std::ostringstream &md) const
             {
-                std::vector<double> meanRank(specs_.size(), 0.0);
-                std::vector<std::size_t> beats(specs_.size(), 0);
-                for (std::size_t c = 0; c < cells_.size(); ++c)
+                const std::size_t cells = results_.problems.size();
+                std::vector<double> meanRank(optimizers(), 0.0);
+                std::vector<std::size_t> beats(optimizers(), 0);
+                for (std::size_t c = 0; c < cells; ++c)
                 {
                     const auto m = medians(c);
                     const auto r = stats::midRanks(m);
-                    for (std::size_t k = 0; k < specs_.size(); ++k)
+                    for (std::size_t k = 0; k < optimizers(); ++k)
                     {
-                        meanRank[k] += r[k] / double(cells_.size());
-                        beats[k] += m[k] < m[baselineIndex()] ? 1 : 0;
+                        meanRank[k] += r[k] / double(cells);
+                        beats[k] += m[k] < m[baseline_] ? 1 : 0;
                     }
                 }
-                std::vector<std::size_t> order(specs_.size());
+                std::vector<std::size_t> order(optimizers());
                 for (std::size_t k = 0; k < order.size(); ++k)
                     order[k] = k;
                 std::stable_sort(order.begin(), order.end(),
                                  [&](std::size_t a, std::size_t b) { return meanRank[a] < meanRank[b]; });
-                md << "### Summary over the " << cells_.size() << " cells\n\n"
+                md << "### Summary over the " << cells << " cells\n\n"
                    << "| optimizer | mean rank | cells beating RS | mean CPU time per run (s) |\n"
                    << "|---|---:|---:|---:|\n";
                 for (std::size_t k : order)
-                    md << "| " << specs_[k] << " | " << number(meanRank[k]) << " | "
-                       << (k == baselineIndex() ? std::string("(baseline)")
-                                                : std::to_string(beats[k]) + "/" + std::to_string(cells_.size()))
-                       << " | " << number(seconds_[k] / double(cells_.size() * o_.seeds)) << " |\n";
+                    md << "| " << results_.optimizers[k] << " | " << number(meanRank[k]) << " | "
+                       << (k == baseline_ ? std::string("(baseline)")
+                                          : std::to_string(beats[k]) + "/" + std::to_string(cells))
+                       << " | " << number(cpuSeconds(k) / double(cells * o_.seeds)) << " |\n";
                 md << "\n";
             }
 
@@ -269,23 +244,24 @@ namespace junction::cli
             {
                 const auto m = medians(c);
                 const auto r = stats::midRanks(m);
-                std::vector<std::size_t> order(specs_.size());
+                std::vector<std::size_t> order(optimizers());
                 for (std::size_t k = 0; k < order.size(); ++k)
                     order[k] = k;
                 std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r[a] < r[b]; });
-                md << "### " << cells_[c].function << ", D = " << cells_[c].dim << ", " << cells_[c].budget
-                   << " evaluations\n\n"
+                const Spec problem = parseSpec(results_.problems[c]); // "sphere:dim=10,shift=true,rotate=true"
+                md << "### " << problem.name << ", D = " << problem.params.front().second << ", "
+                   << results_.runs[c][0].front().budget << " evaluations\n\n"
                    << "| rank | optimizer | median | IQR | beats RS |\n"
                    << "|---:|---|---:|---:|:---:|\n";
                 for (std::size_t k : order)
                 {
                     const auto s = sample(c, k);
                     const double iqr = stats::quantile(s, 0.75) - stats::quantile(s, 0.25);
-                    md << "| " << number(r[k]) << " | " << specs_[k] << " | " << number(m[k]) << " | " << number(iqr)
-                       << " | "
-                       << (k == baselineIndex()        ? "baseline"
-                           : m[k] < m[baselineIndex()] ? "yes"
-                                                       : "no")
+                    md << "| " << number(r[k]) << " | " << results_.optimizers[k] << " | " << number(m[k]) << " | "
+                       << number(iqr) << " | "
+                       << (k == baseline_        ? "baseline"
+                           : m[k] < m[baseline_] ? "yes"
+                                                 : "no")
                        << " |\n";
                 }
                 md << "\n";
@@ -318,34 +294,70 @@ namespace junction::cli
                     out += " --optimizers " + list;
                 }
                 out += " --jobs " + std::to_string(o_.jobs);
+                if (!o_.results.empty())
+                    out += " --results " + o_.results;
                 if (!o_.out.empty())
                     out += " --out " + o_.out;
                 return out;
             }
 
             const BenchOptions &o_;
-            Context &context_;
-            std::vector<std::string> specs_;
-            std::vector<OptimizerPtr> optimizers_;
-            std::vector<Cell> cells_;
-            std::vector<double> best_;    // [cell][optimizer][seed]
-            std::vector<double> seconds_; // summed CPU time of the runs per optimizer
-            double wallSeconds_ = 0.0;
+            const ResultsSet &results_;
+            const StudySummary &summary_;
+            std::size_t baseline_ = 0;
         };
+
+        /** Labels of the optimizers to run: the given specs (or every registered optimizer), random
+            search first unless listed. */
+        std::vector<std::string> optimizerSpecs(const BenchOptions &o, const Context &context)
+        {
+            std::vector<std::string> specs;
+            if (o.optimizers.empty())
+                for (const auto *entry : context.optimizers.entries())
+                    specs.push_back(entry->name);
+            else
+                specs = splitSpecs(o.optimizers);
+            if (std::find(specs.begin(), specs.end(), baseline) == specs.end())
+                specs.insert(specs.begin(), baseline);
+            std::set<std::string> seen;
+            for (const auto &spec : specs)
+                if (!seen.insert(spec).second)
+                    throw UsageError("--optimizers: '" + spec + "' is listed twice");
+            return specs;
+        }
 
         void runBench(const BenchOptions &o, Context &context)
         {
-            Bench bench(o, context);
-            bench.run();
-            const std::string md = bench.markdown();
+            const StudyDefinition study = benchStudy(o, optimizerSpecs(o, context));
+            std::optional<ScratchFolder> scratch;
+            if (o.results.empty())
+                scratch.emplace();
+            const std::string folder = o.results.empty() ? scratch->path() : o.results;
+
+            std::unique_ptr<Progress> progress; // made at the first report, when the work left is known
+            StudyRunOptions options;
+            options.jobs = o.jobs;
+            options.output = folder;
+            options.progress = [&](const StudyProgress &p)
+            {
+                if (!progress)
+                    progress = std::make_unique<Progress>("bench", p.evaluationsTotal);
+                progress->update(p.evaluationsDone, "runs " + std::to_string(p.runsSkipped + p.runsDone) + "/" +
+                                                        std::to_string(p.runsTotal));
+            };
+            const StudySummary summary = runStudy(study, context.problems, context.optimizers, options);
+            if (progress)
+                progress->finish();
+            const ResultsSet results = loadResultsSet(folder);
+            const std::string md = BenchTables(o, results, summary).markdown();
             if (o.out.empty())
             {
                 std::cout << md;
                 return;
             }
             writeFileAtomically(o.out, md);
-            std::cout << "wrote " << o.out << " (" << bench.runs() << " runs, " << duration(bench.wallSeconds())
-                      << ")\n";
+            std::cout << "wrote " << o.out << " (" << summary.cells << " runs, " << duration(summary.seconds) << ")"
+                      << (o.results.empty() ? "" : "; records in " + o.results) << "\n";
         }
     } // namespace
 
@@ -372,6 +384,9 @@ namespace junction::cli
             ->capture_default_str()
             ->check(positiveInteger());
         cmd->add_option("--out", o->out, "write the Markdown tables to this file instead of stdout");
+        cmd->add_option("--results", o->results,
+                        "keep the run records (results.jsonl, study.json) in this folder; run again to resume, and "
+                        "`junction report` reads it (default: a temporary folder)");
         return [cmd, o, &context]
         {
             if (*cmd)

@@ -29,8 +29,9 @@ namespace junction
 
     std::string toString(const Spec &spec);
 
-    /** The one list splitter: "a,b:k=v,k2=v2, c" -> {"a", "b:k=v,k2=v2", "c"}. Items are trimmed; an
-        item that holds '=' but no ':' continues the spec before it. Throws ParamError on an empty
-        item or a parameter with no spec before it. */
+    /** Splits a comma-separated list of specs, "a,b:k=v,k2=v2,c" -> {"a", "b:k=v,k2=v2", "c"}: an
+        item that holds '=' but no ':' continues the spec before it, since a spec's own parameters are
+        comma-separated too. Items are trimmed; "" gives no spec. Throws ParamError for an empty item
+        ("a,,b") or a k=v item with no "name:" spec before it to continue. */
     std::vector<std::string> splitSpecList(const std::string &list);
 } // namespace junction

@@ -334,20 +334,7 @@ namespace junction::cli
                 scratch.emplace();
             const std::string folder = o.results.empty() ? scratch->path() : o.results;
 
-            std::unique_ptr<Progress> progress; // made at the first report, when the work left is known
-            StudyRunOptions options;
-            options.jobs = o.jobs;
-            options.output = folder;
-            options.progress = [&](const StudyProgress &p)
-            {
-                if (!progress)
-                    progress = std::make_unique<Progress>("bench", p.evaluationsTotal);
-                progress->update(p.evaluationsDone, "runs " + std::to_string(p.runsSkipped + p.runsDone) + "/" +
-                                                        std::to_string(p.runsTotal));
-            };
-            const StudySummary summary = runStudy(study, context.problems, context.optimizers, options);
-            if (progress)
-                progress->finish();
+            const StudySummary summary = runStudyWithProgress("bench", study, context, o.jobs, folder);
             const ResultsSet results = loadResultsSet(folder);
             const std::string md = BenchTables(o, results, summary).markdown();
             if (o.out.empty())

@@ -1,6 +1,7 @@
 #include "Progress.h"
 
 #include <cstdio>
+#include <memory>
 #include <unistd.h>
 
 namespace junction::cli
@@ -42,5 +43,25 @@ namespace junction::cli
         if (enabled_ && !finished_ && lastDraw_ > start_)
             std::fprintf(stderr, "\n");
         finished_ = true;
+    }
+
+    StudySummary runStudyWithProgress(const std::string &label, const StudyDefinition &study, const Context &context,
+                                      std::size_t jobs, const std::string &folder)
+    {
+        std::unique_ptr<Progress> progress; // made at the first report, when the work left is known
+        StudyRunOptions options;
+        options.jobs = jobs;
+        options.output = folder;
+        options.progress = [&](const StudyProgress &p)
+        {
+            if (!progress)
+                progress = std::make_unique<Progress>(label, p.evaluationsTotal);
+            progress->update(p.evaluationsDone,
+                             "runs " + std::to_string(p.runsSkipped + p.runsDone) + "/" + std::to_string(p.runsTotal));
+        };
+        const StudySummary summary = runStudy(study, context.problems, context.optimizers, options);
+        if (progress)
+            progress->finish();
+        return summary;
     }
 } // namespace junction::cli

@@ -1,6 +1,9 @@
 #pragma once
 // A one-line progress display on stderr for long work; silent when stderr is not a terminal.
 
+#include "Context.h"
+#include "junction/framework/study/StudyRunner.h"
+
 #include <chrono>
 #include <cstddef>
 #include <string>
@@ -24,4 +27,9 @@ namespace junction::cli
         std::chrono::steady_clock::time_point start_;
         std::chrono::steady_clock::time_point lastDraw_;
     };
+
+    /** runStudy on `jobs` threads into `folder`, with a progress line named `label` (counting
+        evaluations, showing runs done). */
+    StudySummary runStudyWithProgress(const std::string &label, const StudyDefinition &study, const Context &context,
+                                      std::size_t jobs, const std::string &folder);
 } // namespace junction::cli

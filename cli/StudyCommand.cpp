@@ -51,21 +51,7 @@ namespace junction::cli
                       << study.optimizers.size() << " optimizers x " << study.runs << " runs, budget " << study.budget
                       << ", seed " << study.seed << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s") << std::endl;
 
-            std::unique_ptr<Progress> progress; // made at the first report, when the work left is known
-            StudyRunOptions options;
-            options.jobs = o.jobs;
-            options.output = folder;
-            options.progress = [&](const StudyProgress &p)
-            {
-                if (!progress)
-                    progress = std::make_unique<Progress>("study", p.evaluationsTotal);
-                std::ostringstream detail;
-                detail << "runs " << p.runsSkipped + p.runsDone << "/" << p.runsTotal;
-                progress->update(p.evaluationsDone, detail.str());
-            };
-            const StudySummary summary = runStudy(study, context.problems, context.optimizers, options);
-            if (progress)
-                progress->finish();
+            const StudySummary summary = runStudyWithProgress("study", study, context, o.jobs, folder);
             std::cout << std::fixed << std::setprecision(1) << summary.completed << " runs done in " << summary.seconds
                       << " s";
             if (summary.skipped > 0)

@@ -52,3 +52,5 @@ endif()
 # The out-of-tree plugin example, built against an installed Junction.
 add_test(NAME "install: plugin built out of tree against the installed package"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/plugin_out_of_tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+add_test(NAME "install: planner plugin built out of tree, run by junction compare"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/planner_plugin_out_of_tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

@@ -1,6 +1,6 @@
 #include "Commands.h"
-#include "ReportLattice.h"
 #include "junction/framework/study/Report.h"
+#include "junction/problems/lattice/LatticeReport.h"
 
 #include <iostream>
 
@@ -26,7 +26,7 @@ namespace junction::cli
             if (o->alpha != 0.05)
                 o->command += " --alpha " + std::to_string(o->alpha);
             o->problemSection = [&context](const std::string &folder, const ResultsSet &results, std::size_t problem)
-            { return latticeFigures(folder, results, problem, context); };
+            { return problems::latticeFigures(folder, results, problem, context.problems); };
             std::cout << "report: " << writeReport(*o) << "\n";
         };
     }

@@ -10,7 +10,7 @@
 #include "junction/planners/scenario/ScenarioJson.h"
 #include "junction/planners/scenario/Solution.h"
 #include "junction/planners/scenario/SolutionPictures.h"
-#include "junction/problems/lattice/LatticeRoadmapProblem.h"
+#include "junction/problems/lattice/Solve.h"
 
 #include <filesystem>
 #include <iomanip>
@@ -50,71 +50,49 @@ namespace junction::cli
                 params.setAll(parseSpec("lattice:" + o.problem).params);
             problems::LatticeRoadmapProblem problem(scenario, params);
             const auto optimizer = context.optimizers.create(o.optimizer);
-            problem.setRunSeed(o.seed);
 
-            ObservedProblem observed(problem, o.fes);
             Progress progress("solve " + scenario.name, o.fes);
-            observed.setListener(
-                [&](const ObservedProblem &p)
-                {
-                    std::ostringstream detail;
-                    detail << "best " << std::setprecision(6) << p.bestCost()
-                           << (p.best().feasible ? "" : " (infeasible)");
-                    progress.update(p.evaluations(), detail.str());
-                });
-            Rng rng(o.seed);
-            const OptimizationResult result = optimizer->minimize(observed, rng);
+            problems::SolveSettings settings;
+            settings.budget = o.fes;
+            settings.seed = o.seed;
+            settings.listener = [&](const ObservedProblem &p)
+            {
+                std::ostringstream detail;
+                detail << "best " << std::setprecision(6) << p.bestCost() << (p.best().feasible ? "" : " (infeasible)");
+                progress.update(p.evaluations(), detail.str());
+            };
+            const nlohmann::json optimizerJson = {{"name", optimizer->name()},
+                                                  {"params", optimizer->params().toString()}};
+            settings.extra = {{"optimizer", optimizerJson}, {"versions", versions()}};
+            const problems::SolveResult solved = problems::solve(problem, *optimizer, settings);
             progress.finish();
-            const double seconds = observed.elapsedSeconds();
+            const OptimizationResult &result = solved.optimization;
+            const double seconds = solved.seconds;
 
-            nlohmann::json summary = {
-                {"scenario", scenario.name},
-                {"robots", scenario.robots.size()},
-                {"problem", problem.name()},
-                {"optimizer", {{"name", optimizer->name()}, {"params", optimizer->params().toString()}}},
-                {"budget", o.fes},
-                {"evaluations", result.evaluations},
-                {"seed", o.seed},
-                {"feasible", result.feasible},
-                {"cost", result.cost},
-                {"x", result.x},
-                {"trace", observed.trace()},
-                {"wall_time", seconds},
-                {"metrics", observed.hasBest() ? observed.best().metrics : std::map<std::string, double>{}},
-                {"versions", versions()}};
+            nlohmann::json summary = {{"scenario", scenario.name},
+                                      {"robots", scenario.robots.size()},
+                                      {"problem", problem.name()},
+                                      {"optimizer", optimizerJson},
+                                      {"budget", o.fes},
+                                      {"evaluations", result.evaluations},
+                                      {"seed", o.seed},
+                                      {"feasible", result.feasible},
+                                      {"cost", result.cost},
+                                      {"x", result.x},
+                                      {"trace", solved.trace},
+                                      {"wall_time", seconds},
+                                      {"metrics", solved.metrics},
+                                      {"versions", versions()}};
             const std::filesystem::path dir(o.out);
-            if (!result.feasible)
+            if (!solved.feasible)
             {
                 writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
                 throw std::runtime_error("no feasible solution for " + scenario.name + " within " +
                                          std::to_string(result.evaluations) + " evaluations (best penalty " +
                                          std::to_string(result.cost) + "); see " + (dir / "summary.json").string());
             }
-
-            // The best x again, with the evaluation's seed: the same plan, now with its trajectories.
-            const problems::LatticePlan plan = problem.plan(result.x);
-            const Evaluation evaluation = problem.grade(plan);
-            if (!plan.solved || evaluation.cost != result.cost)
-                throw std::logic_error("re-planning the best x did not reproduce its evaluation (cost " +
-                                       std::to_string(evaluation.cost) + " vs " + std::to_string(result.cost) + ")");
-            planners::Solution solution;
-            solution.scenario = scenario;
-            solution.feasible = true;
-            solution.cost = plan.cost;
-            solution.x = result.x;
-            solution.robots = plan.trajectories;
-            solution.seeds = {{"run", o.seed}, {"planner", problem.plannerSeed(result.x)}};
-            solution.metrics = evaluation.metrics;
-            solution.extra = {{"optimizer", summary["optimizer"]},
-                              {"problem", problem.name()},
-                              {"evaluations", result.evaluations},
-                              {"versions", versions()}};
-            // Every written solution has passed the validator, read back from its own JSON.
-            const std::string text = planners::solutionToJson(solution).dump(1) + "\n";
-            const planners::ValidationReport check =
-                planners::validateSolution(planners::solutionFromJson(nlohmann::json::parse(text), "solution.json"));
-            if (!check.valid)
-                throw std::logic_error("the solution failed validation: " + check.reason);
+            const problems::LatticePlan &plan = solved.plan;
+            const planners::ValidationReport &check = solved.check;
 
             std::vector<const planners::LatticeRoadmap *> roadmaps;
             for (const auto &r : plan.roadmaps)
@@ -135,7 +113,7 @@ namespace junction::cli
             writeFileAtomically((dir / "trajectories.svg").string(), trajectories);
             writeFileAtomically((dir / "snapshots.svg").string(), snapshots);
             writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
-            writeFileAtomically((dir / "solution.json").string(), text);
+            writeFileAtomically((dir / "solution.json").string(), solved.solutionText);
 
             std::cout << std::setprecision(10) << "scenario     " << scenario.name << " (" << scenario.robots.size()
                       << " robots)\n"

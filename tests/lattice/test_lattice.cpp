@@ -6,7 +6,7 @@
 #include <map>
 
 using namespace junction::planners;
-using namespace junction::planners::test;
+using namespace junction::test;
 
 namespace
 {

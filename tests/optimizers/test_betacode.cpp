@@ -102,11 +102,11 @@ TEST_CASE("betacode: the jump uses far opposites while diverse and near ones onc
     // Every trial after the initial population fails, so the jump after generation 1 works on the
     // initial points; dimensionRate = 0 changes one coordinate, kappa = 1e4 puts it at the mode.
     const std::size_t np = 10;
-    const detest::ScriptedProblem problem(3, -1.0, 1.0, detest::initialThenInfinite({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}));
+    const test::ScriptedProblem problem(3, -1.0, 1.0, test::initialThenInfinite({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}));
     for (const char *threshold : {"0", "1"})
     {
         const bool far = std::string(threshold) == "0"; // diversity >= 0 always; >= 1 never here
-        const auto points = detest::evaluatedPoints(
+        const auto points = test::evaluatedPoints(
             std::string("betacode:Jr=1,dimensionRate=0,kappa=10000,threshold=") + threshold, problem, 3 * np);
         REQUIRE(points.size() == 3 * np);
         const std::vector<de::Point> initial(points.begin(), points.begin() + np);
@@ -133,7 +133,7 @@ TEST_CASE("betacode: the jump uses far opposites while diverse and near ones onc
 
 TEST_CASE("betacode: same seed, same run; converges on a shifted sphere", "[betacode]")
 {
-    const detest::ScriptedProblem problem = detest::sphereProblem(5, 1.3);
-    CHECK(detest::sameRunTwice("betacode", problem, 1000, 5));
-    CHECK(detest::bestCost("betacode", problem, 5000, 5) < 1e-2);
+    const test::ScriptedProblem problem = test::sphereProblem(5, 1.3);
+    CHECK(test::sameRunTwice("betacode", problem, 1000, 5));
+    CHECK(test::bestCost("betacode", problem, 5000, 5) < 1e-2);
 }

@@ -59,7 +59,7 @@ namespace
         CostFunction cost_;
     };
 
-    using detest::optimizers;
+    using test::optimizers;
 
     const Registry<Problem> &problems()
     {

@@ -34,28 +34,28 @@ TEST_CASE("dcmaea: the mutant blends the CMA sample and DE/current/1 by P", "[dc
 TEST_CASE("dcmaea: a long run on a collapsing population stays finite and converges", "[dcmaea]")
 {
     // 2-D sphere, 30,000 FEs = 3,000 generations: long enough for sigma and C to collapse.
-    const detest::ScriptedProblem problem = detest::sphereProblem(2);
+    const test::ScriptedProblem problem = test::sphereProblem(2);
     ObservedProblem observed(problem, 30000);
     Rng rng(6);
-    const auto result = detest::optimizers().create("dcmaea")->minimize(observed, rng);
+    const auto result = test::optimizers().create("dcmaea")->minimize(observed, rng);
     CHECK(result.evaluations == 30000);
     CHECK(result.cost < 1e-8);
 }
 
 TEST_CASE("dcmaea: infinite costs on half the box do not break the model", "[dcmaea]")
 {
-    const detest::ScriptedProblem problem = detest::halfInfiniteSphere(4);
+    const test::ScriptedProblem problem = test::halfInfiniteSphere(4);
     ObservedProblem observed(problem, 3000);
     Rng rng(2);
-    const auto result = detest::optimizers().create("dcmaea")->minimize(observed, rng);
+    const auto result = test::optimizers().create("dcmaea")->minimize(observed, rng);
     CHECK(std::isfinite(result.cost));
     CHECK(result.cost < 0.1);
 }
 
 TEST_CASE("dcmaea: parameters and determinism", "[dcmaea]")
 {
-    CHECK_THROWS_AS(detest::optimizers().create("dcmaea:NP=2"), ParamError);
-    CHECK_NOTHROW(detest::optimizers().create("dcmaea:NP=3"));
-    const detest::ScriptedProblem problem = detest::sphereProblem(5);
-    CHECK(detest::sameRunTwice("dcmaea", problem, 1000, 5));
+    CHECK_THROWS_AS(test::optimizers().create("dcmaea:NP=2"), ParamError);
+    CHECK_NOTHROW(test::optimizers().create("dcmaea:NP=3"));
+    const test::ScriptedProblem problem = test::sphereProblem(5);
+    CHECK(test::sameRunTwice("dcmaea", problem, 1000, 5));
 }

@@ -94,10 +94,10 @@ TEST_CASE("drawDistinct returns distinct indices that avoid the excluded ones", 
 
 TEST_CASE("sorting is stable and carries a permutation; keepBest truncates the union", "[de]")
 {
-    de::Population pop{{{0.0}, {1.0}, {2.0}, {3.0}}, {3.0, 1.0, detest::inf, 1.0}};
+    de::Population pop{{{0.0}, {1.0}, {2.0}, {3.0}}, {3.0, 1.0, test::inf, 1.0}};
     const auto order = de::sortByCost(pop);
     CHECK(order == std::vector<std::size_t>{1, 3, 0, 2});
-    CHECK(pop.f == std::vector<double>{1.0, 1.0, 3.0, detest::inf});
+    CHECK(pop.f == std::vector<double>{1.0, 1.0, 3.0, test::inf});
     CHECK(pop.x[0] == de::Point{1.0});
     CHECK(pop.x[1] == de::Point{3.0});
 
@@ -123,8 +123,8 @@ TEST_CASE("greedy selection: strict by default, ties move the parent only under 
     CHECK(loose.x == std::vector<de::Point>{{10.0}, {11.0}, {2.0}});
 
     // +inf against +inf is a tie, never an improvement.
-    de::Population infinite{{{0.0}}, {detest::inf}};
-    outcomes = de::selectGreedy(infinite, {{1.0}}, std::vector<double>{detest::inf}, de::Acceptance::Better);
+    de::Population infinite{{{0.0}}, {test::inf}};
+    outcomes = de::selectGreedy(infinite, {{1.0}}, std::vector<double>{test::inf}, de::Acceptance::Better);
     CHECK(outcomes[0] == de::Outcome::Tied);
 }
 
@@ -156,22 +156,22 @@ TEST_CASE("a bounded archive overwrites in FIFO order or at random, keeping slot
 
 TEST_CASE("the problem must have a finite box of dimension at least one", "[de]")
 {
-    const detest::ScriptedProblem empty(0, 0.0, 1.0, detest::initialThenInfinite({}));
+    const test::ScriptedProblem empty(0, 0.0, 1.0, test::initialThenInfinite({}));
     ObservedProblem observed(empty, 10);
     CHECK_THROWS_AS(de::requireFiniteBox(observed, "x"), std::invalid_argument);
-    const detest::ScriptedProblem open(2, 0.0, detest::inf, detest::initialThenInfinite({}));
+    const test::ScriptedProblem open(2, 0.0, test::inf, test::initialThenInfinite({}));
     ObservedProblem observedOpen(open, 10);
     CHECK_THROWS_WITH(de::requireFiniteBox(observedOpen, "x"), Catch::Contains("finite interval"));
 }
 
 TEST_CASE("every DE-family optimizer rejects a zero-dimensional or unbounded problem by name", "[de]")
 {
-    const detest::ScriptedProblem empty(0, 0.0, 1.0, detest::initialThenInfinite({}));
-    const detest::ScriptedProblem open(2, -detest::inf, 1.0, detest::initialThenInfinite({}));
+    const test::ScriptedProblem empty(0, 0.0, 1.0, test::initialThenInfinite({}));
+    const test::ScriptedProblem open(2, -test::inf, 1.0, test::initialThenInfinite({}));
     for (const char *name : {"rades", "derand", "rbde", "desps", "betacode", "desim", "dcmaea", "obde", "ums-shade"})
     {
         INFO(name);
-        const auto optimizer = detest::optimizers().create(name);
+        const auto optimizer = test::optimizers().create(name);
         for (const Problem *problem : {static_cast<const Problem *>(&empty), static_cast<const Problem *>(&open)})
         {
             ObservedProblem observed(*problem, 100);

@@ -38,8 +38,8 @@ TEST_CASE("desim: early trials draw far donors and late trials near ones", "[des
     // Every trial fails, so the population stays the initial one; F = 0 and CR = 1 make each
     // trial its base donor.
     const std::size_t np = 10, generations = 100;
-    const detest::ScriptedProblem problem(2, -1.0, 1.0, detest::initialThenInfinite({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}));
-    const auto points = detest::evaluatedPoints("desim:F=0,CR=1", problem, np * (1 + generations));
+    const test::ScriptedProblem problem(2, -1.0, 1.0, test::initialThenInfinite({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}));
+    const auto points = test::evaluatedPoints("desim:F=0,CR=1", problem, np * (1 + generations));
     REQUIRE(points.size() == np * (1 + generations));
     const std::vector<de::Point> initial(points.begin(), points.begin() + np);
     const std::size_t width = 5; // lround(0.5 * 9)
@@ -60,8 +60,8 @@ TEST_CASE("desim: early trials draw far donors and late trials near ones", "[des
 
 TEST_CASE("desim: same seed, same run; converges on a shifted sphere", "[desim]")
 {
-    const detest::ScriptedProblem problem = detest::sphereProblem(5, 1.3);
-    CHECK_THROWS_AS(detest::optimizers().create("desim:NP=3"), ParamError);
-    CHECK(detest::sameRunTwice("desim", problem, 1000, 5));
-    CHECK(detest::bestCost("desim", problem, 5000, 5) < 1e-2);
+    const test::ScriptedProblem problem = test::sphereProblem(5, 1.3);
+    CHECK_THROWS_AS(test::optimizers().create("desim:NP=3"), ParamError);
+    CHECK(test::sameRunTwice("desim", problem, 1000, 5));
+    CHECK(test::bestCost("desim", problem, 5000, 5) < 1e-2);
 }

@@ -10,11 +10,11 @@ using namespace junction;
 namespace
 {
     /** True when u differs from reference in at most one coordinate, taken from one of donors. */
-    bool referenceExceptOneFrom(const detest::Point &u, const detest::Point &reference,
-                                const std::vector<detest::Point> &donors)
+    bool referenceExceptOneFrom(const test::Point &u, const test::Point &reference,
+                                const std::vector<test::Point> &donors)
     {
         for (const auto &donor : donors)
-            if (detest::referenceExceptOne(u, reference, donor))
+            if (test::referenceExceptOne(u, reference, donor))
                 return true;
         return false;
     }
@@ -31,15 +31,15 @@ TEST_CASE("desps: stagnated targets take reference and donors from the archive",
     for (std::size_t k = 0; k < np; ++k)
         script.push_back(double(np - k));
     script.push_back(0.0);
-    const detest::ScriptedProblem problem(4, -1.0, 1.0, detest::initialThenInfinite(script));
+    const test::ScriptedProblem problem(4, -1.0, 1.0, test::initialThenInfinite(script));
     const std::size_t generations = 40;
-    const auto points = detest::evaluatedPoints("desps:F=0,CR=0,Q=1", problem, np * (1 + generations));
+    const auto points = test::evaluatedPoints("desps:F=0,CR=0,Q=1", problem, np * (1 + generations));
     REQUIRE(points.size() == np * (1 + generations));
 
-    const detest::Point &success = points[np];
-    std::vector<detest::Point> archive(points.begin(), points.begin() + np);
+    const test::Point &success = points[np];
+    std::vector<test::Point> archive(points.begin(), points.begin() + np);
     archive[0] = success;
-    std::vector<detest::Point> population = {success};
+    std::vector<test::Point> population = {success};
     for (std::size_t r = 1; r < np; ++r)
         population.push_back(points[np - 1 - r]);
 
@@ -51,7 +51,7 @@ TEST_CASE("desps: stagnated targets take reference and donors from the archive",
             INFO("generation " << g << ", target " << i);
             const auto &trial = points[g * np + i];
             const bool stagnated = g >= (i == 0 ? 4u : 3u);
-            std::vector<detest::Point> donors = stagnated ? archive : population;
+            std::vector<test::Point> donors = stagnated ? archive : population;
             donors.erase(donors.begin() + static_cast<std::ptrdiff_t>(i)); // r1 != i
             CHECK(referenceExceptOneFrom(trial, stagnated ? archive[i] : population[i], donors));
         }
@@ -59,8 +59,8 @@ TEST_CASE("desps: stagnated targets take reference and donors from the archive",
 
 TEST_CASE("desps: parameters, determinism and convergence", "[desps]")
 {
-    CHECK_THROWS_AS(detest::optimizers().create("desps:NP=3"), ParamError);
-    const detest::ScriptedProblem problem = detest::sphereProblem(5);
-    CHECK(detest::sameRunTwice("desps", problem, 1000, 3));
-    CHECK(detest::bestCost("desps:Q=5", problem, 5000, 3) < 1e-2);
+    CHECK_THROWS_AS(test::optimizers().create("desps:NP=3"), ParamError);
+    const test::ScriptedProblem problem = test::sphereProblem(5);
+    CHECK(test::sameRunTwice("desps", problem, 1000, 3));
+    CHECK(test::bestCost("desps:Q=5", problem, 5000, 3) < 1e-2);
 }

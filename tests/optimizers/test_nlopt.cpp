@@ -52,7 +52,7 @@ namespace
         std::size_t throwOnCall_;
     };
 
-    using detest::optimizers;
+    using test::optimizers;
 
     const std::vector<std::string> nloptNames = {"nlopt.direct-l", "nlopt.direct-l-rand", "nlopt.crs2-lm",
                                                  "nlopt.isres",    "nlopt.esch",          "nlopt.mlsl-lds",

@@ -22,9 +22,9 @@ TEST_CASE("obde: opposites mirror a point in the box or in the population's exte
 TEST_CASE("obde: initialisation evaluates the static opposites of the first NP points", "[obde]")
 {
     const std::size_t np = 10;
-    const detest::ScriptedProblem problem(3, -2.0, 5.0,
-                                          [](std::size_t, std::span<const double> x) { return detest::sphere(x); });
-    const auto points = detest::evaluatedPoints("obde", problem, 2 * np);
+    const test::ScriptedProblem problem(3, -2.0, 5.0,
+                                          [](std::size_t, std::span<const double> x) { return test::sphere(x); });
+    const auto points = test::evaluatedPoints("obde", problem, 2 * np);
     REQUIRE(points.size() == 2 * np);
     for (std::size_t k = 0; k < np; ++k)
         CHECK(points[np + k] == de::opposite(points[k], problem.bounds()));
@@ -36,9 +36,9 @@ TEST_CASE("obde: a generation jump evaluates the dynamic opposites of the popula
     // opposites o_k = MIN + MAX - x_k. Their own extent equals the population's, so c = min o + max o
     // per dimension recovers MIN + MAX and every c - o_k must be an already evaluated point.
     const std::size_t np = 10;
-    const detest::ScriptedProblem problem(3, -2.0, 5.0,
-                                          [](std::size_t, std::span<const double> x) { return detest::sphere(x); });
-    const auto points = detest::evaluatedPoints("obde:Jr=1", problem, 4 * np);
+    const test::ScriptedProblem problem(3, -2.0, 5.0,
+                                          [](std::size_t, std::span<const double> x) { return test::sphere(x); });
+    const auto points = test::evaluatedPoints("obde:Jr=1", problem, 4 * np);
     REQUIRE(points.size() == 4 * np);
     const std::vector<de::Point> jump(points.begin() + 3 * np, points.end());
     const de::Interval e = de::extent(jump);
@@ -63,8 +63,8 @@ TEST_CASE("obde: a generation jump evaluates the dynamic opposites of the popula
 
 TEST_CASE("obde: same seed, same run; converges on a shifted sphere", "[obde]")
 {
-    const detest::ScriptedProblem problem = detest::sphereProblem(5, 1.3);
-    CHECK_THROWS_AS(detest::optimizers().create("obde:NP=3"), ParamError);
-    CHECK(detest::sameRunTwice("obde", problem, 1000, 5));
-    CHECK(detest::bestCost("obde", problem, 5000, 5) < 1e-2);
+    const test::ScriptedProblem problem = test::sphereProblem(5, 1.3);
+    CHECK_THROWS_AS(test::optimizers().create("obde:NP=3"), ParamError);
+    CHECK(test::sameRunTwice("obde", problem, 1000, 5));
+    CHECK(test::bestCost("obde", problem, 5000, 5) < 1e-2);
 }

@@ -24,7 +24,7 @@ TEST_CASE("rbde: ranked draws that exclude the target follow the renormalised ra
         expected[i] = 0.0;
         for (double &e : expected)
             e /= 1.0 - p[i];
-        CHECK(detest::chiSquare(counts, expected) < 26.12); // 8 dof, P = 0.001
+        CHECK(test::chiSquare(counts, expected) < 26.12); // 8 dof, P = 0.001
     }
 }
 
@@ -36,7 +36,7 @@ TEST_CASE("rbde: the base vector is drawn by rank from the sorted population", "
     for (int k = 0; k < 10; ++k)
         costs.push_back(10.0 - k);
     const std::size_t np = costs.size();
-    const auto counts = detest::baseCounts("rbde:F=0,CR=1", costs, 3000);
+    const auto counts = test::baseCounts("rbde:F=0,CR=1", costs, 3000);
     const std::vector<double> p = de::RankSampler(np, 2.0, de::RankFormula::Linear).probabilities();
     double chi = 0.0;
     for (std::size_t i = 0; i < np; ++i)
@@ -49,7 +49,7 @@ TEST_CASE("rbde: the base vector is drawn by rank from the sorted population", "
         std::vector<double> expected(np);
         for (std::size_t r = 0; r < np; ++r)
             expected[r] = r == i ? 0.0 : p[r] / (1.0 - p[i]);
-        chi += detest::chiSquare(byRank, expected);
+        chi += test::chiSquare(byRank, expected);
     }
     // The base r1 is the first ranked draw, excluding only i: 10 x 8 dof, P(chi2 > 124.84) = 0.001.
     CHECK(chi < 124.84);
@@ -57,17 +57,17 @@ TEST_CASE("rbde: the base vector is drawn by rank from the sorted population", "
 
 TEST_CASE("rbde: parameters are validated", "[rbde]")
 {
-    CHECK_THROWS_WITH(detest::optimizers().create("rbde:beta=1"), Catch::Contains("beta > 1"));
+    CHECK_THROWS_WITH(test::optimizers().create("rbde:beta=1"), Catch::Contains("beta > 1"));
     // beta = 3 at NP = 10 reaches ranks 0..4 only: enough for four distinct indices.
-    CHECK_NOTHROW(detest::optimizers().create("rbde:beta=3"));
+    CHECK_NOTHROW(test::optimizers().create("rbde:beta=3"));
     // beta = 5 reaches ranks below 10 / 4 = 2.5: only three.
-    CHECK_THROWS_WITH(detest::optimizers().create("rbde:beta=5"), Catch::Contains("4 distinct"));
-    CHECK_THROWS_AS(detest::optimizers().create("rbde:NP=3"), ParamError);
+    CHECK_THROWS_WITH(test::optimizers().create("rbde:beta=5"), Catch::Contains("4 distinct"));
+    CHECK_THROWS_AS(test::optimizers().create("rbde:NP=3"), ParamError);
 }
 
 TEST_CASE("rbde: same seed, same run; converges on a sphere", "[rbde]")
 {
-    const detest::ScriptedProblem problem = detest::sphereProblem(5);
-    CHECK(detest::sameRunTwice("rbde", problem, 1000, 8));
-    CHECK(detest::bestCost("rbde", problem, 5000, 8) < 1e-2);
+    const test::ScriptedProblem problem = test::sphereProblem(5);
+    CHECK(test::sameRunTwice("rbde", problem, 1000, 8));
+    CHECK(test::bestCost("rbde", problem, 5000, 8) < 1e-2);
 }

@@ -17,7 +17,7 @@ TEST_CASE("ums-shade: improvement weights and the weighted Lehmer mean", "[ums-s
     // (0.25 * 0.5^2 + 0.75 * 1^2) / (0.25 * 0.5 + 0.75 * 1) = 0.8125 / 0.875
     CHECK(weightedLehmerMean(std::vector<double>{0.5, 1.0}, w) == Approx(0.8125 / 0.875));
     // An infinite improvement (a finite trial beat an infinite parent) takes all the weight.
-    CHECK(improvementWeights(std::vector<double>{detest::inf, 2.0, detest::inf}) == std::vector<double>{0.5, 0.0, 0.5});
+    CHECK(improvementWeights(std::vector<double>{test::inf, 2.0, test::inf}) == std::vector<double>{0.5, 0.0, 0.5});
     CHECK(improvementWeights(std::vector<double>{0.0, 0.0}) == std::vector<double>{0.5, 0.5});
 }
 
@@ -86,9 +86,9 @@ TEST_CASE("ums-shade: the Lipschitz underestimate interpolates members and stays
 TEST_CASE("ums-shade: without two finite members the SHADE trial is evaluated", "[ums-shade]")
 {
     const Bounds box{{-1.0}, {1.0}};
-    const de::Population allInfinite{{{-1.0}, {0.5}}, {detest::inf, detest::inf}};
+    const de::Population allInfinite{{{-1.0}, {0.5}}, {test::inf, test::inf}};
     CHECK_FALSE(LipschitzUnderestimate(allInfinite, box).usable());
-    const de::Population oneFinite{{{-1.0}, {0.5}}, {2.0, detest::inf}};
+    const de::Population oneFinite{{{-1.0}, {0.5}}, {2.0, test::inf}};
     const LipschitzUnderestimate single(oneFinite, box);
     CHECK_FALSE(single.usable());
     CHECK(single.mostPromising({{0.95}, {0.4}}) == 0);
@@ -98,10 +98,10 @@ TEST_CASE("ums-shade: without two finite members the SHADE trial is evaluated", 
 
 TEST_CASE("ums-shade: infinite costs, determinism and convergence", "[ums-shade]")
 {
-    CHECK_THROWS_AS(detest::optimizers().create("ums-shade:NP=3"), ParamError);
-    const detest::ScriptedProblem halfInfinite = detest::halfInfiniteSphere(4);
-    CHECK(std::isfinite(detest::bestCost("ums-shade", halfInfinite, 2000, 3)));
-    const detest::ScriptedProblem problem = detest::sphereProblem(5, 1.3);
-    CHECK(detest::sameRunTwice("ums-shade", problem, 1000, 5));
-    CHECK(detest::bestCost("ums-shade", problem, 5000, 5) < 1e-2);
+    CHECK_THROWS_AS(test::optimizers().create("ums-shade:NP=3"), ParamError);
+    const test::ScriptedProblem halfInfinite = test::halfInfiniteSphere(4);
+    CHECK(std::isfinite(test::bestCost("ums-shade", halfInfinite, 2000, 3)));
+    const test::ScriptedProblem problem = test::sphereProblem(5, 1.3);
+    CHECK(test::sameRunTwice("ums-shade", problem, 1000, 5));
+    CHECK(test::bestCost("ums-shade", problem, 5000, 5) < 1e-2);
 }

@@ -1,4 +1,5 @@
 #include "PlanningFixtures.h"
+#include "UniformPoints.h"
 #include "junction/framework/Spec.h"
 #include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/DrrtStar.h"
@@ -19,36 +20,10 @@ using namespace junction::planners;
 using namespace junction::problems;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+using junction::test::UniformPoints;
 
 namespace
 {
-    /** A stand-in optimizer (the optimizers library is not linked into the planner tests): uniform
-        random points of the box until the budget or the planner's time is spent. */
-    class UniformPoints : public Optimizer
-    {
-    public:
-        static ParamSet parameters()
-        {
-            return ParamSet();
-        }
-        explicit UniformPoints(const ParamSet &params)
-          : Optimizer(params)
-        {
-        }
-
-    protected:
-        void search(ObservedProblem &problem, Rng &rng) const override
-        {
-            std::vector<double> x(problem.dimension());
-            for (;;)
-            {
-                for (std::size_t i = 0; i < x.size(); ++i)
-                    x[i] = rng.uniform(problem.bounds().lower[i], problem.bounds().upper[i]);
-                problem.evaluate(x);
-            }
-        }
-    };
-
     /** Solves on a fresh problem definition, stopping at the first exact solution or the time limit. */
     ob::PlannerStatus solveOnce(const CentralizedProblem &problem, const ob::PlannerPtr &planner, double seconds)
     {

@@ -13,7 +13,7 @@
 using namespace junction;
 using namespace junction::planners;
 using namespace junction::problems;
-using namespace junction::planners::test;
+using namespace junction::test;
 
 namespace
 {

@@ -13,7 +13,7 @@
 #include <set>
 
 using namespace junction;
-using namespace junction::testing;
+using namespace junction::test;
 
 namespace
 {

@@ -8,7 +8,7 @@
 #include <sys/wait.h>
 
 using namespace junction;
-using namespace junction::testing;
+using namespace junction::test;
 
 namespace
 {

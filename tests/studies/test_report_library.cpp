@@ -10,7 +10,7 @@
 #include <filesystem>
 
 using namespace junction;
-using namespace junction::testing;
+using namespace junction::test;
 
 namespace
 {

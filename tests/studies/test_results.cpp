@@ -7,7 +7,7 @@
 #include <limits>
 
 using namespace junction;
-using junction::testing::ScratchDir;
+using junction::test::ScratchDir;
 
 namespace
 {

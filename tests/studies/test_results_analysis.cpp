@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 
 using namespace junction;
-using namespace junction::testing;
+using namespace junction::test;
 
 namespace
 {

@@ -136,7 +136,7 @@ TEST_CASE("validation reports unknown names and bad parameters at their entry", 
                       Catch::Contains("s.yaml:4: optimizer 'no-such-optimizer': unknown optimizer"));
     Registry<Problem> probeProblems("problem");
     Registry<Optimizer> probeOptimizers("optimizer");
-    testing::registerProbes(probeProblems, probeOptimizers);
+    test::registerProbes(probeProblems, probeOptimizers);
     CHECK(canonicalSpec(probeOptimizers, parseSpec("probe-search:stop_after=5")) ==
           "probe-search:shrink=1,stop_after=5");
     CHECK(canonicalSpec(probeOptimizers, parseSpec("probe-search")) == "probe-search:shrink=1,stop_after=0");

@@ -15,7 +15,7 @@
 #include <unistd.h>
 
 using namespace junction;
-using namespace junction::testing;
+using namespace junction::test;
 
 extern char **environ;
 

@@ -9,7 +9,7 @@
 #include <map>
 
 using namespace junction;
-using namespace junction::testing;
+using namespace junction::test;
 
 namespace
 {

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <numbers>
 
-namespace junction::planners::test
+namespace junction::test
 {
+    using namespace planners;
+
     inline RobotSpec straightRobot(const std::string &id, Vec2 from, Vec2 to)
     {
         RobotSpec r;
@@ -56,4 +58,4 @@ namespace junction::planners::test
         s.robots.push_back(straightRobot("r1", {2.0, 30.0}, {58.0, 30.0}));
         return s;
     }
-} // namespace junction::planners::test
+} // namespace junction::test

@@ -3,6 +3,7 @@
 #include "junction/framework/ObservedProblem.h"
 #include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/scenario/PlanningError.h"
+#include "junction/problems/lattice/Solve.h"
 
 #include <algorithm>
 #include <limits>
@@ -16,52 +17,6 @@ namespace junction::problems
 {
     using namespace planners;
     namespace ob = ompl::base;
-
-    /** The lattice problem behind the evaluation boundary: refuses evaluations once the
-        termination condition fires (as a spent budget, so the optimizer stops normally) and keeps
-        the composite path of the best feasible evaluation. */
-    class OptimizerPlanner::BoundedProblem : public Problem
-    {
-    public:
-        BoundedProblem(OptimizerPlanner &owner, const ob::PlannerTerminationCondition &ptc)
-          : owner_(owner)
-          , ptc_(ptc)
-        {
-        }
-
-        std::string name() const override
-        {
-            return owner_.problem_->name();
-        }
-        const Bounds &bounds() const override
-        {
-            return owner_.problem_->bounds();
-        }
-        ThreadSafety threadSafety() const override
-        {
-            return ThreadSafety::None;
-        }
-        Evaluation evaluate(std::span<const double> x) const override
-        {
-            if (ptc_())
-                throw BudgetExhausted(owner_.getName() + ": planner time is up");
-            const LatticePlan plan = owner_.problem_->plan(x);
-            Evaluation e = owner_.problem_->grade(plan);
-            ++owner_.evaluations_;
-            if (e.feasible && e.cost < owner_.bestCost_.load())
-            {
-                std::lock_guard<std::mutex> lock(owner_.bestMutex_);
-                owner_.bestX_.assign(x.begin(), x.end());
-                owner_.bestSteps_ = plan.steps;
-                owner_.bestCost_ = e.cost;
-            }
-            return e;
-        }
-
-    private:
-        OptimizerPlanner &owner_;
-        const ob::PlannerTerminationCondition &ptc_;
-    };
 
     OptimizerPlanner::OptimizerPlanner(const ob::SpaceInformationPtr &si, const Scenario &scenario,
                                        OptimizerPtr optimizer, const ParamSet &problemParams)
@@ -108,7 +63,6 @@ namespace junction::problems
         evaluations_ = 0;
         bestCost_ = std::numeric_limits<double>::infinity();
         bestX_.clear();
-        bestSteps_.clear();
     }
 
     ob::PlannerStatus OptimizerPlanner::solve(const ob::PlannerTerminationCondition &ptc)
@@ -130,16 +84,23 @@ namespace junction::problems
             return ob::PlannerStatus::INVALID_GOAL;
         }
         clear();
-        problem_->setRunSeed(seed_);
-        BoundedProblem bounded(*this, ptc);
-        ObservedProblem observed(bounded, budget_);
-        Rng rng(seed_);
-        optimizer_->minimize(observed, rng);
+        SolveSettings settings;
+        settings.budget = budget_;
+        settings.seed = seed_;
+        settings.stop = [&ptc] { return ptc(); };
+        settings.listener = [this](const ObservedProblem &p)
+        {
+            evaluations_ = p.evaluations();
+            if (p.best().feasible)
+                bestCost_ = p.bestCost();
+        };
+        const SolveResult solved = problems::solve(*problem_, *optimizer_, settings);
 
         std::lock_guard<std::mutex> lock(bestMutex_);
-        if (bestSteps_.empty())
+        if (!solved.feasible)
             return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
-        auto path = std::make_shared<ompl::geometric::PathGeometric>(compositePath(si_, bestSteps_));
+        bestX_ = solved.optimization.x;
+        auto path = std::make_shared<ompl::geometric::PathGeometric>(compositePath(si_, solved.plan.steps));
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }

@@ -65,8 +65,6 @@ namespace junction::problems
         std::vector<double> bestX() const;
 
     private:
-        class BoundedProblem;
-
         OptimizerPtr optimizer_;
         std::unique_ptr<LatticeRoadmapProblem> problem_;
         unsigned int budget_ = 300;
@@ -76,7 +74,6 @@ namespace junction::problems
         std::atomic<double> bestCost_;
         mutable std::mutex bestMutex_;
         std::vector<double> bestX_;
-        planners::CompositePoses bestSteps_;
     };
 
     /** Registers `OptimizerPlanner` (optimizer=<a registered name>, default rades) and the paper's

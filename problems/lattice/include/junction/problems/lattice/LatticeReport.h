@@ -2,14 +2,16 @@
 // The report's pictures of lattice planning problems (the paper's Figs. 6-8): each instance's map
 // with its reference paths, the trajectories of the best runs, and snapshots of one run.
 
-#include "Context.h"
+#include "junction/framework/Problem.h"
+#include "junction/framework/Registry.h"
 #include "junction/framework/study/ResultsAnalysis.h"
 
 #include <string>
 
-namespace junction::cli
+namespace junction::problems
 {
-    /** Markdown for problem p's section: figures when the problem is a `lattice` problem, else "". */
+    /** A study report's section of problem p (a ReportProblemSection): figures when the problem is a
+        `lattice` problem of `problems`, else "". */
     std::string latticeFigures(const std::string &reportFolder, const ResultsSet &results, std::size_t problem,
-                               const Context &context);
-} // namespace junction::cli
+                               const Registry<Problem> &problems);
+} // namespace junction::problems

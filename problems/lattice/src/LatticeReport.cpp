@@ -1,4 +1,4 @@
-#include "ReportLattice.h"
+#include "junction/problems/lattice/LatticeReport.h"
 
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Spec.h"
@@ -12,12 +12,11 @@
 #include <iomanip>
 #include <sstream>
 
-namespace junction::cli
+namespace junction::problems
 {
     namespace
     {
         using planners::RobotTrajectory;
-        using problems::LatticePlan;
 
         struct Replay
         {
@@ -29,7 +28,7 @@ namespace junction::cli
         std::string overlayPicture(const planners::Scenario &s, const std::vector<Replay> &replays, std::size_t best,
                                    const std::string &title)
         {
-            const double scale = 640.0 / std::max(s.map.width, s.map.height);
+            const double scale = planners::pictureScale(s.map, 640.0);
             planners::SvgCanvas canvas(s.map.width, s.map.height, scale, 12.0, 24.0);
             canvas.title(title, 13.0);
             planners::drawMap(canvas, s.map);
@@ -47,23 +46,19 @@ namespace junction::cli
                 if (k != best)
                     paths(replays[k].plan.trajectories, 1.2, 0.35);
             paths(replays[best].plan.trajectories, 2.4, 0.95);
-            for (std::size_t i = 0; i < s.robots.size(); ++i)
-            {
-                planners::drawRobot(canvas, s.robots[i], s.robots[i].goal, planners::robotColour(i), false);
-                planners::drawRobot(canvas, s.robots[i], s.robots[i].start, planners::robotColour(i), true);
-            }
+            planners::drawStartsAndGoals(canvas, s);
             return canvas.str();
         }
     } // namespace
 
     std::string latticeFigures(const std::string &reportFolder, const ResultsSet &results, std::size_t problem,
-                               const Context &context)
+                               const Registry<Problem> &problems)
     {
         const Spec spec = parseSpec(results.problems[problem]);
         if (spec.name != "lattice" || results.optimizers.empty())
             return {};
-        const auto instance = context.problems.create(spec);
-        auto *lattice = dynamic_cast<problems::LatticeRoadmapProblem *>(instance.get());
+        const auto instance = problems.create(spec);
+        auto *lattice = dynamic_cast<LatticeRoadmapProblem *>(instance.get());
         if (!lattice)
             return {};
         const planners::Scenario &scenario = lattice->planner().scenario();
@@ -136,4 +131,4 @@ namespace junction::cli
               "(Fig. 8).\n\n";
         return md.str();
     }
-} // namespace junction::cli
+} // namespace junction::problems

@@ -16,7 +16,7 @@
 #include <unistd.h>
 #include <vector>
 
-namespace junction::testing
+namespace junction::test
 {
     /** A fresh folder under the system temp directory, removed at scope exit. */
     class ScratchDir
@@ -176,4 +176,4 @@ namespace junction::testing
             out.push_back(std::get<3>(row));
         return out;
     }
-} // namespace junction::testing
+} // namespace junction::test

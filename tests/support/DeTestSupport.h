@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace junction::detest
+namespace junction::test
 {
     using Point = std::vector<double>;
     /** Cost of the k-th evaluation (0-based) at x. */
@@ -195,4 +195,4 @@ namespace junction::detest
         }
         return fromMutant <= 1;
     }
-} // namespace junction::detest
+} // namespace junction::test

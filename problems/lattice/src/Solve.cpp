@@ -1,0 +1,108 @@
+#include "junction/problems/lattice/Solve.h"
+
+#include "junction/planners/scenario/PlanningError.h"
+
+#include <limits>
+#include <mutex>
+
+namespace junction::problems
+{
+    using namespace planners;
+
+    namespace
+    {
+        /** The lattice problem behind the evaluation boundary: refuses evaluations once `stop` says
+            so (as a spent budget, so the optimizer ends normally) and keeps the plan of the best
+            feasible evaluation, so that no evaluation has to be run twice. */
+        class PlanKeepingProblem : public Problem
+        {
+        public:
+            PlanKeepingProblem(const LatticeRoadmapProblem &problem, const std::function<bool()> &stop)
+              : problem_(problem)
+              , stop_(stop)
+            {
+            }
+
+            std::string name() const override
+            {
+                return problem_.name();
+            }
+            const Bounds &bounds() const override
+            {
+                return problem_.bounds();
+            }
+            ThreadSafety threadSafety() const override
+            {
+                return ThreadSafety::Constant; // the best plan is guarded by a mutex
+            }
+            Evaluation evaluate(std::span<const double> x) const override
+            {
+                if (stop_ && stop_())
+                    throw BudgetExhausted(problem_.name() + ": stopped");
+                LatticePlan plan = problem_.plan(x);
+                Evaluation e = problem_.grade(plan);
+                if (e.feasible)
+                {
+                    const std::lock_guard<std::mutex> lock(mutex_);
+                    if (e.cost < bestCost_)
+                    {
+                        bestCost_ = e.cost;
+                        best_ = std::move(plan);
+                    }
+                }
+                return e;
+            }
+
+            LatticePlan takeBest()
+            {
+                return std::move(best_);
+            }
+
+        private:
+            const LatticeRoadmapProblem &problem_;
+            const std::function<bool()> &stop_;
+            mutable std::mutex mutex_;
+            mutable double bestCost_ = std::numeric_limits<double>::infinity();
+            mutable LatticePlan best_;
+        };
+    } // namespace
+
+    SolveResult solve(LatticeRoadmapProblem &problem, const Optimizer &optimizer, const SolveSettings &settings)
+    {
+        problem.setRunSeed(settings.seed);
+        PlanKeepingProblem keeping(problem, settings.stop);
+        ObservedProblem observed(keeping, settings.budget);
+        if (settings.listener)
+            observed.setListener(settings.listener);
+        Rng rng(settings.seed);
+
+        SolveResult out;
+        out.optimization = optimizer.minimize(observed, rng);
+        out.trace = observed.trace();
+        out.seconds = observed.elapsedSeconds();
+        if (observed.hasBest())
+            out.metrics = observed.best().metrics;
+        if (!out.optimization.feasible)
+            return out;
+
+        out.plan = keeping.takeBest();
+        Solution &solution = out.solution;
+        solution.scenario = problem.planner().scenario();
+        solution.feasible = true;
+        solution.cost = out.plan.cost;
+        solution.x = out.optimization.x;
+        solution.robots = out.plan.trajectories;
+        solution.seeds = {{"run", settings.seed}, {"planner", problem.plannerSeed(out.optimization.x)}};
+        solution.metrics = out.metrics;
+        solution.extra = settings.extra;
+        solution.extra["problem"] = problem.name();
+        solution.extra["evaluations"] = out.optimization.evaluations;
+        // Every solution handed out has passed the validator, read back from its own JSON.
+        out.solutionText = solutionToJson(solution).dump(1) + "\n";
+        out.check = validateSolution(solutionFromJson(nlohmann::json::parse(out.solutionText), "solution.json"));
+        if (!out.check.valid)
+            throw PlanningError("the solution failed validation: " + out.check.reason);
+        out.feasible = true;
+        return out;
+    }
+} // namespace junction::problems

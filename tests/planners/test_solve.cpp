@@ -1,0 +1,67 @@
+// The solve use case as a library function: what `junction solve` and OptimizerPlanner both call.
+
+#include "UniformPoints.h"
+#include "junction/planners/ReferencePlanner.h"
+#include "junction/problems/lattice/Solve.h"
+
+#include <catch2/catch.hpp>
+
+using namespace junction;
+using namespace junction::problems;
+
+namespace
+{
+    LatticeRoadmapProblem paperProblem(const std::string &scenario)
+    {
+        ParamSet params = LatticeRoadmapProblem::parameters();
+        params.set("scenario", scenario);
+        return LatticeRoadmapProblem(planners::resolveScenario(scenario, planners::referencePlanner()), params);
+    }
+} // namespace
+
+TEST_CASE("solve: the best feasible evaluation becomes a validated solution, reproducibly", "[solve]")
+{
+    LatticeRoadmapProblem problem = paperProblem("paper-3");
+    const test::UniformPoints optimizer(ParamSet("uniform"));
+    SolveSettings settings;
+    settings.budget = 12;
+    settings.seed = 5;
+    std::size_t calls = 0;
+    settings.listener = [&](const ObservedProblem &) { ++calls; };
+    settings.extra = {{"note", "from the test"}};
+    const SolveResult a = solve(problem, optimizer, settings);
+
+    CHECK(calls == 12);
+    CHECK(a.optimization.evaluations == 12);
+    REQUIRE(a.feasible);
+    CHECK(a.check.valid);
+    CHECK(a.solution.cost == a.optimization.cost);
+    CHECK(a.plan.cost == a.optimization.cost);
+    CHECK(a.trace.back() == a.optimization.cost);
+    CHECK(a.solution.extra["note"] == "from the test");
+    CHECK(a.solution.extra["evaluations"] == 12);
+    // The kept plan is the evaluation's own: re-planning its x with its seed gives the same cost.
+    CHECK(problem.plan(a.optimization.x).cost == a.plan.cost);
+    const planners::Solution back = planners::solutionFromJson(nlohmann::json::parse(a.solutionText), "text");
+    CHECK(back.robots.size() == problem.planner().scenario().robots.size());
+
+    const SolveResult b = solve(problem, optimizer, settings);
+    CHECK(b.optimization.x == a.optimization.x);
+    CHECK(b.solution.cost == a.solution.cost);
+    // The whole plan, not only its cost (the metrics hold a wall time, so the texts differ there).
+    CHECK(planners::solutionToJson(b.solution)["robots"] == planners::solutionToJson(a.solution)["robots"]);
+}
+
+TEST_CASE("solve: a stop request ends the search as a spent budget", "[solve]")
+{
+    LatticeRoadmapProblem problem = paperProblem("paper-1");
+    const test::UniformPoints optimizer(ParamSet("uniform"));
+    SolveSettings settings;
+    settings.budget = 50;
+    std::size_t calls = 0;
+    settings.listener = [&](const ObservedProblem &) { ++calls; };
+    settings.stop = [&] { return calls >= 3; };
+    const SolveResult r = solve(problem, optimizer, settings);
+    CHECK(r.optimization.evaluations == 3);
+    CHECK(r.feasible); // paper-1 is solved at every x
+}

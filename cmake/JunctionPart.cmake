@@ -1,5 +1,5 @@
 # junction_add_part(<part> [FOLDER <dir>] [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
-# One library per architecture part, built from every src/*.cpp of its folder: junction_<part>,
+# One library per architecture part, built from every src/*.cpp and src/*/*.cpp of its folder: junction_<part>,
 # aliased junction::<part>, exported and installed with the headers of the folder's include/.
 # FOLDER (relative to the calling CMakeLists.txt, default its own folder) holds a sub-library
 # beside its parent, e.g. framework/study with headers under include/junction/framework/study/.
@@ -9,7 +9,7 @@ function(junction_add_part part)
   if(ARG_FOLDER)
     set(folder ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_FOLDER})
   endif()
-  file(GLOB sources CONFIGURE_DEPENDS ${folder}/src/*.cpp)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/src/*.cpp ${folder}/src/*/*.cpp)
   add_library(junction_${part} ${sources})
   add_library(junction::${part} ALIAS junction_${part})
   set_target_properties(junction_${part} PROPERTIES EXPORT_NAME ${part} OUTPUT_NAME junction_${part}

@@ -1,16 +1,16 @@
 #include "junction/optimizers/Builtins.h"
 
-#include "junction/optimizers/BetaCode.h"
-#include "junction/optimizers/Dcmaea.h"
-#include "junction/optimizers/DeRand.h"
-#include "junction/optimizers/DeSim.h"
-#include "junction/optimizers/Desps.h"
 #include "junction/optimizers/NloptOptimizer.h"
-#include "junction/optimizers/Obde.h"
-#include "junction/optimizers/Rades.h"
 #include "junction/optimizers/RandomSearch.h"
-#include "junction/optimizers/Rbde.h"
-#include "junction/optimizers/UmsShade.h"
+#include "junction/optimizers/de/BetaCode.h"
+#include "junction/optimizers/de/Dcmaea.h"
+#include "junction/optimizers/de/DeRand.h"
+#include "junction/optimizers/de/DeSim.h"
+#include "junction/optimizers/de/Desps.h"
+#include "junction/optimizers/de/Obde.h"
+#include "junction/optimizers/de/Rades.h"
+#include "junction/optimizers/de/Rbde.h"
+#include "junction/optimizers/de/UmsShade.h"
 
 namespace junction
 {

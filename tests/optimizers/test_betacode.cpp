@@ -2,7 +2,7 @@
 // part of the coordinates, and switch from far to near by diversity.
 
 #include "DeTestSupport.h"
-#include "junction/optimizers/Opposition.h"
+#include "junction/optimizers/de/Opposition.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -2,7 +2,7 @@
 // finite.
 
 #include "DeTestSupport.h"
-#include "junction/optimizers/Dcmaea.h"
+#include "junction/optimizers/de/Dcmaea.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -1,8 +1,8 @@
 // The shared differential-evolution building blocks: crossover, repair, index draws, sorting.
 
 #include "DeTestSupport.h"
-#include "junction/optimizers/DeArchive.h"
-#include "junction/optimizers/DeOperators.h"
+#include "junction/optimizers/de/DeArchive.h"
+#include "junction/optimizers/de/DeOperators.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>

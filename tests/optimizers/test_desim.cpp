@@ -2,7 +2,7 @@
 // is spent.
 
 #include "DeTestSupport.h"
-#include "junction/optimizers/DeSim.h"
+#include "junction/optimizers/de/DeSim.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>

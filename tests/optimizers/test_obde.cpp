@@ -1,7 +1,7 @@
 // OBDE: static opposites at initialisation, dynamic opposites in generation jumps.
 
 #include "DeTestSupport.h"
-#include "junction/optimizers/Opposition.h"
+#include "junction/optimizers/de/Opposition.h"
 
 #include <catch2/catch.hpp>
 

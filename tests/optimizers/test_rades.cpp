@@ -2,7 +2,7 @@
 // after stagnation, and its parameter checks.
 
 #include "DeTestSupport.h"
-#include "junction/optimizers/DeOperators.h"
+#include "junction/optimizers/de/DeOperators.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

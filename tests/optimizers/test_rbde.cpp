@@ -1,7 +1,7 @@
 // RBDE: all three donors drawn by linear ranking on the sorted population.
 
 #include "DeTestSupport.h"
-#include "junction/optimizers/DeOperators.h"
+#include "junction/optimizers/de/DeOperators.h"
 
 #include <catch2/catch.hpp>
 

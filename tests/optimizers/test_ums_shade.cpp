@@ -2,7 +2,7 @@
 // underestimate that picks which of the three trials is evaluated.
 
 #include "DeTestSupport.h"
-#include "junction/optimizers/UmsShade.h"
+#include "junction/optimizers/de/UmsShade.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

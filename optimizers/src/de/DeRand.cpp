@@ -1,4 +1,4 @@
-#include "junction/optimizers/DeRand.h"
+#include "junction/optimizers/de/DeRand.h"
 
 namespace junction::optimizers
 {

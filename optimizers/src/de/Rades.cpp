@@ -1,4 +1,4 @@
-#include "junction/optimizers/Rades.h"
+#include "junction/optimizers/de/Rades.h"
 
 #include <optional>
 

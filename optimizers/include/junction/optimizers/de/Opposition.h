@@ -4,7 +4,7 @@
 
 #include "junction/framework/Problem.h"
 #include "junction/framework/Rng.h"
-#include "junction/optimizers/DeOperators.h"
+#include "junction/optimizers/de/DeOperators.h"
 
 #include <span>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "junction/optimizers/UmsShade.h"
+#include "junction/optimizers/de/UmsShade.h"
 
-#include "junction/optimizers/DeArchive.h"
+#include "junction/optimizers/de/DeArchive.h"
 
 #include <algorithm>
 #include <cmath>

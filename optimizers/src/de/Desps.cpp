@@ -1,4 +1,4 @@
-#include "junction/optimizers/Desps.h"
+#include "junction/optimizers/de/Desps.h"
 
 namespace junction::optimizers
 {

@@ -1,8 +1,8 @@
 #pragma once
 
 #include "junction/framework/Optimizer.h"
-#include "junction/optimizers/DeArchive.h"
-#include "junction/optimizers/DeOperators.h"
+#include "junction/optimizers/de/DeArchive.h"
+#include "junction/optimizers/de/DeOperators.h"
 
 namespace junction::optimizers
 {

@@ -1,4 +1,4 @@
-#include "junction/optimizers/Opposition.h"
+#include "junction/optimizers/de/Opposition.h"
 
 #include <algorithm>
 #include <cmath>

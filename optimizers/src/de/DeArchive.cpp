@@ -1,4 +1,4 @@
-#include "junction/optimizers/DeArchive.h"
+#include "junction/optimizers/de/DeArchive.h"
 
 #include <stdexcept>
 

@@ -1,6 +1,6 @@
-#include "junction/optimizers/Obde.h"
+#include "junction/optimizers/de/Obde.h"
 
-#include "junction/optimizers/Opposition.h"
+#include "junction/optimizers/de/Opposition.h"
 
 namespace junction::optimizers
 {

@@ -1,8 +1,8 @@
 #pragma once
 
 #include "junction/framework/Optimizer.h"
-#include "junction/optimizers/DeOperators.h"
-#include "junction/optimizers/Opposition.h"
+#include "junction/optimizers/de/DeOperators.h"
+#include "junction/optimizers/de/Opposition.h"
 
 namespace junction::optimizers
 {

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "junction/framework/Optimizer.h"
-#include "junction/optimizers/DeOperators.h"
+#include "junction/optimizers/de/DeOperators.h"
 
 namespace junction::optimizers
 {

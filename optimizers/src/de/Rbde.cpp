@@ -1,4 +1,4 @@
-#include "junction/optimizers/Rbde.h"
+#include "junction/optimizers/de/Rbde.h"
 
 namespace junction::optimizers
 {

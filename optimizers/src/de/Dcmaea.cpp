@@ -1,4 +1,4 @@
-#include "junction/optimizers/Dcmaea.h"
+#include "junction/optimizers/de/Dcmaea.h"
 
 #include <Eigen/Dense>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "junction/optimizers/DeOperators.h"
+#include "junction/optimizers/de/DeOperators.h"
 
 #include <algorithm>
 #include <cmath>

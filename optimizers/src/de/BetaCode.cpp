@@ -1,4 +1,4 @@
-#include "junction/optimizers/BetaCode.h"
+#include "junction/optimizers/de/BetaCode.h"
 
 namespace junction::optimizers
 {

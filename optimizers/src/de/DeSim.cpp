@@ -1,4 +1,4 @@
-#include "junction/optimizers/DeSim.h"
+#include "junction/optimizers/de/DeSim.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // DESPS (recent successful trials) and SHADE (defeated parents).
 
 #include "junction/framework/Rng.h"
-#include "junction/optimizers/DeOperators.h"
+#include "junction/optimizers/de/DeOperators.h"
 
 #include <cstddef>
 #include <vector>

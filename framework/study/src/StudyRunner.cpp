@@ -162,6 +162,6 @@ namespace junction
         {
             throw StudyError(e.what());
         }
-        return {done.resultsPath, done.cells, done.skipped, done.completed, done.repaired, done.seconds};
+        return done;
     }
 } // namespace junction

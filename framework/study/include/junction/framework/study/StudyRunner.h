@@ -31,15 +31,8 @@ namespace junction
         std::function<void(const StudyProgress &)> progress;
     };
 
-    struct StudySummary
-    {
-        std::string resultsPath;
-        std::size_t cells = 0;
-        std::size_t skipped = 0;
-        std::size_t completed = 0;
-        bool repaired = false; // a truncated last line was dropped before resuming
-        double seconds = 0.0;
-    };
+    /** What a study run did: the cell runner's summary. */
+    using StudySummary = CellRunSummary;
 
     /** <folder>/study.json beside resultsFilePath(folder): the study as run (problems, optimizer labels
         and full parameter values, runs, budget, seed); the report reads it. */

@@ -54,3 +54,6 @@ add_test(NAME "install: plugin built out of tree against the installed package"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/plugin_out_of_tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME "install: planner plugin built out of tree, run by junction compare"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/planner_plugin_out_of_tree.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# The layers of docs/architecture.md: no include runs up a layer; the lower layers link no OMPL.
+add_test(NAME "architecture: no include runs up a layer, scenario and lattice link no OMPL"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

@@ -96,28 +96,22 @@ namespace junction::planners
 
     bool overlaps(const OrientedBox &a, const OrientedBox &b)
     {
-        const auto ca = corners(a);
-        const auto cb = corners(b);
-        return convexOverlap(ca, cb);
+        return convexOverlap(corners(a), corners(b));
     }
 
     bool overlaps(const OrientedBox &box, const Polygon &convex)
     {
-        const auto c = corners(box);
-        return convexOverlap(c, convex);
+        return convexOverlap(corners(box), convex);
     }
 
     double distance(const OrientedBox &a, const OrientedBox &b)
     {
-        const auto ca = corners(a);
-        const auto cb = corners(b);
-        return convexDistance(ca, cb);
+        return convexDistance(corners(a), corners(b));
     }
 
     double distance(const OrientedBox &box, const Polygon &convex)
     {
-        const auto c = corners(box);
-        return convexDistance(c, convex);
+        return convexDistance(corners(box), convex);
     }
 
     double normalizeAngle(double a)

@@ -10,6 +10,16 @@ namespace junction::planners
 {
     namespace
     {
+        /** The exact gap between two shapes, -1 when they overlap; the smallest gap seen is kept. */
+        template <class A, class B> double gapOrContact(const A &a, const B &b, double &smallest)
+        {
+            if (overlaps(a, b))
+                return -1.0;
+            const double gap = distance(a, b);
+            smallest = std::min(smallest, gap);
+            return gap;
+        }
+
         constexpr double contactTolerance = 1e-9;
 
         std::string at(double t)
@@ -222,16 +232,11 @@ namespace junction::planners
                     if (apart(swept, obstacleBoxes[o]))
                         continue;
                     const Polygon &poly = scenario.map.obstacles[o];
-                    const double bad = advance(t0, t1, leg.rate, settings.minTimeStep, report.samples,
-                                               [&](double t)
-                                               {
-                                                   const OrientedBox box = spec.footprint(poseAtTime(i, t));
-                                                   if (overlaps(box, poly))
-                                                       return -1.0;
-                                                   const double gap = distance(box, poly);
-                                                   report.minMapClearance = std::min(report.minMapClearance, gap);
-                                                   return gap;
-                                               });
+                    const double bad =
+                        advance(t0, t1, leg.rate, settings.minTimeStep, report.samples,
+                                [&](double t) {
+                                    return gapOrContact(spec.footprint(poseAtTime(i, t)), poly, report.minMapClearance);
+                                });
                     if (!std::isnan(bad))
                         return fail("robot " + spec.id + " overlaps obstacle " + std::to_string(o) +
                                     " at t=" + at(bad));
@@ -246,15 +251,9 @@ namespace junction::planners
                     const RobotSpec &b = *robots[j].spec;
                     const double bad =
                         advance(t0, t1, legs[i].rate + legs[j].rate, settings.minTimeStep, report.samples,
-                                [&](double t)
-                                {
-                                    const OrientedBox boxA = a.footprint(poseAtTime(i, t));
-                                    const OrientedBox boxB = b.footprint(poseAtTime(j, t));
-                                    if (overlaps(boxA, boxB))
-                                        return -1.0;
-                                    const double gap = distance(boxA, boxB);
-                                    report.minClearance = std::min(report.minClearance, gap);
-                                    return gap;
+                                [&](double t) {
+                                    return gapOrContact(a.footprint(poseAtTime(i, t)), b.footprint(poseAtTime(j, t)),
+                                                        report.minClearance);
                                 });
                     if (!std::isnan(bad))
                         return fail("robots " + a.id + " and " + b.id + " overlap at t=" + at(bad));

@@ -81,6 +81,8 @@ namespace junction::planners
         double best = std::numeric_limits<double>::infinity();
         for (const Vec2 &p : c) // the box is convex, so its corners are nearest to the border
             best = std::min({best, p.x, p.y, map_.width - p.x, map_.height - p.y});
+        if (map_.obstacles.empty())
+            return best; // a nearest query for k = 0 is undefined (Boost asserts k > 0)
         // Obstacles by increasing bounding-box distance; a box distance is a lower bound of the
         // true distance, so the search stops once it exceeds the best found.
         const BgBox query = boundingBox(c);

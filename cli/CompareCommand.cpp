@@ -1,19 +1,15 @@
 #include "Commands.h"
 #include "Progress.h"
-#include "junction/framework/AtomicFile.h"
 #include "junction/framework/Spec.h"
 #include "junction/planners/Comparison.h"
-#include "junction/planners/ComparisonReport.h"
 #include "junction/planners/PlannerRegistry.h"
 #include "junction/planners/ReferencePlanner.h"
 
-#include <chrono>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 #include <sstream>
 #include <thread>
 
@@ -34,6 +30,7 @@ namespace junction::cli
             double goalTolerance = 0.1;
             double memory = 4096.0;
             bool listPlanners = false;
+            std::size_t jobs = 1;
         };
 
         std::string loadAverage()
@@ -62,6 +59,8 @@ namespace junction::cli
                 out << " --max-step " << o.maxStep;
             if (o.goalTolerance != 0.1)
                 out << " --goal-tolerance " << o.goalTolerance;
+            if (o.jobs != 1)
+                out << " --jobs " << o.jobs;
             out << " --out " << o.out;
             return out.str();
         }
@@ -77,8 +76,6 @@ namespace junction::cli
                 throw UsageError("compare: --scenario is required");
             if (o.out.empty())
                 throw UsageError("compare: --out is required");
-            // OMPL's generator must be seeded before any OMPL object draws from it.
-            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
             ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
             planners::ComparisonSettings settings;
@@ -94,40 +91,23 @@ namespace junction::cli
             for (const std::string &name : o.scenarios)
                 scenarios.push_back(planners::resolveScenario(name, planners::referencePlanner()));
 
-            const std::string machine = loadAverage();
-            const auto started = std::chrono::steady_clock::now();
             std::cout << "compare: " << scenarios.size() << " scenario" << (scenarios.size() == 1 ? "" : "s") << " x "
                       << settings.planners.size() << " planners x " << o.runs << " runs, at most " << o.time
                       << " s each" << std::endl;
+            planners::ComparisonRunOptions options;
+            options.jobs = o.jobs;
+            options.command = commandLine(o);
+            options.machine = loadAverage();
             Progress progress("compare", scenarios.size() * settings.planners.size() * o.runs);
-            std::vector<planners::RunRecord> runs;
-            std::size_t before = 0;
-            for (const planners::Scenario &scenario : scenarios)
-            {
-                const planners::ComparisonResult result = planners::runComparison(
-                    scenario, settings, context.planners, &context.optimizers,
-                    [&](const std::string &planner, unsigned int run, std::size_t done, std::size_t)
-                    {
-                        progress.update(before + done, scenario.name + " " + planner + " run " +
-                                                           std::to_string(run + 1) + "/" + std::to_string(o.runs));
-                    });
-                before += settings.planners.size() * o.runs;
-                writeFileAtomically(o.out + "/" + scenario.name + ".log", result.log);
-                runs.insert(runs.end(), result.runs.begin(), result.runs.end());
-                // Rewritten after every scenario, so an interrupted comparison keeps what it finished.
-                writeFileAtomically(o.out + "/runs.csv", planners::comparisonCsv(runs));
-            }
-            progress.update(before);
+            options.progress = [&](const planners::ComparisonProgress &p)
+            { progress.update(p.cellsSkipped + p.cellsDone, p.current); };
+            const planners::ComparisonSummary summary =
+                planners::runComparison(scenarios, settings, context.planners, &context.optimizers, o.out, options);
             progress.finish();
-            planners::ReportInfo info;
-            info.command = commandLine(o);
-            info.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-            info.timeLimit = o.time;
-            info.runs = o.runs;
-            info.machine = machine;
-            const std::string report = planners::comparisonMarkdown(runs, info);
-            writeFileAtomically(o.out + "/report.md", report);
-            std::cout << report;
+            std::cout << summary.report;
+            if (summary.skipped > 0)
+                std::cout << "resumed: " << summary.skipped << " of " << summary.cells << " runs were already in "
+                          << o.out << "/results.jsonl" << std::endl;
             std::cout << "wrote " << o.out << "/{report.md,runs.csv} and one OMPL benchmark log per scenario"
                       << std::endl;
         }
@@ -148,8 +128,10 @@ namespace junction::cli
         cmd->add_option("--runs", o->runs, "runs per planner and scenario")
             ->capture_default_str()
             ->check(positiveInteger());
-        cmd->add_option("--out", o->out, "output folder: <scenario>.log (OMPL benchmark log), runs.csv, report.md");
-        cmd->add_option("--seed", o->seed, "seed of OMPL's generator and of Junction's planners")
+        cmd->add_option("--out", o->out,
+                        "output folder: results.jsonl (one record per run; a re-run resumes), <scenario>.log (OMPL "
+                        "benchmark log), runs.csv, report.md");
+        cmd->add_option("--seed", o->seed, "seed of OMPL's generator (per run) and of Junction's planners")
             ->capture_default_str();
         cmd->add_flag("--simplify", o->simplify, "simplify every returned path with OMPL's PathSimplifier first");
         cmd->add_option("--max-step", o->maxStep, "resolution of the conservative motion checks")
@@ -162,6 +144,10 @@ namespace junction::cli
         cmd->add_option("--memory", o->memory, "memory limit per run (MB)")
             ->capture_default_str()
             ->check(CLI::PositiveNumber);
+        cmd->add_option("--jobs", o->jobs,
+                        "runs at a time; runs are timed, so more than one shares the cores between them")
+            ->capture_default_str()
+            ->check(positiveInteger());
         cmd->add_flag("--list-planners", o->listPlanners, "list the planner names and exit");
         return [cmd, o, &context]
         {

@@ -1,17 +1,26 @@
 #include "junction/planners/Comparison.h"
 
+#include "junction/framework/AtomicFile.h"
 #include "junction/framework/Rng.h"
+#include "junction/framework/study/CellRunner.h"
+#include "junction/framework/study/JsonLines.h"
+#include "junction/planners/ComparisonLog.h"
+#include "junction/planners/ComparisonManifest.h"
+#include "junction/planners/ComparisonReport.h"
 #include "junction/planners/PrioritizedPlanner.h"
 #include "junction/planners/scenario/PlanningError.h"
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include <set>
 #include <sstream>
-#include <stdexcept>
 
 namespace junction::planners
 {
@@ -58,11 +67,192 @@ namespace junction::planners
             out << v;
             return out.str();
         }
+
+        /** OMPL 1.5.2 hands every new RNG a seed from one global generator; RNG::setSeed reseeds that
+            generator even after seeds were handed out, but logs an error then (it is only
+            reproducible if nothing else draws seeds meanwhile, which holds for one cell at a time).
+            The mutex keeps concurrent cells from restoring each other's log level. */
+        void seedOmpl(std::uint32_t seed)
+        {
+            static std::mutex mutex;
+            const std::lock_guard<std::mutex> guard(mutex);
+            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            ompl::RNG::setSeed(seed);
+            ompl::msg::setLogLevel(level);
+        }
+
+        struct Cell
+        {
+            std::size_t scenario;
+            std::size_t planner;
+            unsigned int run;
+        };
+
+        /** One run of one planner, in its own single-run Benchmark on a fresh problem, so that nothing
+            of an earlier cell (samplers, caches, RNGs) reaches it. */
+        RunRecord runCell(const Scenario &scenario, const std::string &spec, RunRecord r,
+                          const ComparisonSettings &settings, const PlannerRegistry &registry,
+                          const Registry<Optimizer> *optimizers)
+        {
+            seedOmpl(r.omplSeed);
+            CentralizedProblem problem(scenario, settings.problem);
+            const ob::PlannerPtr planner = allocatePlanner(registry, spec, PlannerContext{&problem, optimizers});
+            ot::Benchmark benchmark(problem.setup(), scenario.name);
+            benchmark.addPlanner(planner);
+            problem.setup().setPlanner(planner); // else SimpleSetup::setup allocates a default one
+
+            benchmark.setPreRunEvent([&](const ob::PlannerPtr &p) { seedPlanner(*p, r.seed); });
+            benchmark.setPostRunEvent(
+                [&](const ob::PlannerPtr &p, ot::Benchmark::RunProperties &run)
+                {
+                    bool validated = false;
+                    ompl::geometric::SimpleSetup &setup = problem.setup();
+                    if (setup.haveExactSolutionPath())
+                    {
+                        const PathCheck check = checkCompositePath(problem, setup.getSolutionPath());
+                        validated = check.validated;
+                        r.note = check.reason;
+                        if (validated)
+                        {
+                            run["sum path length REAL"] = text(check.sumLength);
+                            run["makespan REAL"] = text(check.makespan);
+                            run["waits INTEGER"] = std::to_string(check.waits);
+                        }
+                    }
+                    else if (setup.haveSolutionPath())
+                        r.note = "approximate solution only";
+                    else if (const auto *pp = dynamic_cast<const PrioritizedPlanner *>(p.get()))
+                        r.note = pp->failure();
+                    run["validated BOOLEAN"] = std::to_string(validated ? 1 : 0);
+                    run["ompl seed INTEGER"] = std::to_string(r.omplSeed);
+                });
+
+            const ot::Benchmark::Request request(settings.timeLimit, settings.memoryLimit, 1, progressInterval, false,
+                                                 false, settings.simplify);
+            benchmark.benchmark(request);
+            const ot::Benchmark::CompleteExperiment &experiment = benchmark.getRecordedExperimentData();
+            if (experiment.planners.size() != 1 || experiment.planners.front().runs.size() != 1)
+                throw ComparisonError("the benchmark recorded no run");
+            const ot::Benchmark::PlannerExperiment &pe = experiment.planners.front();
+            const ot::Benchmark::RunProperties &run = pe.runs.front();
+
+            const auto status = static_cast<ob::PlannerStatus::StatusType>(number(run, "status ENUM", 0.0));
+            r.status = ob::PlannerStatus(status).asString();
+            r.solved = flag(run, "solved BOOLEAN");
+            r.validated = flag(run, "validated BOOLEAN");
+            r.time = number(run, "time REAL", 0.0);
+            r.firstSolution = std::numeric_limits<double>::quiet_NaN();
+            if (r.solved)
+            {
+                const double first = pe.runsProgressData.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                                 : firstFiniteCost(pe.runsProgressData.front());
+                r.firstSolution = std::isnan(first) ? r.time : std::min(first, r.time);
+            }
+            r.sumLength = number(run, "sum path length REAL", std::numeric_limits<double>::quiet_NaN());
+            r.makespan = number(run, "makespan REAL", std::numeric_limits<double>::quiet_NaN());
+            r.waits = static_cast<std::size_t>(number(run, "waits INTEGER", 0.0));
+
+            r.ompl.properties = run;
+            r.ompl.common = pe.common;
+            r.ompl.progressNames = pe.progressPropertyNames;
+            if (!pe.runsProgressData.empty())
+                r.ompl.progress = pe.runsProgressData.front();
+            r.ompl.host = experiment.host;
+            r.ompl.cpuInfo = experiment.cpuInfo;
+            r.ompl.setupInfo = experiment.setupInfo;
+            r.ompl.started =
+                std::chrono::duration_cast<std::chrono::microseconds>(experiment.startTime.time_since_epoch()).count();
+            r.ompl.duration = experiment.totalDuration;
+            return r;
+        }
+
+        ComparisonManifest manifestOf(const std::vector<Scenario> &scenarios, const ComparisonSettings &settings)
+        {
+            ComparisonManifest m;
+            for (const Scenario &s : scenarios)
+                m.scenarios.push_back(s.name);
+            m.planners = settings.planners;
+            m.time = settings.timeLimit;
+            m.runs = settings.runs;
+            m.seed = settings.seed;
+            m.maxStep = settings.problem.maxStep;
+            m.goalTolerance = settings.problem.goalTolerance;
+            m.simplify = settings.simplify;
+            m.memory = settings.memoryLimit;
+            return m;
+        }
+
+        /** The records of the folder in cell order (the runner has checked they are all cells). */
+        std::vector<RunRecord> savedRecords(const std::string &folder, const std::vector<std::string> &keys)
+        {
+            const std::string path = resultsFilePath(folder);
+            std::map<std::string, RunRecord> byKey;
+            for (const JsonLine &line : readJsonLines(path).lines)
+            {
+                RunRecord r = runRecordFromJson(line.text, path + ":" + std::to_string(line.number));
+                std::string key = runKey(r.scenario, r.planner, r.run);
+                byKey.emplace(std::move(key), std::move(r));
+            }
+            std::vector<RunRecord> records;
+            for (const std::string &key : keys)
+                if (auto it = byKey.find(key); it != byKey.end())
+                    records.push_back(std::move(it->second));
+            return records;
+        }
+
+        /** <scenario>.log, runs.csv and report.md from the records; returns the report. */
+        std::string render(const std::string &folder, const std::vector<Scenario> &scenarios,
+                           const ComparisonSettings &settings, const std::vector<RunRecord> &records,
+                           const ComparisonRunOptions &options)
+        {
+            for (const Scenario &scenario : scenarios)
+            {
+                std::vector<const RunRecord *> runs;
+                for (const RunRecord &r : records)
+                    if (r.scenario == scenario.name)
+                        runs.push_back(&r);
+                if (runs.empty())
+                    continue;
+                LogExperiment experiment;
+                experiment.name = scenario.name;
+                experiment.parameters = {{"robots INTEGER", std::to_string(scenario.robots.size())},
+                                         {"max_step REAL", text(settings.problem.maxStep)},
+                                         {"goal_tolerance REAL", text(settings.problem.goalTolerance)},
+                                         {"simplify BOOLEAN", settings.simplify ? "1" : "0"},
+                                         {"junction_seed INTEGER", std::to_string(settings.seed)}};
+                experiment.maxTime = settings.timeLimit;
+                experiment.maxMemory = settings.memoryLimit;
+                experiment.runCount = settings.runs;
+                experiment.seed = static_cast<std::uint32_t>(settings.seed);
+                writeFileAtomically((std::filesystem::path(folder) / (scenario.name + ".log")).string(),
+                                    benchmarkLog(experiment, runs));
+            }
+            writeFileAtomically((std::filesystem::path(folder) / "runs.csv").string(), comparisonCsv(records));
+            ReportInfo info;
+            info.command = options.command;
+            for (const RunRecord &r : records)
+                info.wallSeconds += r.ompl.duration;
+            info.timeLimit = settings.timeLimit;
+            info.runs = settings.runs;
+            info.machine = options.machine;
+            std::string report = comparisonMarkdown(records, info);
+            writeFileAtomically((std::filesystem::path(folder) / "report.md").string(), report);
+            return report;
+        }
     } // namespace
 
-    ComparisonResult runComparison(const Scenario &scenario, const ComparisonSettings &settings,
-                                   const PlannerRegistry &registry, const Registry<Optimizer> *optimizers,
-                                   const ComparisonProgress &progress)
+    std::uint32_t omplCellSeed(std::uint64_t seed, const std::string &scenario, const std::string &planner,
+                               unsigned int run)
+    {
+        // OMPL refuses 0; its seeds are 32 bits.
+        return 1u + static_cast<std::uint32_t>(deriveSeed(seed, {hashName(scenario), hashName(planner), run}) %
+                                               0xFFFFFFFFull);
+    }
+
+    ComparisonSummary runComparison(const std::vector<Scenario> &scenarios, const ComparisonSettings &settings,
+                                    const PlannerRegistry &registry, const Registry<Optimizer> *optimizers,
+                                    const std::string &folder, const ComparisonRunOptions &options)
     {
         if (settings.planners.empty())
             throw PlanningError("compare: no planners given");
@@ -70,111 +260,139 @@ namespace junction::planners
             throw PlanningError("compare: the time limit must be positive");
         if (settings.runs == 0)
             throw PlanningError("compare: at least one run per planner");
-        CentralizedProblem problem(scenario, settings.problem);
-        const PlannerContext context{&problem, optimizers};
-        std::vector<ob::PlannerPtr> planners;
-        std::set<std::string> names;
-        for (const std::string &spec : settings.planners)
+
+        // Every spec is made once per scenario before anything runs: a bad one fails at once, and the
+        // planners' names (the cells' keys) are known.
+        std::vector<std::vector<std::string>> names(scenarios.size());
+        std::set<std::string> scenarioNames;
+        for (std::size_t s = 0; s < scenarios.size(); ++s)
         {
-            planners.push_back(allocatePlanner(registry, spec, context));
-            if (!names.insert(planners.back()->getName()).second)
-                throw PlanningError("compare: planner '" + planners.back()->getName() +
-                                    "' is given twice; runs of one name would be merged");
-        }
-
-        ot::Benchmark benchmark(problem.setup(), scenario.name);
-        benchmark.addExperimentParameter("robots", "INTEGER", std::to_string(scenario.robots.size()));
-        benchmark.addExperimentParameter("max_step", "REAL", text(settings.problem.maxStep));
-        benchmark.addExperimentParameter("goal_tolerance", "REAL", text(settings.problem.goalTolerance));
-        benchmark.addExperimentParameter("simplify", "BOOLEAN", settings.simplify ? "1" : "0");
-        benchmark.addExperimentParameter("junction_seed", "INTEGER", std::to_string(settings.seed));
-        for (const auto &p : planners)
-            benchmark.addPlanner(p);
-        problem.setup().setPlanner(planners.front()); // else SimpleSetup::setup allocates a default one
-
-        std::map<const ob::Planner *, unsigned int> runIndex;
-        std::map<const ob::Planner *, std::vector<std::string>> notes;
-        std::size_t done = 0;
-        const std::size_t total = planners.size() * settings.runs;
-        benchmark.setPreRunEvent(
-            [&](const ob::PlannerPtr &planner)
+            if (!scenarioNames.insert(scenarios[s].name).second)
+                throw PlanningError("compare: scenario '" + scenarios[s].name + "' is given twice");
+            const CentralizedProblem problem(scenarios[s], settings.problem);
+            const PlannerContext context{&problem, optimizers};
+            std::set<std::string> seen;
+            for (const std::string &spec : settings.planners)
             {
-                const unsigned int run = runIndex[planner.get()]++;
-                seedPlanner(*planner, deriveSeed(settings.seed, {hashName(planner->getName()), run}));
-                if (progress)
-                    progress(planner->getName(), run, done, total);
-                ++done;
-            });
-        benchmark.setPostRunEvent(
-            [&](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
-            {
-                std::string note;
-                bool validated = false;
-                ompl::geometric::SimpleSetup &setup = problem.setup();
-                if (setup.haveExactSolutionPath())
-                {
-                    const PathCheck check = checkCompositePath(problem, setup.getSolutionPath());
-                    validated = check.validated;
-                    note = check.reason;
-                    if (validated)
-                    {
-                        run["sum path length REAL"] = text(check.sumLength);
-                        run["makespan REAL"] = text(check.makespan);
-                        run["waits INTEGER"] = std::to_string(check.waits);
-                    }
-                }
-                else if (setup.haveSolutionPath())
-                    note = "approximate solution only";
-                else if (const auto *pp = dynamic_cast<const PrioritizedPlanner *>(planner.get()))
-                    note = pp->failure();
-                run["validated BOOLEAN"] = std::to_string(validated ? 1 : 0);
-                notes[planner.get()].push_back(note);
-            });
-
-        const auto started = std::chrono::steady_clock::now();
-        const ot::Benchmark::Request request(settings.timeLimit, settings.memoryLimit, settings.runs, progressInterval,
-                                             false, false, settings.simplify);
-        benchmark.benchmark(request);
-        ComparisonResult result;
-        result.scenario = scenario.name;
-        result.robots = scenario.robots.size();
-        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        std::ostringstream log;
-        benchmark.saveResultsToStream(log);
-        result.log = log.str();
-
-        const ot::Benchmark::CompleteExperiment &experiment = benchmark.getRecordedExperimentData();
-        for (std::size_t i = 0; i < planners.size() && i < experiment.planners.size(); ++i)
-        {
-            const ot::Benchmark::PlannerExperiment &pe = experiment.planners[i];
-            const std::vector<std::string> &plannerNotes = notes[planners[i].get()];
-            for (std::size_t j = 0; j < pe.runs.size(); ++j)
-            {
-                const auto &run = pe.runs[j];
-                RunRecord r;
-                r.scenario = scenario.name;
-                r.robots = scenario.robots.size();
-                r.planner = planners[i]->getName();
-                r.run = static_cast<unsigned int>(j);
-                const auto status = static_cast<ob::PlannerStatus::StatusType>(number(run, "status ENUM", 0.0));
-                r.status = ob::PlannerStatus(status).asString();
-                r.solved = flag(run, "solved BOOLEAN");
-                r.validated = flag(run, "validated BOOLEAN");
-                r.time = number(run, "time REAL", 0.0);
-                r.firstSolution = std::numeric_limits<double>::quiet_NaN();
-                if (r.solved)
-                {
-                    const double first = j < pe.runsProgressData.size() ? firstFiniteCost(pe.runsProgressData[j])
-                                                                        : std::numeric_limits<double>::quiet_NaN();
-                    r.firstSolution = std::isnan(first) ? r.time : std::min(first, r.time);
-                }
-                r.sumLength = number(run, "sum path length REAL", std::numeric_limits<double>::quiet_NaN());
-                r.makespan = number(run, "makespan REAL", std::numeric_limits<double>::quiet_NaN());
-                r.waits = static_cast<std::size_t>(number(run, "waits INTEGER", 0.0));
-                r.note = j < plannerNotes.size() ? plannerNotes[j] : std::string();
-                result.runs.push_back(std::move(r));
+                names[s].push_back(allocatePlanner(registry, spec, context)->getName());
+                if (!seen.insert(names[s].back()).second)
+                    throw PlanningError("compare: planner '" + names[s].back() +
+                                        "' is given twice; runs of one name would be merged");
             }
         }
-        return result;
+
+        std::vector<Cell> cells;
+        std::vector<std::string> keys;
+        for (std::size_t s = 0; s < scenarios.size(); ++s)
+            for (std::size_t p = 0; p < settings.planners.size(); ++p)
+                for (unsigned int run = 0; run < settings.runs; ++run)
+                {
+                    cells.push_back({s, p, run});
+                    keys.push_back(runKey(scenarios[s].name, names[s][p], run));
+                }
+        auto recordOf = [&](const Cell &c)
+        {
+            RunRecord r;
+            r.scenario = scenarios[c.scenario].name;
+            r.robots = scenarios[c.scenario].robots.size();
+            r.planner = names[c.scenario][c.planner];
+            r.spec = settings.planners[c.planner];
+            r.run = c.run;
+            r.seed = deriveSeed(settings.seed, {hashName(r.planner), c.run});
+            r.omplSeed = omplCellSeed(settings.seed, r.scenario, r.planner, c.run);
+            r.timeLimit = settings.timeLimit;
+            return r;
+        };
+        auto describe = [&](const Cell &c)
+        {
+            return scenarios[c.scenario].name + " " + names[c.scenario][c.planner] + " run " +
+                   std::to_string(c.run + 1) + "/" + std::to_string(settings.runs);
+        };
+
+        const ComparisonManifest manifest = manifestOf(scenarios, settings);
+        std::size_t recordsSeen = 0;
+        bool ready = false;
+        std::mutex currentMutex;
+        std::string current;
+
+        CellJob job;
+        job.cells = cells.size();
+        job.source = "this comparison";
+        job.key = [&](std::size_t i) { return keys[i]; };
+        job.describe = [&](std::size_t i) { return describe(cells[i]); };
+        job.recordKey = [](const std::string &line, const std::string &where)
+        {
+            const RunRecord r = runRecordFromJson(line, where);
+            return runKey(r.scenario, r.planner, r.run);
+        };
+        job.checkRecord = [&](std::size_t i, const std::string &line, const std::string &where)
+        {
+            const RunRecord r = runRecordFromJson(line, where);
+            const RunRecord expected = recordOf(cells[i]);
+            const std::string advice = "; use another --out folder, or remove this one to start over";
+            if (r.spec != expected.spec)
+                throw ComparisonError(where + ": run " + keys[i] + " was made with planner '" + r.spec +
+                                      "', this comparison gives '" + expected.spec + "'" + advice);
+            if (r.timeLimit != expected.timeLimit)
+                throw ComparisonError(where + ": run " + keys[i] + " was made with --time " + text(r.timeLimit) +
+                                      ", this comparison asks for --time " + text(expected.timeLimit) + advice);
+            if (r.seed != expected.seed || r.omplSeed != expected.omplSeed)
+                throw ComparisonError(where + ": run " + keys[i] + " was made with another --seed" + advice);
+            ++recordsSeen;
+        };
+        job.ready = [&]
+        {
+            const std::string path = comparisonManifestPath(folder);
+            if (std::filesystem::exists(path))
+                checkContinues(readComparisonManifest(path), manifest, folder);
+            else if (recordsSeen > 0)
+                throw ComparisonError("compare: '" + folder + "' holds runs but no compare.json" +
+                                      "; use another --out folder, or remove this one to start over");
+            writeFileAtomically(path, toJson(manifest));
+            ready = true;
+        };
+        job.run = [&](std::size_t i, CellWorker &)
+        {
+            const Cell &c = cells[i];
+            {
+                const std::lock_guard<std::mutex> guard(currentMutex);
+                current = describe(c);
+            }
+            const RunRecord r = runCell(scenarios[c.scenario], settings.planners[c.planner], recordOf(c), settings,
+                                        registry, optimizers);
+            return toJsonLine(r);
+        };
+
+        CellRunOptions run;
+        run.jobs = std::max<std::size_t>(1, options.jobs);
+        if (options.progress)
+            run.progress = [&](const CellProgress &p)
+            {
+                ComparisonProgress progress{p.cellsTotal, p.cellsSkipped, p.cellsDone, {}};
+                {
+                    const std::lock_guard<std::mutex> guard(currentMutex);
+                    progress.current = current;
+                }
+                options.progress(progress);
+            };
+
+        ComparisonSummary summary;
+        try
+        {
+            const CellRunSummary done = runCells(folder, job, run);
+            summary.cells = done.cells;
+            summary.skipped = done.skipped;
+            summary.completed = done.completed;
+            summary.repaired = done.repaired;
+        }
+        catch (const RunnerError &e)
+        {
+            if (ready) // the folder is this comparison's: what was saved is rendered
+                render(folder, scenarios, settings, savedRecords(folder, keys), options);
+            throw ComparisonError(e.what());
+        }
+        summary.runs = savedRecords(folder, keys);
+        summary.report = render(folder, scenarios, settings, summary.runs, options);
+        return summary;
     }
 } // namespace junction::planners

@@ -25,6 +25,8 @@ TEST_CASE("junction compare runs RADES+dRRT* and prioritized planning on paper-1
     CHECK(report.find("| RADES+dRRT*:fes=20 | 1/1 |") != std::string::npos);
     CHECK(report.find("junction compare --scenario paper-1") != std::string::npos);
     CHECK(r.out.find("# Junction against OMPL") != std::string::npos);
+    CHECK(slurp(dir + "/results.jsonl").find("\"kind\":\"compare\"") != std::string::npos);
+    CHECK(std::filesystem::exists(dir + "/compare.json"));
 }
 
 TEST_CASE("junction compare rejects unknown planners and missing options with a clear message", "[cli][compare]")

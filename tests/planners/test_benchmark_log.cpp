@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <ompl/util/Console.h>
 #include <sstream>
 
@@ -13,6 +14,14 @@ using namespace junction::planners;
 
 namespace
 {
+    std::string slurp(const std::string &path)
+    {
+        std::ifstream in(path);
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
     std::string capture(const std::string &command)
     {
         std::string out;
@@ -35,20 +44,29 @@ TEST_CASE("a comparison on paper-1 validates every path, writes an OMPL log that
     settings.planners = {"dRRT*", "PP", "RRTConnect"};
     settings.timeLimit = 1.0;
     settings.runs = 2;
-    std::vector<std::string> seen;
     PlannerRegistry planners("planner");
     registerOmplPlanners(planners);
     registerLatticePlanners(planners);
-    const ComparisonResult result =
-        runComparison(resolveScenario("paper-1"), settings, planners, nullptr,
-                      [&](const std::string &planner, unsigned int run, std::size_t done, std::size_t total)
-                      {
-                          CHECK(total == 6);
-                          CHECK(done == seen.size());
-                          seen.push_back(planner + "#" + std::to_string(run));
-                      });
-    CHECK(seen == std::vector<std::string>{"dRRT*#0", "dRRT*#1", "PP#0", "PP#1", "RRTConnect#0", "RRTConnect#1"});
+    const std::filesystem::path dir = std::filesystem::path(JUNCTION_BINARY_DIR) / "test-output" / "benchmark-log";
+    std::filesystem::remove_all(dir);
+    std::size_t calls = 0;
+    ComparisonRunOptions options;
+    options.progress = [&](const ComparisonProgress &p)
+    {
+        ++calls;
+        CHECK(p.cellsTotal == 6);
+        CHECK(p.cellsSkipped == 0);
+        CHECK(p.cellsDone <= 6);
+    };
+    const ComparisonSummary result =
+        runComparison({resolveScenario("paper-1")}, settings, planners, nullptr, dir.string(), options);
+    CHECK(calls > 0);
+    CHECK(result.completed == 6);
     REQUIRE(result.runs.size() == 6);
+    std::vector<std::string> order;
+    for (const RunRecord &r : result.runs)
+        order.push_back(r.planner + "#" + std::to_string(r.run));
+    CHECK(order == std::vector<std::string>{"dRRT*#0", "dRRT*#1", "PP#0", "PP#1", "RRTConnect#0", "RRTConnect#1"});
     for (const RunRecord &r : result.runs)
     {
         INFO(r.planner << " run " << r.run << ": " << r.note);
@@ -65,12 +83,15 @@ TEST_CASE("a comparison on paper-1 validates every path, writes an OMPL log that
         }
     }
 
-    const std::filesystem::path dir = std::filesystem::path(JUNCTION_BINARY_DIR) / "test-output" / "benchmark-log";
-    std::filesystem::remove_all(dir);
+    // The one log of the scenario, joined from the six single-run benchmarks.
     const std::string log = (dir / "paper-1.log").string();
     const std::string db = (dir / "paper-1.db").string();
-    writeFileAtomically(log, result.log);
-    CHECK(result.log.find("sum path length REAL") != std::string::npos);
+    const std::string logText = slurp(log);
+    CHECK(logText.find("sum path length REAL") != std::string::npos);
+    CHECK(logText.find("ompl seed INTEGER") != std::string::npos);
+    CHECK(logText.find("3 planners\n") != std::string::npos);
+    CHECK(logText.find("2 runs per planner\n") != std::string::npos);
+    CHECK(logText.find("Planner RRTConnect specs:") != std::string::npos);
     capture("ompl_benchmark_statistics '" + log + "' -d '" + db + "' 2>&1");
     const std::string script = (dir / "query.py").string();
     writeFileAtomically(script, "import sqlite3, sys\n"
@@ -81,14 +102,16 @@ TEST_CASE("a comparison on paper-1 validates every path, writes an OMPL log that
                                 "print(c.execute(\"SELECT COUNT(*) FROM runs JOIN plannerConfigs p ON p.id = "
                                 "runs.plannerid WHERE p.name = 'geometric_dRRT*' AND validated = 1 AND "
                                 "ABS(sum_path_length - 72) < 1e-6\").fetchone()[0])\n"
-                                "print(c.execute('SELECT robots FROM experiments').fetchone()[0])\n");
+                                "print(c.execute('SELECT robots FROM experiments').fetchone()[0])\n"
+                                "print(c.execute('SELECT COUNT(*) FROM experiments').fetchone()[0])\n");
     const std::string out = capture("python3 '" + script + "' '" + db + "'");
     std::istringstream lines(out);
-    std::string hasColumns, counts, drrtRuns, robots;
+    std::string hasColumns, counts, drrtRuns, robots, experiments;
     std::getline(lines, hasColumns);
     std::getline(lines, counts);
     std::getline(lines, drrtRuns);
     std::getline(lines, robots);
+    std::getline(lines, experiments);
     CHECK(hasColumns == "True");
     std::size_t validated = 0;
     for (const RunRecord &r : result.runs)
@@ -96,6 +119,11 @@ TEST_CASE("a comparison on paper-1 validates every path, writes an OMPL log that
     CHECK(counts == "(6, " + std::to_string(validated) + ")");
     CHECK(drrtRuns == "2");
     CHECK(robots == "2");
+    CHECK(experiments == "1");
+
+    // runs.csv and report.md are rendered from the records.
+    CHECK(slurp((dir / "runs.csv").string()) == comparisonCsv(result.runs));
+    CHECK(slurp((dir / "report.md").string()) == result.report);
 
     const std::string csv = comparisonCsv(result.runs);
     CHECK(std::count(csv.begin(), csv.end(), '\n') == 7);

@@ -1,15 +1,22 @@
 #pragma once
-// Junction's planners against OMPL's on one scenario, in one ompl::tools::Benchmark: every planner
-// gets the same CentralizedProblem, and after every run the returned composite path is turned into
-// per-robot trajectories and checked by the independent validator. The OMPL benchmark log gets
-// the extra per-run properties `sum path length REAL`, `makespan REAL`, `waits INTEGER` and
-// `validated BOOLEAN`.
+// Junction's planners against OMPL's on a list of scenarios, as a grid of cells (scenario, planner,
+// run) run by the one cell runner (junction/framework/study/CellRunner.h): each cell is one run of
+// one planner in its own single-run ompl::tools::Benchmark on a fresh CentralizedProblem, its
+// returned composite path is turned into per-robot trajectories and checked by the independent
+// validator, and its record is appended durably to <out>/results.jsonl. A comparison killed at any
+// moment and started again with the same settings runs only the missing cells; the OMPL logs,
+// runs.csv and report.md are rendered from the records at the end. The logs get the extra per-run
+// properties `sum path length REAL`, `makespan REAL`, `waits INTEGER`, `validated BOOLEAN` and
+// `ompl seed INTEGER`.
 
 #include "junction/framework/Optimizer.h"
 #include "junction/framework/Registry.h"
 #include "junction/planners/CentralizedProblem.h"
+#include "junction/planners/ComparisonError.h"
+#include "junction/planners/ComparisonRecord.h"
 #include "junction/planners/PlannerRegistry.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -27,53 +34,57 @@ namespace junction::planners
         /** Let OMPL's PathSimplifier shorten every returned path (outside the time limit) before it
             is measured and validated. */
         bool simplify = false;
-        /** Seeds the Junction planners' own streams, per planner and run. */
+        /** Seeds the Junction planners' own streams, per planner and run, and OMPL's seed generator
+            per cell. */
         std::uint64_t seed = 1;
         CentralizedSettings problem;
     };
 
-    /** One run of one planner. */
-    struct RunRecord
+    struct ComparisonProgress
     {
-        std::string scenario;
-        std::size_t robots = 0;
-        std::string planner;
-        unsigned int run = 0;
-        std::string status;     // OMPL's PlannerStatus name
-        bool solved = false;    // OMPL: an exact solution was returned
-        bool validated = false; // the validator accepted it (a run counts as a success only then)
-        double time = 0.0;      // seconds the planner ran
-        /** Seconds to the first solution: from the progress series of anytime planners (sampled every
-            progressInterval seconds), else the run time; NaN without a solution. */
-        double firstSolution = 0.0;
-        double sumLength = 0.0;
-        double makespan = 0.0;
-        std::size_t waits = 0;
-        /** The validator's reason for rejecting, or the planner's failure message. */
-        std::string note;
+        std::size_t cellsTotal = 0;
+        std::size_t cellsSkipped = 0; // already in the records at the start
+        std::size_t cellsDone = 0;    // finished in this invocation
+        std::string current;          // the cell last started, "paper-1 dRRT* run 2/5"
     };
 
-    struct ComparisonResult
+    struct ComparisonRunOptions
     {
-        std::string scenario;
-        std::size_t robots = 0;
-        /** The OMPL benchmark log, for ompl_benchmark_statistics. */
-        std::string log;
+        /** Cells run at a time. Runs are limited by wall time, so more than one shares the cores
+            between timed runs, and OMPL's seeding is then no longer reproducible. */
+        std::size_t jobs = 1;
+        /** Called on the calling thread about ten times a second, and once at the end. */
+        std::function<void(const ComparisonProgress &)> progress;
+        /** Quoted in report.md: how it was made, and the machine's state at the start. */
+        std::string command;
+        std::string machine;
+    };
+
+    struct ComparisonSummary
+    {
+        std::size_t cells = 0;
+        std::size_t skipped = 0;
+        std::size_t completed = 0;
+        bool repaired = false; // a truncated last record was dropped before resuming
+        /** Every record, in cell order: scenarios and planners in the order given, runs in order. */
         std::vector<RunRecord> runs;
-        double seconds = 0.0; // wall time of the benchmark
+        std::string report; // report.md
     };
-
-    /** Called before every run: planner name, its run index (from 0), and runs done so far of all. */
-    using ComparisonProgress =
-        std::function<void(const std::string &planner, unsigned int run, std::size_t done, std::size_t total)>;
 
     /** Interval of OMPL's progress sampling, which times the first solutions of anytime planners. */
     constexpr double progressInterval = 0.05;
 
-    /** Runs every planner of `planners` named in the settings `runs` times on the scenario; `optimizers` is
-        needed by optimizer planners.
-        Throws PlanningError for bad planner specs before anything runs. */
-    ComparisonResult runComparison(const Scenario &scenario, const ComparisonSettings &settings,
-                                   const PlannerRegistry &planners, const Registry<Optimizer> *optimizers,
-                                   const ComparisonProgress &progress = {});
+    /** OMPL's seed of a cell: OMPL's seed generator is set to it before the cell makes any OMPL object. */
+    std::uint32_t omplCellSeed(std::uint64_t seed, const std::string &scenario, const std::string &planner,
+                               unsigned int run);
+
+    /** Runs every planner of the settings `runs` times on every scenario into `folder`, skipping the
+        cells whose record is already there, then writes <folder>/<scenario>.log, runs.csv and
+        report.md from all records. `optimizers` is needed by optimizer planners.
+        Throws PlanningError for bad settings or planner specs before anything runs, and
+        ComparisonError when the folder holds another comparison (compare.json), another process
+        writes to it, or a run fails (the finished runs stay saved and are rendered). */
+    ComparisonSummary runComparison(const std::vector<Scenario> &scenarios, const ComparisonSettings &settings,
+                                    const PlannerRegistry &planners, const Registry<Optimizer> *optimizers,
+                                    const std::string &folder, const ComparisonRunOptions &options = {});
 } // namespace junction::planners

@@ -1,0 +1,111 @@
+#include "junction/planners/ComparisonRecord.h"
+
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+namespace junction::planners
+{
+    using nlohmann::json;
+
+    namespace
+    {
+        json number(double v)
+        {
+            return std::isfinite(v) ? json(v) : json(nullptr);
+        }
+
+        double numberOr(const json &j, const char *key, double fallback)
+        {
+            const auto it = j.find(key);
+            return it == j.end() || it->is_null() ? fallback : it->get<double>();
+        }
+
+        json toJson(const BenchmarkRun &b)
+        {
+            return {{"properties", b.properties}, {"common", b.common},   {"progress_properties", b.progressNames},
+                    {"progress", b.progress},     {"host", b.host},       {"cpu_info", b.cpuInfo},
+                    {"setup_info", b.setupInfo},  {"started", b.started}, {"duration", b.duration}};
+        }
+
+        BenchmarkRun benchmarkRunFrom(const json &j)
+        {
+            BenchmarkRun b;
+            b.properties = j.at("properties").get<BenchmarkRun::Properties>();
+            b.common = j.at("common").get<BenchmarkRun::Properties>();
+            b.progressNames = j.at("progress_properties").get<std::vector<std::string>>();
+            b.progress = j.at("progress").get<std::vector<BenchmarkRun::Properties>>();
+            b.host = j.at("host").get<std::string>();
+            b.cpuInfo = j.at("cpu_info").get<std::string>();
+            b.setupInfo = j.at("setup_info").get<std::string>();
+            b.started = j.at("started").get<std::int64_t>();
+            b.duration = j.at("duration").get<double>();
+            return b;
+        }
+    } // namespace
+
+    std::string runKey(const std::string &scenario, const std::string &planner, unsigned int run)
+    {
+        return scenario + "/" + planner + "/" + std::to_string(run);
+    }
+
+    std::string toJsonLine(const RunRecord &r)
+    {
+        const json j = {{"kind", "compare"},
+                        {"scenario", r.scenario},
+                        {"robots", r.robots},
+                        {"planner", r.planner},
+                        {"spec", r.spec},
+                        {"run", r.run},
+                        {"seed", r.seed},
+                        {"ompl_seed", r.omplSeed},
+                        {"time_limit", r.timeLimit},
+                        {"status", r.status},
+                        {"solved", r.solved},
+                        {"validated", r.validated},
+                        {"time", number(r.time)},
+                        {"first_solution_time", number(r.firstSolution)},
+                        {"sum_path_length", number(r.sumLength)},
+                        {"makespan", number(r.makespan)},
+                        {"waits", r.waits},
+                        {"note", r.note},
+                        {"ompl", toJson(r.ompl)}};
+        // Strict UTF-8 would throw on a planner message with stray bytes; replace them instead.
+        return j.dump(-1, ' ', false, json::error_handler_t::replace);
+    }
+
+    RunRecord runRecordFromJson(const std::string &line, const std::string &where)
+    {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        try
+        {
+            const json j = json::parse(line);
+            if (j.value("kind", std::string()) != "compare")
+                throw ComparisonError(where + ": not a record of junction compare (no \"kind\": \"compare\")");
+            RunRecord r;
+            r.scenario = j.at("scenario").get<std::string>();
+            r.robots = j.at("robots").get<std::size_t>();
+            r.planner = j.at("planner").get<std::string>();
+            r.spec = j.at("spec").get<std::string>();
+            r.run = j.at("run").get<unsigned int>();
+            r.seed = j.at("seed").get<std::uint64_t>();
+            r.omplSeed = j.at("ompl_seed").get<std::uint32_t>();
+            r.timeLimit = j.at("time_limit").get<double>();
+            r.status = j.at("status").get<std::string>();
+            r.solved = j.at("solved").get<bool>();
+            r.validated = j.at("validated").get<bool>();
+            r.time = numberOr(j, "time", nan);
+            r.firstSolution = numberOr(j, "first_solution_time", nan);
+            r.sumLength = numberOr(j, "sum_path_length", nan);
+            r.makespan = numberOr(j, "makespan", nan);
+            r.waits = j.at("waits").get<std::size_t>();
+            r.note = j.at("note").get<std::string>();
+            r.ompl = benchmarkRunFrom(j.at("ompl"));
+            return r;
+        }
+        catch (const json::exception &e)
+        {
+            throw ComparisonError(where + ": unreadable record: " + e.what());
+        }
+    }
+} // namespace junction::planners

@@ -1,0 +1,97 @@
+// SIGKILLs `junction compare` after its first finished run, starts it again, and checks that every
+// run is in the records once and in runs.csv.
+#include "CommandRunner.h"
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+using junction::test::runJunction;
+using junction::test::slurp;
+
+extern char **environ;
+
+namespace
+{
+    std::vector<std::string> lines(const std::string &path)
+    {
+        std::ifstream in(path);
+        std::vector<std::string> out;
+        for (std::string line; std::getline(in, line);)
+            out.push_back(line);
+        return out;
+    }
+
+    pid_t spawnJunction(std::vector<std::string> args)
+    {
+        const std::string junction = std::string(JUNCTION_BINARY_DIR) + "/cli/junction";
+        args.insert(args.begin(), junction);
+        std::vector<char *> argv;
+        for (auto &a : args)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+        pid_t pid = 0;
+        const int rc = posix_spawn(&pid, junction.c_str(), &actions, nullptr, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&actions);
+        REQUIRE(rc == 0);
+        return pid;
+    }
+} // namespace
+
+TEST_CASE("junction compare killed after its first run resumes without losing or repeating a run", "[cli][compare]")
+{
+    const std::string dir = std::string(JUNCTION_BINARY_DIR) + "/test-output/compare-kill";
+    std::filesystem::remove_all(dir);
+    const std::string results = dir + "/results.jsonl";
+    // RRT* uses its whole time limit, so the kill lands between the first and the last run.
+    const std::vector<std::string> args = {"compare", "--scenario", "paper-1", "--planners", "RRTstar,PP", "--time",
+                                           "0.5",     "--runs",     "2",       "--out",      dir};
+    const pid_t pid = spawnJunction(args);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (lines(results).empty() && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    REQUIRE(WIFSIGNALED(status));
+    const std::size_t saved = lines(results).size();
+    REQUIRE(saved >= 1);
+    CHECK(saved < 4);
+
+    const auto r = runJunction("compare --scenario paper-1 --planners RRTstar,PP --time 0.5 --runs 2 --out " + dir);
+    INFO(r.err);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.out.find("resumed: " + std::to_string(saved) + " of 4 runs") != std::string::npos);
+    std::set<std::string> keys;
+    for (const std::string &line : lines(results))
+    {
+        const auto j = nlohmann::json::parse(line);
+        CHECK(keys.insert(j.at("planner").get<std::string>() + "#" + std::to_string(j.at("run").get<int>())).second);
+    }
+    CHECK(keys == std::set<std::string>{"RRTstar#0", "RRTstar#1", "PP#0", "PP#1"});
+    const std::vector<std::string> csv = lines(dir + "/runs.csv");
+    REQUIRE(csv.size() == 5);
+    CHECK(csv[1].rfind("paper-1,2,RRTstar,0,", 0) == 0);
+    CHECK(csv[2].rfind("paper-1,2,RRTstar,1,", 0) == 0);
+    CHECK(csv[3].rfind("paper-1,2,PP,0,", 0) == 0);
+    CHECK(csv[4].rfind("paper-1,2,PP,1,", 0) == 0);
+    CHECK(slurp(dir + "/paper-1.log").find("geometric_RRTstar") != std::string::npos);
+
+    // Other settings on the same folder are refused, naming the option.
+    const auto other = runJunction("compare --scenario paper-1 --planners RRTstar,PP --time 1 --runs 2 --out " + dir);
+    CHECK(other.exitCode == 1);
+    CHECK(other.err.find("--time") != std::string::npos);
+}

@@ -232,7 +232,7 @@ namespace junction::planners
             ReportInfo info;
             info.command = options.command;
             for (const RunRecord &r : records)
-                info.wallSeconds += r.ompl.duration;
+                info.wallSeconds += r.wallTime; // over every invocation that added runs
             info.timeLimit = settings.timeLimit;
             info.runs = settings.runs;
             info.machine = options.machine;
@@ -358,8 +358,10 @@ namespace junction::planners
                 const std::lock_guard<std::mutex> guard(currentMutex);
                 current = describe(c);
             }
-            const RunRecord r = runCell(scenarios[c.scenario], settings.planners[c.planner], recordOf(c), settings,
-                                        registry, optimizers);
+            const auto started = std::chrono::steady_clock::now();
+            RunRecord r = runCell(scenarios[c.scenario], settings.planners[c.planner], recordOf(c), settings, registry,
+                                  optimizers);
+            r.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             return toJsonLine(r);
         };
 

@@ -69,6 +69,7 @@ namespace junction::planners
                         {"makespan", number(r.makespan)},
                         {"waits", r.waits},
                         {"note", r.note},
+                        {"wall_time", r.wallTime},
                         {"ompl", toJson(r.ompl)}};
         // Strict UTF-8 would throw on a planner message with stray bytes; replace them instead.
         return j.dump(-1, ' ', false, json::error_handler_t::replace);
@@ -100,6 +101,7 @@ namespace junction::planners
             r.makespan = numberOr(j, "makespan", nan);
             r.waits = j.at("waits").get<std::size_t>();
             r.note = j.at("note").get<std::string>();
+            r.wallTime = j.at("wall_time").get<double>();
             r.ompl = benchmarkRunFrom(j.at("ompl"));
             return r;
         }

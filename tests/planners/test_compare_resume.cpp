@@ -126,6 +126,23 @@ TEST_CASE("an interrupted comparison resumes: no run lost, none duplicated, runs
     CHECK(extended.completed == 5);
     CHECK(keysOf(cut / "results.jsonl").size() == 9);
     CHECK(lines(cut / "runs.csv").size() == 10);
+
+    // OMPL is seeded per cell: RRTConnect's random paths are those of a comparison of it alone.
+    ComparisonSettings alone = more;
+    alone.planners = {"RRTConnect"};
+    const ComparisonSummary single = runComparison(scenarios, alone, planners, nullptr, (root / "alone").string());
+    REQUIRE(single.runs.size() == 3);
+    REQUIRE(extended.runs.size() == 9);
+    for (unsigned int run = 0; run < 3; ++run)
+    {
+        const RunRecord &a = single.runs[run];
+        const RunRecord &b = extended.runs[6 + run];
+        REQUIRE(b.planner == "RRTConnect");
+        CHECK(a.omplSeed == b.omplSeed);
+        if (a.validated && b.validated)
+            CHECK(a.sumLength == b.sumLength);
+        CHECK(a.validated == b.validated);
+    }
 }
 
 TEST_CASE("a comparison folder refuses other settings and dropped planners or runs", "[compare][resume]")

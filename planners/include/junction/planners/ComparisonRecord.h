@@ -57,6 +57,8 @@ namespace junction::planners
         std::size_t waits = 0;
         /** The validator's reason for rejecting, or the planner's failure message. */
         std::string note;
+        /** Seconds the whole cell took: problem, planner, benchmark and validation. */
+        double wallTime = 0.0;
         BenchmarkRun ompl;
     };
 

@@ -2,8 +2,6 @@
 
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Rng.h"
-#include "junction/framework/study/CellRunner.h"
-#include "junction/framework/study/JsonLines.h"
 #include "junction/planners/ComparisonLog.h"
 #include "junction/planners/ComparisonManifest.h"
 #include "junction/planners/ComparisonReport.h"
@@ -13,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -81,13 +80,6 @@ namespace junction::planners
             ompl::RNG::setSeed(seed);
             ompl::msg::setLogLevel(level);
         }
-
-        struct Cell
-        {
-            std::size_t scenario;
-            std::size_t planner;
-            unsigned int run;
-        };
 
         /** One run of one planner, in its own single-run Benchmark on a fresh problem, so that nothing
             of an earlier cell (samplers, caches, RNGs) reaches it. */
@@ -183,14 +175,19 @@ namespace junction::planners
             return m;
         }
 
-        /** The records of the folder in cell order (the runner has checked they are all cells). */
-        std::vector<RunRecord> savedRecords(const std::string &folder, const std::vector<std::string> &keys)
+        /** The records of the file in cell order (the runner has checked they are all cells and
+            dropped a cut last line). */
+        std::vector<RunRecord> savedRecords(const std::string &path, const std::vector<std::string> &keys)
         {
-            const std::string path = resultsFilePath(folder);
             std::map<std::string, RunRecord> byKey;
-            for (const JsonLine &line : readJsonLines(path).lines)
+            std::ifstream in(path);
+            std::size_t number = 0;
+            for (std::string line; std::getline(in, line);)
             {
-                RunRecord r = runRecordFromJson(line.text, path + ":" + std::to_string(line.number));
+                ++number;
+                if (line.empty())
+                    continue;
+                RunRecord r = runRecordFromJson(line, path + ":" + std::to_string(number));
                 std::string key = runKey(r.scenario, r.planner, r.run);
                 byKey.emplace(std::move(key), std::move(r));
             }
@@ -202,9 +199,9 @@ namespace junction::planners
         }
 
         /** <scenario>.log, runs.csv and report.md from the records; returns the report. */
-        std::string render(const std::string &folder, const std::vector<Scenario> &scenarios,
-                           const ComparisonSettings &settings, const std::vector<RunRecord> &records,
-                           const ComparisonRunOptions &options)
+        std::string renderOutputs(const std::string &folder, const std::vector<Scenario> &scenarios,
+                                  const ComparisonSettings &settings, const std::vector<RunRecord> &records,
+                                  const std::string &command, const std::string &machine)
         {
             for (const Scenario &scenario : scenarios)
             {
@@ -230,12 +227,12 @@ namespace junction::planners
             }
             writeFileAtomically((std::filesystem::path(folder) / "runs.csv").string(), comparisonCsv(records));
             ReportInfo info;
-            info.command = options.command;
+            info.command = command;
             for (const RunRecord &r : records)
                 info.wallSeconds += r.wallTime; // over every invocation that added runs
             info.timeLimit = settings.timeLimit;
             info.runs = settings.runs;
-            info.machine = options.machine;
+            info.machine = machine;
             std::string report = comparisonMarkdown(records, info);
             writeFileAtomically((std::filesystem::path(folder) / "report.md").string(), report);
             return report;
@@ -250,151 +247,129 @@ namespace junction::planners
                                                0xFFFFFFFFull);
     }
 
-    ComparisonSummary runComparison(const std::vector<Scenario> &scenarios, const ComparisonSettings &settings,
-                                    const PlannerRegistry &registry, const Registry<Optimizer> *optimizers,
-                                    const std::string &folder, const ComparisonRunOptions &options)
+    ComparisonCells::ComparisonCells(std::vector<Scenario> scenarios, ComparisonSettings settings,
+                                     const PlannerRegistry &planners, const Registry<Optimizer> *optimizers,
+                                     std::string folder)
+      : scenarios_(std::move(scenarios))
+      , settings_(std::move(settings))
+      , planners_(planners)
+      , optimizers_(optimizers)
+      , folder_(std::move(folder))
     {
-        if (settings.planners.empty())
+        if (settings_.planners.empty())
             throw PlanningError("compare: no planners given");
-        if (!(settings.timeLimit > 0.0))
+        if (!(settings_.timeLimit > 0.0))
             throw PlanningError("compare: the time limit must be positive");
-        if (settings.runs == 0)
+        if (settings_.runs == 0)
             throw PlanningError("compare: at least one run per planner");
-
-        // Every spec is made once per scenario before anything runs: a bad one fails at once, and the
-        // planners' names (the cells' keys) are known.
-        std::vector<std::vector<std::string>> names(scenarios.size());
+        names_.resize(scenarios_.size());
         std::set<std::string> scenarioNames;
-        for (std::size_t s = 0; s < scenarios.size(); ++s)
+        for (std::size_t s = 0; s < scenarios_.size(); ++s)
         {
-            if (!scenarioNames.insert(scenarios[s].name).second)
-                throw PlanningError("compare: scenario '" + scenarios[s].name + "' is given twice");
-            const CentralizedProblem problem(scenarios[s], settings.problem);
-            const PlannerContext context{&problem, optimizers};
+            if (!scenarioNames.insert(scenarios_[s].name).second)
+                throw PlanningError("compare: scenario '" + scenarios_[s].name + "' is given twice");
+            const CentralizedProblem problem(scenarios_[s], settings_.problem);
+            const PlannerContext context{&problem, optimizers_};
             std::set<std::string> seen;
-            for (const std::string &spec : settings.planners)
+            for (const std::string &spec : settings_.planners)
             {
-                names[s].push_back(allocatePlanner(registry, spec, context)->getName());
-                if (!seen.insert(names[s].back()).second)
-                    throw PlanningError("compare: planner '" + names[s].back() +
+                names_[s].push_back(allocatePlanner(planners_, spec, context)->getName());
+                if (!seen.insert(names_[s].back()).second)
+                    throw PlanningError("compare: planner '" + names_[s].back() +
                                         "' is given twice; runs of one name would be merged");
             }
         }
-
-        std::vector<Cell> cells;
-        std::vector<std::string> keys;
-        for (std::size_t s = 0; s < scenarios.size(); ++s)
-            for (std::size_t p = 0; p < settings.planners.size(); ++p)
-                for (unsigned int run = 0; run < settings.runs; ++run)
+        for (std::size_t s = 0; s < scenarios_.size(); ++s)
+            for (std::size_t p = 0; p < settings_.planners.size(); ++p)
+                for (unsigned int run = 0; run < settings_.runs; ++run)
                 {
-                    cells.push_back({s, p, run});
-                    keys.push_back(runKey(scenarios[s].name, names[s][p], run));
+                    cells_.push_back({s, p, run});
+                    keys_.push_back(runKey(scenarios_[s].name, names_[s][p], run));
                 }
-        auto recordOf = [&](const Cell &c)
-        {
-            RunRecord r;
-            r.scenario = scenarios[c.scenario].name;
-            r.robots = scenarios[c.scenario].robots.size();
-            r.planner = names[c.scenario][c.planner];
-            r.spec = settings.planners[c.planner];
-            r.run = c.run;
-            r.seed = deriveSeed(settings.seed, {hashName(r.planner), c.run});
-            r.omplSeed = omplCellSeed(settings.seed, r.scenario, r.planner, c.run);
-            r.timeLimit = settings.timeLimit;
-            return r;
-        };
-        auto describe = [&](const Cell &c)
-        {
-            return scenarios[c.scenario].name + " " + names[c.scenario][c.planner] + " run " +
-                   std::to_string(c.run + 1) + "/" + std::to_string(settings.runs);
-        };
+    }
 
-        const ComparisonManifest manifest = manifestOf(scenarios, settings);
-        std::size_t recordsSeen = 0;
-        bool ready = false;
-        std::mutex currentMutex;
-        std::string current;
+    RunRecord ComparisonCells::recordOf(const Cell &c) const
+    {
+        RunRecord r;
+        r.scenario = scenarios_[c.scenario].name;
+        r.robots = scenarios_[c.scenario].robots.size();
+        r.planner = names_[c.scenario][c.planner];
+        r.spec = settings_.planners[c.planner];
+        r.run = c.run;
+        r.seed = deriveSeed(settings_.seed, {hashName(r.planner), c.run});
+        r.omplSeed = omplCellSeed(settings_.seed, r.scenario, r.planner, c.run);
+        r.timeLimit = settings_.timeLimit;
+        return r;
+    }
 
-        CellJob job;
-        job.cells = cells.size();
-        job.source = "this comparison";
-        job.key = [&](std::size_t i) { return keys[i]; };
-        job.describe = [&](std::size_t i) { return describe(cells[i]); };
-        job.recordKey = [](const std::string &line, const std::string &where)
-        {
-            const RunRecord r = runRecordFromJson(line, where);
-            return runKey(r.scenario, r.planner, r.run);
-        };
-        job.checkRecord = [&](std::size_t i, const std::string &line, const std::string &where)
-        {
-            const RunRecord r = runRecordFromJson(line, where);
-            const RunRecord expected = recordOf(cells[i]);
-            const std::string advice = "; use another --out folder, or remove this one to start over";
-            if (r.spec != expected.spec)
-                throw ComparisonError(where + ": run " + keys[i] + " was made with planner '" + r.spec +
-                                      "', this comparison gives '" + expected.spec + "'" + advice);
-            if (r.timeLimit != expected.timeLimit)
-                throw ComparisonError(where + ": run " + keys[i] + " was made with --time " + text(r.timeLimit) +
-                                      ", this comparison asks for --time " + text(expected.timeLimit) + advice);
-            if (r.seed != expected.seed || r.omplSeed != expected.omplSeed)
-                throw ComparisonError(where + ": run " + keys[i] + " was made with another --seed" + advice);
-            ++recordsSeen;
-        };
-        job.ready = [&]
-        {
-            const std::string path = comparisonManifestPath(folder);
-            if (std::filesystem::exists(path))
-                checkContinues(readComparisonManifest(path), manifest, folder);
-            else if (recordsSeen > 0)
-                throw ComparisonError("compare: '" + folder + "' holds runs but no compare.json" +
-                                      "; use another --out folder, or remove this one to start over");
-            writeFileAtomically(path, toJson(manifest));
-            ready = true;
-        };
-        job.run = [&](std::size_t i, CellWorker &)
-        {
-            const Cell &c = cells[i];
-            {
-                const std::lock_guard<std::mutex> guard(currentMutex);
-                current = describe(c);
-            }
-            const auto started = std::chrono::steady_clock::now();
-            RunRecord r = runCell(scenarios[c.scenario], settings.planners[c.planner], recordOf(c), settings, registry,
-                                  optimizers);
-            r.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-            return toJsonLine(r);
-        };
+    std::string ComparisonCells::describe(std::size_t cell) const
+    {
+        const Cell &c = cells_[cell];
+        return scenarios_[c.scenario].name + " " + names_[c.scenario][c.planner] + " run " + std::to_string(c.run + 1) +
+               "/" + std::to_string(settings_.runs);
+    }
 
-        CellRunOptions run;
-        run.jobs = std::max<std::size_t>(1, options.jobs);
-        if (options.progress)
-            run.progress = [&](const CellProgress &p)
-            {
-                ComparisonProgress progress{p.cellsTotal, p.cellsSkipped, p.cellsDone, {}};
-                {
-                    const std::lock_guard<std::mutex> guard(currentMutex);
-                    progress.current = current;
-                }
-                options.progress(progress);
-            };
+    std::string ComparisonCells::recordKey(const std::string &line, const std::string &where)
+    {
+        const RunRecord r = runRecordFromJson(line, where);
+        return runKey(r.scenario, r.planner, r.run);
+    }
 
+    void ComparisonCells::checkRecord(std::size_t cell, const std::string &line, const std::string &where)
+    {
+        const RunRecord r = runRecordFromJson(line, where);
+        const RunRecord expected = recordOf(cells_[cell]);
+        const std::string advice = "; use another --out folder, or remove this one to start over";
+        if (r.spec != expected.spec)
+            throw ComparisonError(where + ": run " + keys_[cell] + " was made with planner '" + r.spec +
+                                  "', this comparison gives '" + expected.spec + "'" + advice);
+        if (r.timeLimit != expected.timeLimit)
+            throw ComparisonError(where + ": run " + keys_[cell] + " was made with --time " + text(r.timeLimit) +
+                                  ", this comparison asks for --time " + text(expected.timeLimit) + advice);
+        if (r.seed != expected.seed || r.omplSeed != expected.omplSeed)
+            throw ComparisonError(where + ": run " + keys_[cell] + " was made with another --seed" + advice);
+        ++recordsSeen_;
+    }
+
+    void ComparisonCells::ready()
+    {
+        const std::string path = comparisonManifestPath(folder_);
+        const ComparisonManifest manifest = manifestOf(scenarios_, settings_);
+        if (std::filesystem::exists(path))
+            checkContinues(readComparisonManifest(path), manifest, folder_);
+        else if (recordsSeen_ > 0)
+            throw ComparisonError("compare: '" + folder_ + "' holds runs but no compare.json" +
+                                  "; use another --out folder, or remove this one to start over");
+        writeFileAtomically(path, toJson(manifest));
+        ready_ = true;
+    }
+
+    std::string ComparisonCells::run(std::size_t cell)
+    {
+        const Cell &c = cells_[cell];
+        {
+            const std::lock_guard<std::mutex> guard(currentMutex_);
+            current_ = describe(cell);
+        }
+        const auto started = std::chrono::steady_clock::now();
+        RunRecord r = runCell(scenarios_[c.scenario], settings_.planners[c.planner], recordOf(c), settings_, planners_,
+                              optimizers_);
+        r.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        return toJsonLine(r);
+    }
+
+    std::string ComparisonCells::current() const
+    {
+        const std::lock_guard<std::mutex> guard(currentMutex_);
+        return current_;
+    }
+
+    ComparisonSummary ComparisonCells::render(const std::string &resultsPath, const std::string &command,
+                                              const std::string &machine) const
+    {
         ComparisonSummary summary;
-        try
-        {
-            const CellRunSummary done = runCells(folder, job, run);
-            summary.cells = done.cells;
-            summary.skipped = done.skipped;
-            summary.completed = done.completed;
-            summary.repaired = done.repaired;
-        }
-        catch (const RunnerError &e)
-        {
-            if (ready) // the folder is this comparison's: what was saved is rendered
-                render(folder, scenarios, settings, savedRecords(folder, keys), options);
-            throw ComparisonError(e.what());
-        }
-        summary.runs = savedRecords(folder, keys);
-        summary.report = render(folder, scenarios, settings, summary.runs, options);
+        summary.runs = savedRecords(resultsPath, keys_);
+        summary.report = renderOutputs(folder_, scenarios_, settings_, summary.runs, command, machine);
         return summary;
     }
 } // namespace junction::planners

@@ -11,6 +11,7 @@
 
 using namespace junction;
 using namespace junction::planners;
+namespace fs = std::filesystem;
 
 namespace
 {
@@ -47,21 +48,20 @@ TEST_CASE("a comparison on paper-1 validates every path, writes an OMPL log that
     PlannerRegistry planners("planner");
     registerOmplPlanners(planners);
     registerLatticePlanners(planners);
-    const std::filesystem::path dir = std::filesystem::path(JUNCTION_BINARY_DIR) / "test-output" / "benchmark-log";
-    std::filesystem::remove_all(dir);
-    std::size_t calls = 0;
-    ComparisonRunOptions options;
-    options.progress = [&](const ComparisonProgress &p)
+    const fs::path dir = fs::path(JUNCTION_BINARY_DIR) / "test-output" / "benchmark-log";
+    fs::remove_all(dir);
+    // The cells one after the other, as the runner runs them with --jobs 1 (the planners layer does
+    // not include the runner; tests/cli runs the whole command).
+    fs::create_directories(dir);
+    ComparisonCells cells({resolveScenario("paper-1")}, settings, planners, nullptr, dir.string());
+    REQUIRE(cells.size() == 6);
+    cells.ready();
     {
-        ++calls;
-        CHECK(p.cellsTotal == 6);
-        CHECK(p.cellsSkipped == 0);
-        CHECK(p.cellsDone <= 6);
-    };
-    const ComparisonSummary result =
-        runComparison({resolveScenario("paper-1")}, settings, planners, nullptr, dir.string(), options);
-    CHECK(calls > 0);
-    CHECK(result.completed == 6);
+        std::ofstream records(dir / "results.jsonl");
+        for (std::size_t i = 0; i < cells.size(); ++i)
+            records << cells.run(i) << "\n";
+    }
+    const ComparisonSummary result = cells.render((dir / "results.jsonl").string(), "", "");
     REQUIRE(result.runs.size() == 6);
     std::vector<std::string> order;
     for (const RunRecord &r : result.runs)

@@ -1,13 +1,13 @@
 #pragma once
 // Junction's planners against OMPL's on a list of scenarios, as a grid of cells (scenario, planner,
-// run) run by the one cell runner (junction/framework/study/CellRunner.h): each cell is one run of
-// one planner in its own single-run ompl::tools::Benchmark on a fresh CentralizedProblem, its
+// run) for the one cell runner (runCells, junction/framework/study/CellRunner.h): each cell is one run
+// of one planner in its own single-run ompl::tools::Benchmark on a fresh CentralizedProblem, its
 // returned composite path is turned into per-robot trajectories and checked by the independent
-// validator, and its record is appended durably to <out>/results.jsonl. A comparison killed at any
-// moment and started again with the same settings runs only the missing cells; the OMPL logs,
-// runs.csv and report.md are rendered from the records at the end. The logs get the extra per-run
-// properties `sum path length REAL`, `makespan REAL`, `waits INTEGER`, `validated BOOLEAN` and
-// `ompl seed INTEGER`.
+// validator, and its record is one JSON line for <out>/results.jsonl. The planners layer does not
+// include the study layer (docs/architecture.md), so the caller hands these cells to runCells
+// (junction compare does, cli/CompareCommand.cpp); render() then writes the OMPL logs, runs.csv and
+// report.md from every record. The logs get the extra per-run properties `sum path length REAL`,
+// `makespan REAL`, `waits INTEGER`, `validated BOOLEAN` and `ompl seed INTEGER`.
 
 #include "junction/framework/Optimizer.h"
 #include "junction/framework/Registry.h"
@@ -18,7 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -40,32 +40,8 @@ namespace junction::planners
         CentralizedSettings problem;
     };
 
-    struct ComparisonProgress
-    {
-        std::size_t cellsTotal = 0;
-        std::size_t cellsSkipped = 0; // already in the records at the start
-        std::size_t cellsDone = 0;    // finished in this invocation
-        std::string current;          // the cell last started, "paper-1 dRRT* run 2/5"
-    };
-
-    struct ComparisonRunOptions
-    {
-        /** Cells run at a time. Runs are limited by wall time, so more than one shares the cores
-            between timed runs, and OMPL's seeding is then no longer reproducible. */
-        std::size_t jobs = 1;
-        /** Called on the calling thread about ten times a second, and once at the end. */
-        std::function<void(const ComparisonProgress &)> progress;
-        /** Quoted in report.md: how it was made, and the machine's state at the start. */
-        std::string command;
-        std::string machine;
-    };
-
     struct ComparisonSummary
     {
-        std::size_t cells = 0;
-        std::size_t skipped = 0;
-        std::size_t completed = 0;
-        bool repaired = false; // a truncated last record was dropped before resuming
         /** Every record, in cell order: scenarios and planners in the order given, runs in order. */
         std::vector<RunRecord> runs;
         std::string report; // report.md
@@ -78,13 +54,70 @@ namespace junction::planners
     std::uint32_t omplCellSeed(std::uint64_t seed, const std::string &scenario, const std::string &planner,
                                unsigned int run);
 
-    /** Runs every planner of the settings `runs` times on every scenario into `folder`, skipping the
-        cells whose record is already there, then writes <folder>/<scenario>.log, runs.csv and
-        report.md from all records. `optimizers` is needed by optimizer planners.
-        Throws PlanningError for bad settings or planner specs before anything runs, and
-        ComparisonError when the folder holds another comparison (compare.json), another process
-        writes to it, or a run fails (the finished runs stay saved and are rendered). */
-    ComparisonSummary runComparison(const std::vector<Scenario> &scenarios, const ComparisonSettings &settings,
-                                    const PlannerRegistry &planners, const Registry<Optimizer> *optimizers,
-                                    const std::string &folder, const ComparisonRunOptions &options = {});
+    /** The cells of a comparison into one folder. Every function but run() is meant for the runner's
+        calling thread; run() may be called on several threads, one cell at a time each. */
+    class ComparisonCells
+    {
+    public:
+        /** Makes every planner spec once per scenario, so that a bad one fails here and the planners'
+            names (the cells' keys) are known. Throws PlanningError for bad settings or specs. The
+            registries must outlive the object. */
+        ComparisonCells(std::vector<Scenario> scenarios, ComparisonSettings settings, const PlannerRegistry &planners,
+                        const Registry<Optimizer> *optimizers, std::string folder);
+
+        std::size_t size() const
+        {
+            return cells_.size();
+        }
+        /** "scenario/planner/run". */
+        const std::string &key(std::size_t cell) const
+        {
+            return keys_[cell];
+        }
+        /** "paper-1 dRRT* run 2/5". */
+        std::string describe(std::size_t cell) const;
+        /** The key of a record line; throws ComparisonError for an unreadable one. */
+        static std::string recordKey(const std::string &line, const std::string &where);
+        /** Throws ComparisonError when the record of the cell was made with another spec, time limit
+            or seed. */
+        void checkRecord(std::size_t cell, const std::string &line, const std::string &where);
+        /** Checks <folder>/compare.json against the settings (checkContinues; records without one are
+            refused), then writes it. Throws ComparisonError. */
+        void ready();
+        /** ready() succeeded: the folder's records are this comparison's. */
+        bool isReady() const
+        {
+            return ready_;
+        }
+        /** Runs the cell and returns its record line (toJsonLine). */
+        std::string run(std::size_t cell);
+        /** The cell last started, for progress lines; empty before the first. */
+        std::string current() const;
+        /** Reads the records of `resultsPath` and writes <folder>/<scenario>.log, runs.csv and
+            report.md (quoting `command` and `machine`) from them. */
+        ComparisonSummary render(const std::string &resultsPath, const std::string &command,
+                                 const std::string &machine) const;
+
+    private:
+        struct Cell
+        {
+            std::size_t scenario;
+            std::size_t planner;
+            unsigned int run;
+        };
+        RunRecord recordOf(const Cell &cell) const;
+
+        std::vector<Scenario> scenarios_;
+        ComparisonSettings settings_;
+        const PlannerRegistry &planners_;
+        const Registry<Optimizer> *optimizers_;
+        std::string folder_;
+        std::vector<std::vector<std::string>> names_; // per scenario, per spec
+        std::vector<Cell> cells_;
+        std::vector<std::string> keys_;
+        std::size_t recordsSeen_ = 0;
+        bool ready_ = false;
+        mutable std::mutex currentMutex_;
+        std::string current_;
+    };
 } // namespace junction::planners

@@ -1,5 +1,6 @@
-// SIGKILLs `junction compare` after its first finished run, starts it again, and checks that every
-// run is in the records once and in runs.csv.
+// junction compare through the cell runner: SIGKILLed after its first finished run, or left with a
+// records file cut inside a record, it is started again and every run ends up in the records once
+// and in runs.csv; a folder is extended by more runs and planners, and refuses dropped ones.
 #include "CommandRunner.h"
 
 #include <catch2/catch.hpp>
@@ -94,4 +95,61 @@ TEST_CASE("junction compare killed after its first run resumes without losing or
     const auto other = runJunction("compare --scenario paper-1 --planners RRTstar,PP --time 1 --runs 2 --out " + dir);
     CHECK(other.exitCode == 1);
     CHECK(other.err.find("--time") != std::string::npos);
+}
+
+TEST_CASE("junction compare resumes from a records file cut inside a record, and extends a folder", "[cli][compare]")
+{
+    const std::string root = std::string(JUNCTION_BINARY_DIR) + "/test-output/compare-resume";
+    std::filesystem::remove_all(root);
+    const std::string whole = root + "/whole", cut = root + "/cut";
+    const std::string args = "compare --scenario paper-1 --planners 'dRRT*,PP' --time 0.5 --runs 2 --out ";
+    REQUIRE(runJunction(args + whole).exitCode == 0);
+    const std::vector<std::string> records = lines(whole + "/results.jsonl");
+    REQUIRE(records.size() == 4);
+
+    // Killed while it wrote its third record: two complete lines and half of one.
+    std::filesystem::create_directories(cut);
+    std::filesystem::copy_file(whole + "/compare.json", cut + "/compare.json");
+    {
+        std::ofstream out(cut + "/results.jsonl", std::ios::binary);
+        out << records[0] << "\n" << records[1] << "\n" << records[2].substr(0, 40);
+    }
+    const auto resumed = runJunction(args + cut);
+    INFO(resumed.err);
+    REQUIRE(resumed.exitCode == 0);
+    CHECK(resumed.out.find("resumed: 2 of 4 runs") != std::string::npos);
+    const std::vector<std::string> after = lines(cut + "/results.jsonl");
+    REQUIRE(after.size() == 4);
+    CHECK(after[0] == records[0]); // kept as they were
+    CHECK(after[1] == records[1]);
+    std::set<std::string> keys;
+    for (const std::string &line : after)
+    {
+        const auto j = nlohmann::json::parse(line);
+        CHECK(keys.insert(j.at("planner").get<std::string>() + "#" + std::to_string(j.at("run").get<int>())).second);
+        CHECK(j.at("validated").get<bool>());
+        CHECK(j.at("sum_path_length").get<double>() == Approx(72.0));
+    }
+    CHECK(keys == std::set<std::string>{"dRRT*#0", "dRRT*#1", "PP#0", "PP#1"});
+    const std::vector<std::string> csv = lines(cut + "/runs.csv");
+    REQUIRE(csv.size() == 5);
+    CHECK(csv[1].rfind("paper-1,2,dRRT*,0,Exact solution,1,1,", 0) == 0);
+    CHECK(csv[2].rfind("paper-1,2,dRRT*,1,Exact solution,1,1,", 0) == 0);
+    CHECK(csv[3].rfind("paper-1,2,PP,0,Exact solution,1,1,", 0) == 0);
+    CHECK(csv[4].rfind("paper-1,2,PP,1,Exact solution,1,1,", 0) == 0);
+    CHECK(slurp(cut + "/paper-1.log").find("2 runs per planner") != std::string::npos);
+
+    // The same again runs nothing; more runs and a planner run only the new cells.
+    CHECK(runJunction(args + cut).out.find("resumed: 4 of 4 runs") != std::string::npos);
+    const auto extended =
+        runJunction("compare --scenario paper-1 --planners 'dRRT*,PP,RRTConnect' --time 0.5 --runs 3 --out " + cut);
+    REQUIRE(extended.exitCode == 0);
+    CHECK(extended.out.find("resumed: 4 of 9 runs") != std::string::npos);
+    CHECK(lines(cut + "/results.jsonl").size() == 9);
+    CHECK(lines(cut + "/runs.csv").size() == 10);
+    // Dropping a planner is refused, and nothing is rewritten.
+    const auto dropped = runJunction("compare --scenario paper-1 --planners PP --time 0.5 --runs 3 --out " + cut);
+    CHECK(dropped.exitCode == 1);
+    CHECK(dropped.err.find("is not a cell of this comparison") != std::string::npos);
+    CHECK(lines(cut + "/runs.csv").size() == 10);
 }

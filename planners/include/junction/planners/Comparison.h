@@ -1,17 +1,24 @@
 #pragma once
-// Junction's planners against OMPL's on one scenario, in one ompl::tools::Benchmark: every planner
-// gets the same CentralizedProblem, and after every run the returned composite path is turned into
-// per-robot trajectories and checked by the independent validator. The OMPL benchmark log gets
-// the extra per-run properties `sum path length REAL`, `makespan REAL`, `waits INTEGER` and
-// `validated BOOLEAN`.
+// Junction's planners against OMPL's on a list of scenarios, as a grid of cells (scenario, planner,
+// run) for the one cell runner (runCells, junction/framework/study/CellRunner.h): each cell is one run
+// of one planner in its own single-run ompl::tools::Benchmark on a fresh CentralizedProblem, its
+// returned composite path is turned into per-robot trajectories and checked by the independent
+// validator, and its record is one JSON line for <out>/results.jsonl. The planners layer does not
+// include the study layer (docs/architecture.md), so the caller hands these cells to runCells
+// (junction compare does, cli/CompareCommand.cpp); render() then writes the OMPL logs, runs.csv and
+// report.md from every record. The logs get the extra per-run properties `sum path length REAL`,
+// `makespan REAL`, `waits INTEGER`, `validated BOOLEAN` and `ompl seed INTEGER`.
 
 #include "junction/framework/Optimizer.h"
 #include "junction/framework/Registry.h"
 #include "junction/planners/CentralizedProblem.h"
+#include "junction/planners/ComparisonError.h"
+#include "junction/planners/ComparisonRecord.h"
 #include "junction/planners/PlannerRegistry.h"
 
+#include <cstddef>
 #include <cstdint>
-#include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -27,53 +34,90 @@ namespace junction::planners
         /** Let OMPL's PathSimplifier shorten every returned path (outside the time limit) before it
             is measured and validated. */
         bool simplify = false;
-        /** Seeds the Junction planners' own streams, per planner and run. */
+        /** Seeds the Junction planners' own streams, per planner and run, and OMPL's seed generator
+            per cell. */
         std::uint64_t seed = 1;
         CentralizedSettings problem;
     };
 
-    /** One run of one planner. */
-    struct RunRecord
+    struct ComparisonSummary
     {
-        std::string scenario;
-        std::size_t robots = 0;
-        std::string planner;
-        unsigned int run = 0;
-        std::string status;     // OMPL's PlannerStatus name
-        bool solved = false;    // OMPL: an exact solution was returned
-        bool validated = false; // the validator accepted it (a run counts as a success only then)
-        double time = 0.0;      // seconds the planner ran
-        /** Seconds to the first solution: from the progress series of anytime planners (sampled every
-            progressInterval seconds), else the run time; NaN without a solution. */
-        double firstSolution = 0.0;
-        double sumLength = 0.0;
-        double makespan = 0.0;
-        std::size_t waits = 0;
-        /** The validator's reason for rejecting, or the planner's failure message. */
-        std::string note;
-    };
-
-    struct ComparisonResult
-    {
-        std::string scenario;
-        std::size_t robots = 0;
-        /** The OMPL benchmark log, for ompl_benchmark_statistics. */
-        std::string log;
+        /** Every record, in cell order: scenarios and planners in the order given, runs in order. */
         std::vector<RunRecord> runs;
-        double seconds = 0.0; // wall time of the benchmark
+        std::string report; // report.md
     };
-
-    /** Called before every run: planner name, its run index (from 0), and runs done so far of all. */
-    using ComparisonProgress =
-        std::function<void(const std::string &planner, unsigned int run, std::size_t done, std::size_t total)>;
 
     /** Interval of OMPL's progress sampling, which times the first solutions of anytime planners. */
     constexpr double progressInterval = 0.05;
 
-    /** Runs every planner of `planners` named in the settings `runs` times on the scenario; `optimizers` is
-        needed by optimizer planners.
-        Throws PlanningError for bad planner specs before anything runs. */
-    ComparisonResult runComparison(const Scenario &scenario, const ComparisonSettings &settings,
-                                   const PlannerRegistry &planners, const Registry<Optimizer> *optimizers,
-                                   const ComparisonProgress &progress = {});
+    /** OMPL's seed of a cell: OMPL's seed generator is set to it before the cell makes any OMPL object. */
+    std::uint32_t omplCellSeed(std::uint64_t seed, const std::string &scenario, const std::string &planner,
+                               unsigned int run);
+
+    /** The cells of a comparison into one folder. Every function but run() is meant for the runner's
+        calling thread; run() may be called on several threads, one cell at a time each. */
+    class ComparisonCells
+    {
+    public:
+        /** Makes every planner spec once per scenario, so that a bad one fails here and the planners'
+            names (the cells' keys) are known. Throws PlanningError for bad settings or specs. The
+            registries must outlive the object. */
+        ComparisonCells(std::vector<Scenario> scenarios, ComparisonSettings settings, const PlannerRegistry &planners,
+                        const Registry<Optimizer> *optimizers, std::string folder);
+
+        std::size_t size() const
+        {
+            return cells_.size();
+        }
+        /** "scenario/planner/run". */
+        const std::string &key(std::size_t cell) const
+        {
+            return keys_[cell];
+        }
+        /** "paper-1 dRRT* run 2/5". */
+        std::string describe(std::size_t cell) const;
+        /** The key of a record line; throws ComparisonError for an unreadable one. */
+        static std::string recordKey(const std::string &line, const std::string &where);
+        /** Throws ComparisonError when the record of the cell was made with another spec, time limit
+            or seed. */
+        void checkRecord(std::size_t cell, const std::string &line, const std::string &where);
+        /** Checks <folder>/compare.json against the settings (checkContinues; records without one are
+            refused), then writes it. Throws ComparisonError. */
+        void ready();
+        /** ready() succeeded: the folder's records are this comparison's. */
+        bool isReady() const
+        {
+            return ready_;
+        }
+        /** Runs the cell and returns its record line (toJsonLine). */
+        std::string run(std::size_t cell);
+        /** The cell last started, for progress lines; empty before the first. */
+        std::string current() const;
+        /** Reads the records of `resultsPath` and writes <folder>/<scenario>.log, runs.csv and
+            report.md (quoting `command` and `machine`) from them. */
+        ComparisonSummary render(const std::string &resultsPath, const std::string &command,
+                                 const std::string &machine) const;
+
+    private:
+        struct Cell
+        {
+            std::size_t scenario;
+            std::size_t planner;
+            unsigned int run;
+        };
+        RunRecord recordOf(const Cell &cell) const;
+
+        std::vector<Scenario> scenarios_;
+        ComparisonSettings settings_;
+        const PlannerRegistry &planners_;
+        const Registry<Optimizer> *optimizers_;
+        std::string folder_;
+        std::vector<std::vector<std::string>> names_; // per scenario, per spec
+        std::vector<Cell> cells_;
+        std::vector<std::string> keys_;
+        std::size_t recordsSeen_ = 0;
+        bool ready_ = false;
+        mutable std::mutex currentMutex_;
+        std::string current_;
+    };
 } // namespace junction::planners

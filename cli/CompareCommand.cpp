@@ -1,7 +1,6 @@
 #include "Commands.h"
 #include "Progress.h"
 #include "junction/framework/Spec.h"
-#include "junction/framework/study/CellRunner.h"
 #include "junction/planners/Comparison.h"
 #include "junction/planners/PlannerRegistry.h"
 #include "junction/planners/ReferencePlanner.h"
@@ -97,36 +96,16 @@ namespace junction::cli
                       << " s each" << std::endl;
             planners::ComparisonCells cells(std::move(scenarios), settings, context.planners, &context.optimizers,
                                             o.out);
-            CellJob job;
-            job.cells = cells.size();
-            job.source = "this comparison";
-            job.key = [&](std::size_t i) { return cells.key(i); };
-            job.describe = [&](std::size_t i) { return cells.describe(i); };
-            job.recordKey = &planners::ComparisonCells::recordKey;
-            job.checkRecord = [&](std::size_t i, const std::string &line, const std::string &where)
-            { cells.checkRecord(i, line, where); };
-            job.ready = [&] { cells.ready(); };
-            job.run = [&](std::size_t i, CellWorker &) { return cells.run(i); };
-            CellRunOptions options;
+            planners::ComparisonRunOptions options;
             options.jobs = o.jobs;
+            options.command = commandLine(o);
+            options.machine = loadAverage();
             Progress progress("compare", cells.size());
-            options.progress = [&](const CellProgress &p)
-            { progress.update(p.cellsSkipped + p.cellsDone, cells.current()); };
-            const std::string machine = loadAverage();
-            CellRunSummary done;
-            try
-            {
-                done = runCells(o.out, job, options);
-            }
-            catch (const RunnerError &e)
-            {
-                if (cells.isReady()) // the folder is this comparison's: render what was saved
-                    cells.render(resultsFilePath(o.out), commandLine(o), machine);
-                throw planners::ComparisonError(e.what());
-            }
+            options.progress = [&](std::size_t done, std::size_t, const std::string &current)
+            { progress.update(done, current); };
+            const planners::ComparisonSummary done = planners::runComparison(cells, options);
             progress.finish();
-            const planners::ComparisonSummary summary = cells.render(done.resultsPath, commandLine(o), machine);
-            std::cout << summary.report;
+            std::cout << done.report;
             if (done.skipped > 0)
                 std::cout << "resumed: " << done.skipped << " of " << done.cells << " runs were already in " << o.out
                           << "/results.jsonl" << std::endl;

@@ -2,6 +2,7 @@
 
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Rng.h"
+#include "junction/framework/study/CellRunner.h"
 #include "junction/planners/ComparisonLog.h"
 #include "junction/planners/ComparisonManifest.h"
 #include "junction/planners/ComparisonReport.h"
@@ -370,6 +371,40 @@ namespace junction::planners
         ComparisonSummary summary;
         summary.runs = savedRecords(resultsPath, keys_);
         summary.report = renderOutputs(folder_, scenarios_, settings_, summary.runs, command, machine);
+        return summary;
+    }
+
+    ComparisonSummary runComparison(ComparisonCells &cells, const ComparisonRunOptions &options)
+    {
+        CellJob job;
+        job.cells = cells.size();
+        job.source = "this comparison";
+        job.key = [&](std::size_t i) { return cells.key(i); };
+        job.describe = [&](std::size_t i) { return cells.describe(i); };
+        job.recordKey = &ComparisonCells::recordKey;
+        job.checkRecord = [&](std::size_t i, const std::string &line, const std::string &where)
+        { cells.checkRecord(i, line, where); };
+        job.ready = [&] { cells.ready(); };
+        job.run = [&](std::size_t i, CellWorker &) { return cells.run(i); };
+        CellRunOptions run;
+        run.jobs = options.jobs;
+        if (options.progress)
+            run.progress = [&](const CellProgress &p)
+            { options.progress(p.cellsSkipped + p.cellsDone, p.cellsTotal, cells.current()); };
+        CellRunSummary done;
+        try
+        {
+            done = runCells(cells.folder(), job, run);
+        }
+        catch (const RunnerError &e)
+        {
+            if (cells.isReady()) // the folder is this comparison's: render what was saved
+                cells.render(resultsFilePath(cells.folder()), options.command, options.machine);
+            throw ComparisonError(e.what());
+        }
+        ComparisonSummary summary = cells.render(done.resultsPath, options.command, options.machine);
+        summary.cells = done.cells;
+        summary.skipped = done.skipped;
         return summary;
     }
 } // namespace junction::planners

@@ -33,8 +33,8 @@ for f in "$src"/planners/scenario/src/*.cpp "$src"/planners/scenario/include/jun
     fail=1
   fi
 done
-check planners/src junction/problems/ junction/framework/study/
-check planners/include junction/problems/ junction/framework/study/
+check planners/src junction/problems/
+check planners/include junction/problems/
 for lib in planners/scenario/libjunction_scenario.so planners/lattice/libjunction_lattice.so \
            framework/libjunction_framework.so framework/libjunction_study.so; do
   path=$(ls "$build/$lib"* 2>/dev/null | head -1)

@@ -45,6 +45,8 @@ namespace junction::planners
         /** Every record, in cell order: scenarios and planners in the order given, runs in order. */
         std::vector<RunRecord> runs;
         std::string report; // report.md
+        std::size_t cells = 0;
+        std::size_t skipped = 0; // already in the records when this run started
     };
 
     /** Interval of OMPL's progress sampling, which times the first solutions of anytime planners. */
@@ -68,6 +70,11 @@ namespace junction::planners
         std::size_t size() const
         {
             return cells_.size();
+        }
+        /** The output folder: records, compare.json, logs, runs.csv, report.md. */
+        const std::string &folder() const
+        {
+            return folder_;
         }
         /** "scenario/planner/run". */
         const std::string &key(std::size_t cell) const
@@ -120,4 +127,18 @@ namespace junction::planners
         mutable std::mutex currentMutex_;
         std::string current_;
     };
+
+    struct ComparisonRunOptions
+    {
+        std::size_t jobs = 1;
+        std::string command; // quoted by report.md
+        std::string machine; // e.g. the load average at the start
+        /** About ten times a second: cells done (skipped included), all cells, the cell running. */
+        std::function<void(std::size_t done, std::size_t total, const std::string &current)> progress;
+    };
+
+    /** Runs the cells missing from <folder>/results.jsonl on the one cell runner (CellRunner.h) and
+        renders the log, runs.csv and report.md from the records. When a run fails, what was saved
+        is rendered before the ComparisonError is thrown. */
+    ComparisonSummary runComparison(ComparisonCells &cells, const ComparisonRunOptions &options);
 } // namespace junction::planners

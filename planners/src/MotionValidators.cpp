@@ -42,18 +42,15 @@ namespace junction::planners
     bool MapMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,
                                          std::pair<ob::State *, double> &lastValid) const
     {
-        const FootprintMotion m{poseOf(s1), poseOf(s2), footprint_.length, footprint_.width};
-        const unsigned n = sampleSteps({m}, maxStep_);
-        const double grow = 0.5 * displacementBound(m.from, m.to, halfDiagonal(m.length, m.width)) / n;
-        for (unsigned k = 0; k <= n; ++k)
+        const std::vector<FootprintMotion> motion{{poseOf(s1), poseOf(s2), footprint_.length, footprint_.width}};
+        const SweepSamples samples(motion, maxStep_);
+        const unsigned k = samples.firstRejected([&](unsigned, const std::vector<OrientedBox> &boxes)
+                                                 { return map_->isValid(boxes[0]); });
+        if (k <= samples.steps())
         {
-            const double t = static_cast<double>(k) / n;
-            if (!map_->isValid({poseOnMotion(m.from, m.to, t), m.length + 2.0 * grow, m.width + 2.0 * grow}))
-            {
-                setLastValid(si_, s1, s2, k == 0 ? 0.0 : static_cast<double>(k - 1) / n, lastValid);
-                ++invalid_;
-                return false;
-            }
+            setLastValid(si_, s1, s2, k == 0 ? 0.0 : samples.fraction(k - 1), lastValid);
+            ++invalid_;
+            return false;
         }
         ++valid_;
         return true;
@@ -75,14 +72,10 @@ namespace junction::planners
         motions.reserve(count);
         for (std::size_t i = 0; i < count; ++i)
             motions.push_back({robotPose(s1, i), robotPose(s2, i), robots_[i].length, robots_[i].width});
-        const unsigned n = sampleSteps(motions, maxStep_);
-        std::vector<double> grow(count), reach(count);
+        const SweepSamples samples(motions, maxStep_);
+        std::vector<double> reach(count);
         for (std::size_t i = 0; i < count; ++i)
-        {
-            const FootprintMotion &m = motions[i];
-            grow[i] = 0.5 * displacementBound(m.from, m.to, halfDiagonal(m.length, m.width)) / n;
-            reach[i] = halfDiagonal(m.length + 2.0 * grow[i], m.width + 2.0 * grow[i]);
-        }
+            reach[i] = samples.grownReach(i);
         // Broad phase over the whole motion: pairs whose bounding circles never meet.
         std::vector<std::pair<std::size_t, std::size_t>> pairs;
         for (std::size_t i = 0; i < count; ++i)
@@ -92,32 +85,26 @@ namespace junction::planners
                         halfDiagonal(motions[j].length, motions[j].width))
                     pairs.emplace_back(i, j);
 
-        std::vector<OrientedBox> boxes(count);
-        for (unsigned k = 0; k <= n; ++k)
+        const unsigned k = samples.firstRejected(
+            [&](unsigned, const std::vector<OrientedBox> &boxes)
+            {
+                for (const OrientedBox &box : boxes)
+                    if (!map_->isValid(box))
+                        return false;
+                for (const auto &[i, j] : pairs)
+                    if (std::hypot(boxes[i].pose.x - boxes[j].pose.x, boxes[i].pose.y - boxes[j].pose.y) <
+                            reach[i] + reach[j] &&
+                        overlaps(boxes[i], boxes[j]))
+                        return false;
+                return true;
+            });
+        if (k > samples.steps())
         {
-            const double t = static_cast<double>(k) / n;
-            bool ok = true;
-            for (std::size_t i = 0; i < count && ok; ++i)
-            {
-                const FootprintMotion &m = motions[i];
-                boxes[i] = {poseOnMotion(m.from, m.to, t), m.length + 2.0 * grow[i], m.width + 2.0 * grow[i]};
-                ok = map_->isValid(boxes[i]);
-            }
-            for (std::size_t p = 0; p < pairs.size() && ok; ++p)
-            {
-                const auto [i, j] = pairs[p];
-                if (std::hypot(boxes[i].pose.x - boxes[j].pose.x, boxes[i].pose.y - boxes[j].pose.y) <
-                    reach[i] + reach[j])
-                    ok = !overlaps(boxes[i], boxes[j]);
-            }
-            if (!ok)
-            {
-                *lastGood = k == 0 ? 0.0 : static_cast<double>(k - 1) / n;
-                return t;
-            }
+            *lastGood = 1.0;
+            return 2.0;
         }
-        *lastGood = 1.0;
-        return 2.0;
+        *lastGood = k == 0 ? 0.0 : samples.fraction(k - 1);
+        return samples.fraction(k);
     }
 
     bool CompositeMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const

@@ -2,9 +2,9 @@
 
 #include "junction/planners/scenario/PlanningError.h"
 
-#include <algorithm>
 #include <bit>
 #include <stdexcept>
+#include <utility>
 
 namespace junction::planners
 {
@@ -12,19 +12,6 @@ namespace junction::planners
     {
         constexpr int motionBits = 26;
         constexpr int pairBits = 64 - 2 * motionBits;
-
-        /** closestCentreApproach(a, b) >= r (FootprintSweep.h) in squared form: this is the hot path
-            of every composite step, and hypot dominated it. */
-        bool centresStayApart(const FootprintMotion &a, const FootprintMotion &b, double r)
-        {
-            const double d0x = a.from.x - b.from.x, d0y = a.from.y - b.from.y;
-            const double vx = (a.to.x - a.from.x) - (b.to.x - b.from.x);
-            const double vy = (a.to.y - a.from.y) - (b.to.y - b.from.y);
-            const double vv = vx * vx + vy * vy;
-            const double t = vv > 0.0 ? std::clamp(-(d0x * vx + d0y * vy) / vv, 0.0, 1.0) : 0.0;
-            const double ex = d0x + t * vx, ey = d0y + t * vy;
-            return ex * ex + ey * ey >= r * r;
-        }
     } // namespace
 
     CompositeConflicts::CompositeConflicts(std::vector<RobotMotionTable> robots, double maxStep)

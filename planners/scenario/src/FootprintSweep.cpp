@@ -35,6 +35,18 @@ namespace junction::planners
         {
             return {poseOnMotion(m.from, m.to, t), m.length + 2.0 * grow, m.width + 2.0 * grow};
         }
+
+        /** The centres' difference at the t in [0, 1] where they are closest; it moves linearly in t:
+            d(t) = d0 + t * v. */
+        Vec2 closestCentreOffset(const FootprintMotion &a, const FootprintMotion &b)
+        {
+            const double d0x = a.from.x - b.from.x, d0y = a.from.y - b.from.y;
+            const double vx = (a.to.x - a.from.x) - (b.to.x - b.from.x);
+            const double vy = (a.to.y - a.from.y) - (b.to.y - b.from.y);
+            const double vv = vx * vx + vy * vy;
+            const double t = vv > 0.0 ? std::clamp(-(d0x * vx + d0y * vy) / vv, 0.0, 1.0) : 0.0;
+            return {d0x + t * vx, d0y + t * vy};
+        }
     } // namespace
 
     unsigned sampleSteps(const std::vector<FootprintMotion> &motions, double maxStep)
@@ -45,49 +57,62 @@ namespace junction::planners
         return std::max(1u, static_cast<unsigned>(std::ceil(largest / maxStep)));
     }
 
+    SweepSamples::SweepSamples(const std::vector<FootprintMotion> &motions, double maxStep)
+      : motions_(motions)
+      , steps_(sampleSteps(motions, maxStep))
+    {
+        inflation_.reserve(motions.size());
+        for (const FootprintMotion &m : motions)
+            inflation_.push_back(0.5 * bound(m) / steps_);
+    }
+
+    double SweepSamples::grownReach(std::size_t i) const
+    {
+        const FootprintMotion &m = motions_[i];
+        return halfDiagonal(m.length + 2.0 * inflation_[i], m.width + 2.0 * inflation_[i]);
+    }
+
+    OrientedBox SweepSamples::footprint(std::size_t i, unsigned k) const
+    {
+        return grownBox(motions_[i], fraction(k), inflation_[i]);
+    }
+
     bool motionValidOnMap(const ObstacleMap &map, const FootprintMotion &motion, double maxStep)
     {
-        const double d = bound(motion);
-        if (d == 0.0)
-            return map.isValid(grownBox(motion, 0.0, 0.0));
-        const unsigned n = sampleSteps({motion}, maxStep);
-        const double grow = 0.5 * d / n;
-        for (unsigned k = 0; k <= n; ++k)
-            if (!map.isValid(grownBox(motion, static_cast<double>(k) / n, grow)))
-                return false;
-        return true;
+        if (bound(motion) == 0.0)
+            return map.isValid(grownBox(motion, 0.0, 0.0)); // every sample is this one
+        const std::vector<FootprintMotion> motions{motion};
+        const SweepSamples samples(motions, maxStep);
+        return samples.firstRejected([&](unsigned, const std::vector<OrientedBox> &boxes)
+                                     { return map.isValid(boxes[0]); }) > samples.steps();
     }
 
     double closestCentreApproach(const FootprintMotion &a, const FootprintMotion &b)
     {
-        // The centres' difference moves linearly in t: d(t) = d0 + t * v.
-        const double d0x = a.from.x - b.from.x, d0y = a.from.y - b.from.y;
-        const double vx = (a.to.x - a.from.x) - (b.to.x - b.from.x);
-        const double vy = (a.to.y - a.from.y) - (b.to.y - b.from.y);
-        const double vv = vx * vx + vy * vy;
-        const double t = vv > 0.0 ? std::clamp(-(d0x * vx + d0y * vy) / vv, 0.0, 1.0) : 0.0;
-        return std::hypot(d0x + t * vx, d0y + t * vy);
+        const Vec2 e = closestCentreOffset(a, b);
+        return std::hypot(e.x, e.y);
+    }
+
+    bool centresStayApart(const FootprintMotion &a, const FootprintMotion &b, double r)
+    {
+        const Vec2 e = closestCentreOffset(a, b);
+        return e.x * e.x + e.y * e.y >= r * r;
     }
 
     bool motionsMayCollide(const FootprintMotion &a, const FootprintMotion &b, double maxStep)
     {
         if (closestCentreApproach(a, b) >= halfDiagonal(a.length, a.width) + halfDiagonal(b.length, b.width))
             return false; // the bounding circles never meet
-        const unsigned n = sampleSteps({a, b}, maxStep);
-        const double growA = 0.5 * bound(a) / n;
-        const double growB = 0.5 * bound(b) / n;
-        const double reach = halfDiagonal(a.length + 2.0 * growA, a.width + 2.0 * growA) +
-                             halfDiagonal(b.length + 2.0 * growB, b.width + 2.0 * growB);
-        for (unsigned k = 0; k <= n; ++k)
-        {
-            const double t = static_cast<double>(k) / n;
-            const OrientedBox boxA = grownBox(a, t, growA);
-            const OrientedBox boxB = grownBox(b, t, growB);
-            if (std::hypot(boxA.pose.x - boxB.pose.x, boxA.pose.y - boxB.pose.y) >= reach)
-                continue; // bounding circles apart
-            if (overlaps(boxA, boxB))
-                return true;
-        }
-        return false;
+        const std::vector<FootprintMotion> motions{a, b};
+        const SweepSamples samples(motions, maxStep);
+        const double reach = samples.grownReach(0) + samples.grownReach(1);
+        return samples.firstRejected(
+                   [&](unsigned, const std::vector<OrientedBox> &boxes)
+                   {
+                       const OrientedBox &boxA = boxes[0], &boxB = boxes[1];
+                       if (std::hypot(boxA.pose.x - boxB.pose.x, boxA.pose.y - boxB.pose.y) >= reach)
+                           return true; // bounding circles apart
+                       return !overlaps(boxA, boxB);
+                   }) <= samples.steps();
     }
 } // namespace junction::planners

@@ -39,11 +39,63 @@ namespace junction::planners
     /** Steps so that no footprint point of any of the motions moves more than maxStep per step (>= 1). */
     unsigned sampleSteps(const std::vector<FootprintMotion> &motions, double maxStep);
 
+    /** The samples of the guarantee above for synchronized motions, the one sampling every
+        conservative check uses: n = sampleSteps(motions, maxStep) equal steps, sample k at
+        t = k / n, motion i's footprint grown by D_i / (2n). Keeps a reference to `motions`. */
+    class SweepSamples
+    {
+    public:
+        SweepSamples(const std::vector<FootprintMotion> &motions, double maxStep);
+
+        unsigned steps() const
+        {
+            return steps_;
+        }
+        double fraction(unsigned k) const
+        {
+            return static_cast<double>(k) / steps_;
+        }
+        /** How far motion i's footprint is grown on every side: D_i / (2n). */
+        double inflation(std::size_t i) const
+        {
+            return inflation_[i];
+        }
+        /** Half diagonal of motion i's grown footprint. */
+        double grownReach(std::size_t i) const;
+        /** Motion i's grown footprint at sample k. */
+        OrientedBox footprint(std::size_t i, unsigned k) const;
+
+        /** Walks k = 0..n in order, handing accept(k, boxes) every motion's grown footprint at
+            sample k (boxes[i] for motion i), and stops at the first sample it refuses: returns that
+            k, or n + 1 when every sample is accepted. */
+        template <class Accept> unsigned firstRejected(Accept accept) const
+        {
+            std::vector<OrientedBox> boxes(motions_.size());
+            for (unsigned k = 0; k <= steps_; ++k)
+            {
+                for (std::size_t i = 0; i < motions_.size(); ++i)
+                    boxes[i] = footprint(i, k);
+                if (!accept(k, static_cast<const std::vector<OrientedBox> &>(boxes)))
+                    return k;
+            }
+            return steps_ + 1;
+        }
+
+    private:
+        const std::vector<FootprintMotion> &motions_;
+        unsigned steps_;
+        std::vector<double> inflation_;
+    };
+
     /** Conservative robot-versus-map test of one motion (both end poses included). */
     bool motionValidOnMap(const ObstacleMap &map, const FootprintMotion &motion, double maxStep);
 
     /** Exact minimum over t in [0, 1] of the distance between the two centres (synchronized motions). */
     double closestCentreApproach(const FootprintMotion &a, const FootprintMotion &b);
+
+    /** closestCentreApproach(a, b) >= r in squared form, without hypot: the broad phase of every
+        composite step of dRRT* (CompositeConflicts), where hypot dominated. */
+    bool centresStayApart(const FootprintMotion &a, const FootprintMotion &b, double r);
 
     /** Conservative test of two synchronized motions: true when their footprints may overlap at some
         instant. Broad phase: the exact closest approach of the bounding circles over the whole

@@ -1,0 +1,73 @@
+// SweepSamples, the one sampling of the conservative checks (FootprintSweep.h).
+
+#include "junction/planners/scenario/FootprintSweep.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+using namespace junction::planners;
+
+TEST_CASE("footprint sweep: samples are equal steps with each footprint grown by D / (2n)", "[sweep]")
+{
+    const std::vector<FootprintMotion> motions{{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.5}, 3.2, 0.8},
+                                               {{5.0, 5.0, 1.0}, {5.0, 5.0, 1.0}, 2.0, 1.0}};
+    const double maxStep = 0.1;
+    const SweepSamples samples(motions, maxStep);
+    const unsigned n = sampleSteps(motions, maxStep);
+    REQUIRE(samples.steps() == n);
+    const double d0 = displacementBound(motions[0].from, motions[0].to, halfDiagonal(3.2, 0.8));
+    CHECK(d0 / n <= maxStep);
+    CHECK(samples.inflation(0) == 0.5 * d0 / n);
+    CHECK(samples.inflation(1) == 0.0); // a wait is not grown
+    CHECK(samples.grownReach(0) == halfDiagonal(3.2 + d0 / n, 0.8 + d0 / n));
+    for (unsigned k = 0; k <= n; ++k)
+    {
+        const OrientedBox box = samples.footprint(0, k);
+        const Pose p = poseOnMotion(motions[0].from, motions[0].to, static_cast<double>(k) / n);
+        CHECK(box.pose.x == p.x);
+        CHECK(box.pose.y == p.y);
+        CHECK(box.pose.theta == p.theta);
+        CHECK(box.length == 3.2 + 2.0 * samples.inflation(0));
+        CHECK(samples.footprint(1, k).length == 2.0);
+    }
+}
+
+TEST_CASE("footprint sweep: the walk visits samples in order and stops at the first refused", "[sweep]")
+{
+    const std::vector<FootprintMotion> motions{{{0.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, 3.2, 0.8}};
+    const SweepSamples samples(motions, 0.1);
+    REQUIRE(samples.steps() == 20);
+    std::vector<unsigned> seen;
+    auto upTo = [&](unsigned last)
+    {
+        seen.clear();
+        return samples.firstRejected(
+            [&](unsigned k, const std::vector<OrientedBox> &boxes)
+            {
+                seen.push_back(k);
+                CHECK(boxes.size() == 1);
+                CHECK(boxes[0].pose.x == samples.footprint(0, k).pose.x);
+                return k < last;
+            });
+    };
+    CHECK(upTo(7) == 7);
+    CHECK(seen == std::vector<unsigned>{0, 1, 2, 3, 4, 5, 6, 7});
+    CHECK(upTo(100) == 21); // every sample accepted: n + 1
+    CHECK(seen.size() == 21);
+}
+
+TEST_CASE("footprint sweep: the squared broad phase agrees with the closest approach", "[sweep]")
+{
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> pos(0.0, 10.0), ang(-3.0, 3.0), reach(0.5, 6.0);
+    for (int k = 0; k < 2000; ++k)
+    {
+        const FootprintMotion a{{pos(rng), pos(rng), ang(rng)}, {pos(rng), pos(rng), ang(rng)}, 3.2, 0.8};
+        const FootprintMotion b{{pos(rng), pos(rng), ang(rng)}, {pos(rng), pos(rng), ang(rng)}, 3.2, 0.8};
+        const double r = reach(rng);
+        const double d = closestCentreApproach(a, b);
+        if (std::abs(d - r) > 1e-9)
+            CHECK(centresStayApart(a, b, r) == (d >= r));
+    }
+}

@@ -117,6 +117,16 @@ namespace junction::planners
         setup_->setOptimizationObjective(std::make_shared<CompositePathLengthObjective>(si));
     }
 
+    ob::ProblemDefinitionPtr CentralizedProblem::newProblemDefinition() const
+    {
+        const ob::ProblemDefinitionPtr &own = setup_->getProblemDefinition();
+        auto pdef = std::make_shared<ob::ProblemDefinition>(spaceInformation());
+        pdef->addStartState(start());
+        pdef->setGoal(own->getGoal());
+        pdef->setOptimizationObjective(own->getOptimizationObjective());
+        return pdef;
+    }
+
     bool atPoses(const ob::State *composite, const std::vector<Pose> &poses)
     {
         constexpr double tol = 1e-6;

@@ -179,3 +179,22 @@ TEST_CASE("dRRT* as an OMPL planner: parameters, progress properties, status", "
     CHECK(planner.solve(ompl::base::plannerNonTerminatingCondition()) == ompl::base::PlannerStatus::INVALID_GOAL);
     ompl::msg::setLogLevel(level);
 }
+
+TEST_CASE("the lattice pipeline plans on the scenario's centralized problem", "[drrt]")
+{
+    const Scenario s = crossScenario(2);
+    LatticePipelineSettings settings;
+    settings.maxStep = 0.07;
+    const LatticePipeline pipeline(s, settings);
+    const CentralizedProblem &problem = pipeline.problem();
+    CHECK(problem.scenario().name == s.name);
+    CHECK(problem.settings().maxStep == 0.07);
+    CHECK(atPoses(problem.start(), startPoses(s)));
+    // Each plan gets its own problem definition with the problem's start and goal.
+    const auto a = problem.newProblemDefinition(), b = problem.newProblemDefinition();
+    CHECK(a != b);
+    REQUIRE(a->getStartStateCount() == 1);
+    CHECK(atPoses(a->getStartState(0), startPoses(s)));
+    CHECK(a->getGoal() == problem.setup().getProblemDefinition()->getGoal());
+    CHECK(a->getGoal()->isSatisfied(problem.goal()));
+}

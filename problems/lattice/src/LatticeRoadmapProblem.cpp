@@ -2,17 +2,13 @@
 
 #include "junction/framework/Rng.h"
 #include "junction/planners/ReferencePlanner.h"
-#include "junction/planners/StateSpaces.h"
 #include "junction/planners/scenario/PlanningError.h"
 
 #include <algorithm>
 #include <bit>
 #include <chrono>
 #include <cmath>
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <stdexcept>
 
 namespace junction::problems
@@ -31,15 +27,15 @@ namespace junction::problems
     } // namespace
 
     LatticePipeline::LatticePipeline(Scenario scenario, LatticePipelineSettings settings)
-      : scenario_(std::move(scenario))
-      , settings_(settings)
+      : settings_(settings)
     {
-        if (scenario_.robots.empty())
-            throw PlanningError("lattice planner: scenario " + scenario_.name + " has no robots");
-        for (const RobotSpec &robot : scenario_.robots)
+        if (scenario.robots.empty())
+            throw PlanningError("lattice planner: scenario " + scenario.name + " has no robots");
+        for (const RobotSpec &robot : scenario.robots)
             references_.emplace_back(referenceOf(robot));
-        map_ = std::make_shared<ObstacleMap>(scenario_.map);
-        si_ = makeCompositeSpaceInformation(scenario_, map_, settings_.maxStep);
+        CentralizedSettings problem;
+        problem.maxStep = settings_.maxStep;
+        problem_ = std::make_unique<CentralizedProblem>(std::move(scenario), problem);
     }
 
     LatticePipeline::~LatticePipeline() = default;
@@ -49,7 +45,9 @@ namespace junction::problems
         using Clock = std::chrono::steady_clock;
         const auto started = Clock::now();
         auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-        const std::size_t n = scenario_.robots.size();
+        const Scenario &scenario = problem_->scenario();
+        const ObstacleMap &map = *problem_->map();
+        const std::size_t n = scenario.robots.size();
         if (x.size() != 2 * n)
             throw PlanningError("lattice planner: x has " + std::to_string(x.size()) + " values, " +
                                 std::to_string(2 * n) + " expected (b_i, h_i per robot)");
@@ -57,8 +55,8 @@ namespace junction::problems
         std::vector<const LatticeRoadmap *> roadmaps;
         for (std::size_t i = 0; i < n; ++i)
         {
-            out.roadmaps.push_back(std::make_unique<LatticeRoadmap>(scenario_.robots[i], references_[i], x[2 * i],
-                                                                    x[2 * i + 1], *map_, settings_.maxStep));
+            out.roadmaps.push_back(std::make_unique<LatticeRoadmap>(scenario.robots[i], references_[i], x[2 * i],
+                                                                    x[2 * i + 1], map, settings_.maxStep));
             roadmaps.push_back(out.roadmaps.back().get());
             const LatticeRoadmap &r = *out.roadmaps.back();
             out.connected = out.connected && r.costToGo()[r.start()] < LatticeRoadmap::unreachable;
@@ -73,25 +71,14 @@ namespace junction::problems
             return finish();
 
         const auto searchStarted = Clock::now();
-        std::vector<Pose> starts, goals;
-        for (const auto *r : roadmaps)
-        {
-            starts.push_back(r->vertex(r->start()).pose);
-            goals.push_back(r->vertex(r->goal()).pose);
-        }
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
-        ob::ScopedState<> start(si_), goal(si_);
-        setCompositePoses(start.get(), starts);
-        setCompositePoses(goal.get(), goals);
-        pdef->setStartAndGoalStates(start, goal);
-
-        DrrtStar planner(si_, roadmaps, scenario_.robots);
+        // A lattice starts and ends at its robot's start and goal poses, the problem's.
+        DrrtStar planner(problem_->spaceInformation(), roadmaps, scenario.robots);
         planner.setIterations(settings_.iterations);
         planner.setGoalBias(settings_.goalBias);
         planner.setFastWaiting(settings_.fastWaiting);
         planner.setMaxStep(settings_.maxStep);
         planner.setSeed(seed);
-        planner.setProblemDefinition(pdef);
+        planner.setProblemDefinition(problem_->newProblemDefinition());
         planner.setup();
         const ob::PlannerStatus status = planner.solve(ob::plannerNonTerminatingCondition());
         out.iterations = planner.iterationsDone();
@@ -112,8 +99,8 @@ namespace junction::problems
             out.steps.push_back(std::move(poses));
         }
         const auto validationStarted = Clock::now();
-        out.trajectories = buildTrajectories(scenario_.robots, out.steps);
-        out.validation = validateTrajectories(scenario_, out.trajectories);
+        out.trajectories = buildTrajectories(scenario.robots, out.steps);
+        out.validation = validateTrajectories(scenario, out.trajectories);
         out.validationSeconds = since(validationStarted);
         out.solved = out.validation.valid;
         for (const RobotTrajectory &t : out.trajectories)

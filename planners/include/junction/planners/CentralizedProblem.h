@@ -124,6 +124,9 @@ namespace junction::planners
         {
             return goal_->get();
         }
+        /** A new problem definition with the setup's start, goal and objective, for a planner that
+            must not share the setup's (LatticePipeline::plan runs concurrently on one problem). */
+        ompl::base::ProblemDefinitionPtr newProblemDefinition() const;
 
     private:
         Scenario scenario_;

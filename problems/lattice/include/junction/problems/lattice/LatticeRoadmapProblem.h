@@ -5,6 +5,7 @@
 #include "junction/framework/Params.h"
 #include "junction/framework/Problem.h"
 #include "junction/framework/Registry.h"
+#include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/DrrtStar.h"
 #include "junction/planners/lattice/LatticeRoadmap.h"
 #include "junction/planners/scenario/ObstacleMap.h"
@@ -16,11 +17,6 @@
 #include <memory>
 #include <span>
 #include <vector>
-
-namespace ompl::base
-{
-    class SpaceInformation;
-}
 
 namespace junction::problems
 {
@@ -66,7 +62,12 @@ namespace junction::problems
 
         const planners::Scenario &scenario() const
         {
-            return scenario_;
+            return problem_->scenario();
+        }
+        /** The OMPL problem of the scenario that dRRT* plans on. */
+        const planners::CentralizedProblem &problem() const
+        {
+            return *problem_;
         }
         const LatticePipelineSettings &settings() const
         {
@@ -80,11 +81,9 @@ namespace junction::problems
         LatticePlan plan(std::span<const double> x, std::uint64_t seed) const;
 
     private:
-        planners::Scenario scenario_;
         LatticePipelineSettings settings_;
         std::vector<planners::ReferencePath> references_;
-        std::shared_ptr<const planners::ObstacleMap> map_;
-        std::shared_ptr<ompl::base::SpaceInformation> si_;
+        std::unique_ptr<planners::CentralizedProblem> problem_;
     };
 
     /** The registry problem `lattice`: f(x) = sum_i L(P_i) when dRRT* finds a solution that the

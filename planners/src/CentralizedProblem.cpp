@@ -1,6 +1,5 @@
 #include "junction/planners/CentralizedProblem.h"
 
-#include "junction/planners/DrrtStar.h"
 #include "junction/planners/scenario/PlanningError.h"
 
 #include <cmath>
@@ -138,6 +137,24 @@ namespace junction::planners
                 return false;
         }
         return true;
+    }
+
+    std::optional<ob::PlannerStatus> checkScenarioEnds(const ob::Planner &planner, const ob::State *start,
+                                                       const std::vector<Pose> &starts, const std::vector<Pose> &goals)
+    {
+        if (start == nullptr || !atPoses(start, starts))
+        {
+            OMPL_ERROR("%s: the start state is not the scenario's start", planner.getName().c_str());
+            return ob::PlannerStatus::INVALID_START;
+        }
+        ob::ScopedState<> goal(planner.getSpaceInformation());
+        setCompositePoses(goal.get(), goals);
+        if (!planner.getProblemDefinition()->getGoal()->isSatisfied(goal.get()))
+        {
+            OMPL_ERROR("%s: the scenario's goal does not satisfy the problem's goal", planner.getName().c_str());
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
+        return std::nullopt;
     }
 
     og::PathGeometric compositePath(const ob::SpaceInformationPtr &si, const CompositePoses &steps)

@@ -1,5 +1,6 @@
 #include "junction/planners/DrrtStar.h"
 
+#include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/StateSpaces.h"
 #include "junction/planners/scenario/PlanningError.h"
 
@@ -7,8 +8,6 @@
 #include <cmath>
 #include <functional>
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <sstream>
 #include <stdexcept>
@@ -20,18 +19,6 @@ namespace junction::planners
     namespace
     {
         constexpr double costTolerance = 1e-9;
-
-        const ob::SE2StateSpace::StateType &robotState(const ob::State *state, std::size_t i)
-        {
-            return *state->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(static_cast<unsigned int>(i));
-        }
-
-        bool samePose(const ob::SE2StateSpace::StateType &s, const Pose &p)
-        {
-            constexpr double tol = 1e-6;
-            return std::abs(s.getX() - p.x) <= tol && std::abs(s.getY() - p.y) <= tol &&
-                   std::abs(angleDifference(s.getYaw(), p.theta)) <= tol;
-        }
 
         std::uint64_t hashVertex(const std::uint32_t *v, std::size_t n)
         {
@@ -634,24 +621,15 @@ namespace junction::planners
     ob::PlannerStatus DrrtStar::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
-        const ob::State *start = pis_.nextStart();
-        if (start == nullptr)
-            return ob::PlannerStatus::INVALID_START;
-        for (std::size_t i = 0; i < robotCount_; ++i)
-            if (!samePose(robotState(start, i), roadmaps_[i]->vertex(roadmaps_[i]->start()).pose))
-            {
-                OMPL_ERROR("%s: the start of robot %zu is not its lattice start", getName().c_str(), i);
-                return ob::PlannerStatus::INVALID_START;
-            }
-        const auto *goal = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
-        if (goal == nullptr)
-            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-        for (std::size_t i = 0; i < robotCount_; ++i)
-            if (!samePose(robotState(goal->getState(), i), roadmaps_[i]->vertex(roadmaps_[i]->goal()).pose))
-            {
-                OMPL_ERROR("%s: the goal of robot %zu is not its lattice goal", getName().c_str(), i);
-                return ob::PlannerStatus::INVALID_GOAL;
-            }
+        // A lattice starts and ends at its robot's start and goal poses (LatticeRoadmap.h).
+        std::vector<Pose> starts, goals;
+        for (const LatticeRoadmap *r : roadmaps_)
+        {
+            starts.push_back(r->vertex(r->start()).pose);
+            goals.push_back(r->vertex(r->goal()).pose);
+        }
+        if (const auto refused = checkScenarioEnds(*this, pis_.nextStart(), starts, goals))
+            return *refused;
 
         resetTree();
         if (!conflicts_)

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <numeric>
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <queue>
 #include <sstream>
@@ -368,21 +367,9 @@ namespace junction::planners
     ob::PlannerStatus PrioritizedPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
-        const ob::State *start = pis_.nextStart();
-        const std::vector<Pose> starts = startPoses(scenario_), goals = goalPoses(scenario_);
-        if (start == nullptr || !atPoses(start, starts))
-        {
-            OMPL_ERROR("%s: the start state is not the scenario's start", getName().c_str());
-            return ob::PlannerStatus::INVALID_START;
-        }
-        const auto *goal = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
-        if (goal == nullptr)
-            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-        if (!atPoses(goal->getState(), goals))
-        {
-            OMPL_ERROR("%s: the goal state is not the scenario's goal", getName().c_str());
-            return ob::PlannerStatus::INVALID_GOAL;
-        }
+        if (const auto refused =
+                checkScenarioEnds(*this, pis_.nextStart(), startPoses(scenario_), goalPoses(scenario_)))
+            return *refused;
 
         const std::size_t n = scenario_.robots.size();
         priorities_ = priorityOrder();

@@ -129,3 +129,36 @@ TEST_CASE("prioritized planning reports explicitly which robot cannot be planned
         CHECK(data.properties.at("planned robots INTEGER") == "1");
     }
 }
+
+TEST_CASE("every planner of a scenario refuses a start or goal that is not the scenario's", "[prioritized]")
+{
+    const Scenario s = test::crossScenario(2);
+    const CentralizedProblem problem(s);
+    auto planner = std::make_shared<PrioritizedPlanner>(
+        problem.spaceInformation(), problem.scenario(),
+        buildLattices(problem.scenario(), *problem.map(), defaultLatticeBase, defaultLatticeHeight, 0.1));
+    planner->setProblemDefinition(problem.newProblemDefinition());
+    const auto level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    // The problem's goal is a region around the goals (RobotwiseGoal): the scenario's goal satisfies it.
+    CHECK_FALSE(checkScenarioEnds(*planner, problem.start(), startPoses(s), goalPoses(s)).has_value());
+    CHECK(checkScenarioEnds(*planner, nullptr, startPoses(s), goalPoses(s)) == ob::PlannerStatus::INVALID_START);
+    std::vector<Pose> moved = startPoses(s);
+    moved[1].x += 0.5;
+    CHECK(checkScenarioEnds(*planner, problem.start(), moved, goalPoses(s)) == ob::PlannerStatus::INVALID_START);
+    moved = goalPoses(s);
+    moved[0].y += 5.0;
+    CHECK(checkScenarioEnds(*planner, problem.start(), startPoses(s), moved) == ob::PlannerStatus::INVALID_GOAL);
+
+    // A problem whose start is not the scenario's is refused by solve.
+    auto pdef = std::make_shared<ob::ProblemDefinition>(problem.spaceInformation());
+    ob::ScopedState<> start(problem.spaceInformation());
+    moved = startPoses(s);
+    moved[0].x += 1.0;
+    setCompositePoses(start.get(), moved);
+    pdef->addStartState(start);
+    pdef->setGoal(problem.setup().getProblemDefinition()->getGoal());
+    planner->setProblemDefinition(pdef);
+    CHECK(planner->solve(ob::plannerNonTerminatingCondition()) == ob::PlannerStatus::INVALID_START);
+    ompl::msg::setLogLevel(level);
+}

@@ -115,20 +115,8 @@ namespace junction::problems
     {
         checkValidity();
         const Scenario &s = problem_->planner().scenario();
-        const std::vector<Pose> starts = startPoses(s), goals = goalPoses(s);
-        const ob::State *start = pis_.nextStart();
-        if (start == nullptr || !atPoses(start, starts))
-        {
-            OMPL_ERROR("%s: the start state is not the scenario's start", getName().c_str());
-            return ob::PlannerStatus::INVALID_START;
-        }
-        ob::ScopedState<> goal(si_);
-        setCompositePoses(goal.get(), goals);
-        if (!pdef_->getGoal()->isSatisfied(goal.get()))
-        {
-            OMPL_ERROR("%s: the scenario's goal does not satisfy the problem's goal", getName().c_str());
-            return ob::PlannerStatus::INVALID_GOAL;
-        }
+        if (const auto refused = checkScenarioEnds(*this, pis_.nextStart(), startPoses(s), goalPoses(s)))
+            return *refused;
         clear();
         problem_->setRunSeed(seed_);
         BoundedProblem bounded(*this, ptc);

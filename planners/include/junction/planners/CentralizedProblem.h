@@ -12,11 +12,13 @@
 #include "junction/planners/scenario/Validator.h"
 
 #include <memory>
+#include <ompl/base/Planner.h>
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -139,6 +141,15 @@ namespace junction::planners
 
     /** True when every robot of the composite state is at the pose within 1e-6 (position and radians). */
     bool atPoses(const ompl::base::State *composite, const std::vector<Pose> &poses);
+
+    /** The first check of every planner of a scenario (dRRT*, PP, OptimizerPlanner): its start state
+        (`start`, the planner's next start, may be null) has every robot at `starts`, and every robot at
+        `goals` satisfies the planner's goal. Returns the status to give up with (INVALID_START or
+        INVALID_GOAL, logged with the planner's name), or nothing when both hold. */
+    std::optional<ompl::base::PlannerStatus> checkScenarioEnds(const ompl::base::Planner &planner,
+                                                               const ompl::base::State *start,
+                                                               const std::vector<Pose> &starts,
+                                                               const std::vector<Pose> &goals);
 
     /** The composite path through the given poses. */
     ompl::geometric::PathGeometric compositePath(const ompl::base::SpaceInformationPtr &si,

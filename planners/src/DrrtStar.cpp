@@ -29,8 +29,7 @@ namespace junction::planners
         }
     } // namespace
 
-    DrrtStar::DrrtStar(const ob::SpaceInformationPtr &si, std::vector<const LatticeRoadmap *> roadmaps,
-                       std::vector<RobotSpec> robots)
+    DrrtStar::DrrtStar(const ob::SpaceInformationPtr &si, Lattices roadmaps, std::vector<RobotSpec> robots)
       : ob::Planner(si, "dRRT*")
       , roadmaps_(std::move(roadmaps))
       , robots_(std::move(robots))
@@ -623,7 +622,7 @@ namespace junction::planners
         checkValidity();
         // A lattice starts and ends at its robot's start and goal poses (LatticeRoadmap.h).
         std::vector<Pose> starts, goals;
-        for (const LatticeRoadmap *r : roadmaps_)
+        for (const auto &r : roadmaps_)
         {
             starts.push_back(r->vertex(r->start()).pose);
             goals.push_back(r->vertex(r->goal()).pose);

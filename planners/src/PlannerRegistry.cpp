@@ -53,19 +53,12 @@ namespace junction::planners
 
     namespace
     {
-        /** dRRT* that owns the lattices it searches (the holder is built before the planner). */
-        struct LatticeHolder
-        {
-            std::vector<std::unique_ptr<LatticeRoadmap>> lattices;
-        };
-
-        class LatticeDrrtStar : private LatticeHolder, public DrrtStar
+        /** dRRT* as the benchmark runs it, on the scenario's robots. */
+        class LatticeDrrtStar : public DrrtStar
         {
         public:
-            LatticeDrrtStar(const ob::SpaceInformationPtr &si, const Scenario &scenario,
-                            std::vector<std::unique_ptr<LatticeRoadmap>> lattices)
-              : LatticeHolder{std::move(lattices)}
-              , DrrtStar(si, latticePointers(this->lattices), scenario.robots)
+            LatticeDrrtStar(const ob::SpaceInformationPtr &si, const Scenario &scenario, Lattices lattices)
+              : DrrtStar(si, std::move(lattices), scenario.robots)
             {
             }
 
@@ -138,7 +131,7 @@ namespace junction::planners
             p.declareReal("height", defaultLatticeHeight, 0.01, 1000.0, "lattice height h of every robot");
         }
 
-        std::vector<std::unique_ptr<LatticeRoadmap>> lattices(const PlannerContext &c, const ParamSet &p)
+        Lattices lattices(const PlannerContext &c, const ParamSet &p)
         {
             return buildLattices(c.problem->scenario(), *c.problem->map(), p.real("base"), p.real("height"),
                                  c.problem->settings().maxStep);
@@ -198,8 +191,7 @@ namespace junction::planners
                 return &problem;
             }
 
-            static std::shared_ptr<P> make(const CentralizedProblem &problem,
-                                           std::vector<std::unique_ptr<LatticeRoadmap>> lattices)
+            static std::shared_ptr<P> make(const CentralizedProblem &problem, Lattices lattices)
             {
                 std::shared_ptr<P> planner;
                 if constexpr (std::is_same_v<P, LatticeDrrtStar>)

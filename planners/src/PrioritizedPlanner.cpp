@@ -62,8 +62,7 @@ namespace junction::planners
         }
     } // namespace
 
-    PrioritizedPlanner::PrioritizedPlanner(const ob::SpaceInformationPtr &si, Scenario scenario,
-                                           std::vector<std::unique_ptr<LatticeRoadmap>> lattices)
+    PrioritizedPlanner::PrioritizedPlanner(const ob::SpaceInformationPtr &si, Scenario scenario, Lattices lattices)
       : ob::Planner(si, "PP")
       , scenario_(std::move(scenario))
       , lattices_(std::move(lattices))

@@ -132,15 +132,11 @@ TEST_CASE("dRRT* as an OMPL planner: parameters, progress properties, status", "
 {
     const Scenario s = crossScenario(2);
     const ObstacleMap map(s.map);
-    std::vector<std::unique_ptr<LatticeRoadmap>> lattices;
-    std::vector<const LatticeRoadmap *> ptrs;
+    Lattices lattices;
     for (const auto &r : s.robots)
-    {
-        lattices.push_back(std::make_unique<LatticeRoadmap>(r, ReferencePath(r.reference), 3.0, 1.5, map, 0.1));
-        ptrs.push_back(lattices.back().get());
-    }
+        lattices.push_back(std::make_shared<const LatticeRoadmap>(r, ReferencePath(r.reference), 3.0, 1.5, map, 0.1));
     auto si = makeCompositeSpaceInformation(s, std::make_shared<ObstacleMap>(s.map));
-    DrrtStar planner(si, ptrs, s.robots);
+    DrrtStar planner(si, lattices, s.robots);
     CHECK(planner.params().hasParam("iterations"));
     CHECK(planner.params().hasParam("goal_bias"));
     CHECK(planner.params().hasParam("fast_waiting"));

@@ -6,26 +6,17 @@
 
 namespace junction::planners
 {
-    std::vector<std::unique_ptr<LatticeRoadmap>> buildLattices(const Scenario &scenario, const ObstacleMap &map,
-                                                               double base, double height, double maxStep)
+    Lattices buildLattices(const Scenario &scenario, const ObstacleMap &map, double base, double height, double maxStep)
     {
-        std::vector<std::unique_ptr<LatticeRoadmap>> lattices;
+        Lattices lattices;
         for (const RobotSpec &robot : scenario.robots)
         {
             if (robot.reference.size() < 2)
                 throw PlanningError("scenario " + scenario.name + ": robot " + robot.id +
                                     " has no reference path to build its lattice on");
-            lattices.push_back(
-                std::make_unique<LatticeRoadmap>(robot, ReferencePath(robot.reference), base, height, map, maxStep));
+            lattices.push_back(std::make_shared<const LatticeRoadmap>(robot, ReferencePath(robot.reference), base,
+                                                                      height, map, maxStep));
         }
         return lattices;
-    }
-
-    std::vector<const LatticeRoadmap *> latticePointers(const std::vector<std::unique_ptr<LatticeRoadmap>> &lattices)
-    {
-        std::vector<const LatticeRoadmap *> out;
-        for (const auto &l : lattices)
-            out.push_back(l.get());
-        return out;
     }
 } // namespace junction::planners

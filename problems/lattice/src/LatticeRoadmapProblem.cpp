@@ -52,12 +52,10 @@ namespace junction::problems
             throw PlanningError("lattice planner: x has " + std::to_string(x.size()) + " values, " +
                                 std::to_string(2 * n) + " expected (b_i, h_i per robot)");
         LatticePlan out;
-        std::vector<const LatticeRoadmap *> roadmaps;
         for (std::size_t i = 0; i < n; ++i)
         {
-            out.roadmaps.push_back(std::make_unique<LatticeRoadmap>(scenario.robots[i], references_[i], x[2 * i],
-                                                                    x[2 * i + 1], map, settings_.maxStep));
-            roadmaps.push_back(out.roadmaps.back().get());
+            out.roadmaps.push_back(std::make_shared<const LatticeRoadmap>(scenario.robots[i], references_[i], x[2 * i],
+                                                                          x[2 * i + 1], map, settings_.maxStep));
             const LatticeRoadmap &r = *out.roadmaps.back();
             out.connected = out.connected && r.costToGo()[r.start()] < LatticeRoadmap::unreachable;
         }
@@ -72,7 +70,7 @@ namespace junction::problems
 
         const auto searchStarted = Clock::now();
         // A lattice starts and ends at its robot's start and goal poses, the problem's.
-        DrrtStar planner(problem_->spaceInformation(), roadmaps, scenario.robots);
+        DrrtStar planner(problem_->spaceInformation(), out.roadmaps, scenario.robots);
         planner.setIterations(settings_.iterations);
         planner.setGoalBias(settings_.goalBias);
         planner.setFastWaiting(settings_.fastWaiting);
@@ -95,7 +93,7 @@ namespace junction::problems
         {
             std::vector<Pose> poses(n);
             for (std::size_t i = 0; i < n; ++i)
-                poses[i] = roadmaps[i]->vertex(v[i]).pose;
+                poses[i] = out.roadmaps[i]->vertex(v[i]).pose;
             out.steps.push_back(std::move(poses));
         }
         const auto validationStarted = Clock::now();

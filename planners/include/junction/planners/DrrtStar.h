@@ -34,9 +34,8 @@ namespace junction::planners
     {
     public:
         /** `si` is the composite space: a CompoundStateSpace whose component i is an SE2 space (or
-            derived) for robot i. The roadmaps and robots outlive the planner. */
-        DrrtStar(const ompl::base::SpaceInformationPtr &si, std::vector<const LatticeRoadmap *> roadmaps,
-                 std::vector<RobotSpec> robots);
+            derived) for robot i; one lattice per robot. */
+        DrrtStar(const ompl::base::SpaceInformationPtr &si, Lattices roadmaps, std::vector<RobotSpec> robots);
         ~DrrtStar() override;
 
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
@@ -186,7 +185,7 @@ namespace junction::planners
         void updateProgress(std::size_t n);
         void extractSolution();
 
-        std::vector<const LatticeRoadmap *> roadmaps_;
+        Lattices roadmaps_;
         std::vector<RobotSpec> robots_;
         std::size_t robotCount_;
         std::vector<RobotGraph> graphs_;

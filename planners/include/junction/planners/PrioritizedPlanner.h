@@ -31,8 +31,7 @@ namespace junction::planners
         };
 
         /** `si` is the composite space (StateSpaces.h); one lattice per scenario robot. */
-        PrioritizedPlanner(const ompl::base::SpaceInformationPtr &si, Scenario scenario,
-                           std::vector<std::unique_ptr<LatticeRoadmap>> lattices);
+        PrioritizedPlanner(const ompl::base::SpaceInformationPtr &si, Scenario scenario, Lattices lattices);
         ~PrioritizedPlanner() override;
 
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
@@ -103,7 +102,7 @@ namespace junction::planners
         bool collides(const FootprintMotion &motion, double t0, double t1, const Reservation &other) const;
 
         Scenario scenario_;
-        std::vector<std::unique_ptr<LatticeRoadmap>> lattices_;
+        Lattices lattices_;
         Order order_ = Order::Scenario;
         double timeStep_ = 0.25;
         double horizon_ = 60.0;

@@ -6,9 +6,6 @@
 #include "junction/planners/scenario/ObstacleMap.h"
 #include "junction/planners/scenario/Scenario.h"
 
-#include <memory>
-#include <vector>
-
 namespace junction::planners
 {
     constexpr double defaultLatticeBase = 3.5;
@@ -17,9 +14,6 @@ namespace junction::planners
     /** G_i of every robot around its reference path with base b and height h; edges are checked on
         the map with resolution maxStep. Throws PlanningError naming the robot when it has
         no reference path. */
-    std::vector<std::unique_ptr<LatticeRoadmap>> buildLattices(const Scenario &scenario, const ObstacleMap &map,
-                                                               double base, double height, double maxStep);
-
-    /** Plain pointers to the roadmaps, in robot order (what DrrtStar takes). */
-    std::vector<const LatticeRoadmap *> latticePointers(const std::vector<std::unique_ptr<LatticeRoadmap>> &lattices);
+    Lattices buildLattices(const Scenario &scenario, const ObstacleMap &map, double base, double height,
+                           double maxStep);
 } // namespace junction::planners

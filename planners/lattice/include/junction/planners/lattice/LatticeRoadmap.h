@@ -9,6 +9,7 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace junction::planners
@@ -166,4 +167,9 @@ namespace junction::planners
         std::size_t droppedEdges_ = 0;
         std::vector<double> costToGo_;
     };
+
+    /** The lattices of a scenario's robots in robot order, the one way every planner, the lattice
+        pipeline and its plans take them: immutable once built, shared by whoever still needs them
+        (a planner searching them, a plan drawing them). */
+    using Lattices = std::vector<std::shared_ptr<const LatticeRoadmap>>;
 } // namespace junction::planners

@@ -33,7 +33,7 @@ namespace junction::problems
     /** Everything one planning run produced; the roadmaps are kept for pictures. */
     struct LatticePlan
     {
-        std::vector<std::unique_ptr<planners::LatticeRoadmap>> roadmaps;
+        planners::Lattices roadmaps;
         /** False when some robot's lattice does not connect its start to its goal. */
         bool connected = true;
         bool solved = false;            // dRRT* returned a path and the validator accepted it

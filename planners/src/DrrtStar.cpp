@@ -27,7 +27,39 @@ namespace junction::planners
                 h = (h ^ v[i]) * 0x100000001b3ULL;
             return h;
         }
+
+        /** OMPL's range suggestion "lo:step:hi" (twenty steps for reals), or "0,1", of a knob. */
+        std::string omplSuggestion(const ParamSpec &spec)
+        {
+            if (spec.type == ParamType::Boolean)
+                return "0,1";
+            if (spec.type == ParamType::Integer)
+                return std::to_string(std::llround(spec.lower)) + ":1:" + std::to_string(std::llround(spec.upper));
+            std::ostringstream out;
+            out << spec.lower << ":" << (spec.upper - spec.lower) / 20.0 << ":" << spec.upper;
+            return out.str();
+        }
+
+        const ParamSpec &knob(const ParamSet &knobs, const std::string &name)
+        {
+            for (const ParamSpec &spec : knobs.specs())
+                if (spec.name == name)
+                    return spec;
+            throw PlanningError("dRRT*: no knob " + name);
+        }
     } // namespace
+
+    ParamSet DrrtStar::parameters()
+    {
+        ParamSet p("dRRT*");
+        p.declareInteger("iterations", 2000, 1, 100000000,
+                         "iteration budget of one solve; each iteration is one expansion attempt");
+        p.declareReal("goal_bias", 0.2, 0.0, 1.0, "probability of a greedy expansion towards the goal");
+        p.declareBoolean("fast_waiting", true, "fast-dRRT: robots in conflict wait instead of dropping the expansion");
+        p.declareReal("max_step", defaultMaxStep, 0.001, 1.0,
+                      "largest displacement of a footprint point between collision-check samples");
+        return p;
+    }
 
     DrrtStar::DrrtStar(const ob::SpaceInformationPtr &si, Lattices roadmaps, std::vector<RobotSpec> robots)
       : ob::Planner(si, "dRRT*")
@@ -45,11 +77,19 @@ namespace junction::planners
         specs_.optimizingPaths = true;
         specs_.directed = true;
         specs_.approximateSolutions = false;
+        const ParamSet knobs = parameters();
+        iterations_ = static_cast<unsigned int>(knobs.integer("iterations"));
+        setGoalBias(knobs.real("goal_bias"));
+        fastWaiting_ = knobs.boolean("fast_waiting");
+        setMaxStep(knobs.real("max_step"));
         declareParam<unsigned int>("iterations", this, &DrrtStar::setIterations, &DrrtStar::getIterations,
-                                   "1:1:100000000");
-        declareParam<double>("goal_bias", this, &DrrtStar::setGoalBias, &DrrtStar::getGoalBias, "0.:.05:1.");
-        declareParam<bool>("fast_waiting", this, &DrrtStar::setFastWaiting, &DrrtStar::getFastWaiting, "0,1");
-        declareParam<double>("max_step", this, &DrrtStar::setMaxStep, &DrrtStar::getMaxStep, "0.001:0.01:1.");
+                                   omplSuggestion(knob(knobs, "iterations")));
+        declareParam<double>("goal_bias", this, &DrrtStar::setGoalBias, &DrrtStar::getGoalBias,
+                             omplSuggestion(knob(knobs, "goal_bias")));
+        declareParam<bool>("fast_waiting", this, &DrrtStar::setFastWaiting, &DrrtStar::getFastWaiting,
+                           omplSuggestion(knob(knobs, "fast_waiting")));
+        declareParam<double>("max_step", this, &DrrtStar::setMaxStep, &DrrtStar::getMaxStep,
+                             omplSuggestion(knob(knobs, "max_step")));
         addPlannerProgressProperty("best cost REAL",
                                    [this]
                                    {
@@ -68,8 +108,9 @@ namespace junction::planners
 
     void DrrtStar::setGoalBias(double bias)
     {
-        if (!(bias >= 0.0 && bias <= 1.0))
-            throw PlanningError("dRRT*: goal_bias must be in [0, 1]");
+        static const ParamSpec range = knob(parameters(), "goal_bias");
+        if (!(bias >= range.lower && bias <= range.upper))
+            throw PlanningError("dRRT*: goal_bias must be " + range.allowed());
         goalBias_ = bias;
     }
 

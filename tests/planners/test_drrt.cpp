@@ -1,10 +1,14 @@
 #include "PlanningFixtures.h"
 #include "junction/framework/Rng.h"
+#include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/DrrtStar.h"
 #include "junction/planners/StateSpaces.h"
+#include "junction/planners/lattice/DefaultLattices.h"
+#include "junction/planners/scenario/PlanningError.h"
 #include "junction/planners/scenario/Validator.h"
 #include "junction/problems/lattice/LatticeRoadmapProblem.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <ompl/base/ProblemDefinition.h>
@@ -135,7 +139,7 @@ TEST_CASE("dRRT* as an OMPL planner: parameters, progress properties, status", "
     Lattices lattices;
     for (const auto &r : s.robots)
         lattices.push_back(std::make_shared<const LatticeRoadmap>(r, ReferencePath(r.reference), 3.0, 1.5, map, 0.1));
-    auto si = makeCompositeSpaceInformation(s, std::make_shared<ObstacleMap>(s.map));
+    auto si = makeCompositeSpaceInformation(s, std::make_shared<ObstacleMap>(s.map), 0.05);
     DrrtStar planner(si, lattices, s.robots);
     CHECK(planner.params().hasParam("iterations"));
     CHECK(planner.params().hasParam("goal_bias"));
@@ -193,4 +197,43 @@ TEST_CASE("the lattice pipeline plans on the scenario's centralized problem", "[
     CHECK(atPoses(a->getStartState(0), startPoses(s)));
     CHECK(a->getGoal() == problem.setup().getProblemDefinition()->getGoal());
     CHECK(a->getGoal()->isSatisfied(problem.goal()));
+}
+
+TEST_CASE("dRRT*'s knobs are declared once: the planner, the pipeline and the lattice problem take them", "[drrt]")
+{
+    const ParamSet knobs = DrrtStar::parameters();
+    const Scenario s = crossScenario(2);
+    const CentralizedProblem problem(s);
+    DrrtStar planner(problem.spaceInformation(),
+                     buildLattices(s, *problem.map(), defaultLatticeBase, defaultLatticeHeight, 0.1), s.robots);
+    CHECK(planner.getIterations() == knobs.integer("iterations"));
+    CHECK(planner.getGoalBias() == knobs.real("goal_bias"));
+    CHECK(planner.getFastWaiting() == knobs.boolean("fast_waiting"));
+    CHECK(planner.getMaxStep() == knobs.real("max_step"));
+    CHECK(knobs.real("max_step") == defaultMaxStep);
+    CHECK(problem.settings().maxStep == defaultMaxStep);
+
+    const ParamSet lattice = LatticeRoadmapProblem::parameters();
+    const LatticePipelineSettings pipeline;
+    for (const ParamSpec &spec : knobs.specs())
+    {
+        INFO(spec.name);
+        CHECK(planner.params().hasParam(spec.name));
+        REQUIRE(lattice.contains(spec.name));
+        const auto &declared = lattice.specs();
+        const auto it =
+            std::find_if(declared.begin(), declared.end(), [&](const ParamSpec &p) { return p.name == spec.name; });
+        CHECK(it->lower == spec.lower);
+        CHECK(it->upper == spec.upper);
+        if (spec.name != "iterations")
+            CHECK(it->defaultValue == spec.defaultValue);
+    }
+    CHECK(lattice.integer("iterations") == pipeline.iterations); // one evaluation's budget
+    CHECK(pipeline.goalBias == knobs.real("goal_bias"));
+    CHECK(pipeline.fastWaiting == knobs.boolean("fast_waiting"));
+    CHECK(pipeline.maxStep == knobs.real("max_step"));
+    CHECK_THROWS_AS(planner.setGoalBias(-0.1), PlanningError);
+    CHECK_THROWS_AS(planner.setMaxStep(0.0), PlanningError);
+    planner.setMaxStep(2.0); // a problem's resolution is taken even outside max_step's range
+    CHECK(planner.getMaxStep() == 2.0);
 }

@@ -21,6 +21,9 @@ namespace ob = ompl::base;
 
 namespace
 {
+    /** A finer resolution than the default (FootprintSweep.h): these tests check the validators near contact. */
+    constexpr double fineStep = 0.05;
+
     /** Three robots on a 20 x 20 map with one block in the middle: collisions are frequent. */
     Scenario crowdedScenario()
     {
@@ -117,7 +120,7 @@ TEST_CASE("ompl layer: validity checkers", "[ompl]")
 {
     const Scenario s = resolveScenario("paper-9");
     auto map = std::make_shared<ObstacleMap>(s.map);
-    auto si = makeCompositeSpaceInformation(s, map);
+    auto si = makeCompositeSpaceInformation(s, map, fineStep);
     ob::ScopedState<> state(si);
     setCompositeStart(s, state.get());
     CHECK(si->isValid(state.get()));
@@ -133,7 +136,7 @@ TEST_CASE("ompl layer: validity checkers", "[ompl]")
     setRobotPose(state.get(), 0, {10.0, 10.0, 0.0});
     CHECK_FALSE(si->isValid(state.get()));
 
-    auto robotSi = makeRobotSpaceInformation(s, 0, map);
+    auto robotSi = makeRobotSpaceInformation(s, 0, map, fineStep);
     ob::ScopedState<ob::SE2StateSpace> one(robotSi);
     setPose(one.get(), s.robots[0].start);
     CHECK(robotSi->isValid(one.get()));
@@ -147,7 +150,7 @@ TEST_CASE("ompl layer: composite motion validator never misses a dense exact col
 {
     const Scenario s = crowdedScenario();
     auto map = std::make_shared<ObstacleMap>(s.map);
-    auto si = makeCompositeSpaceInformation(s, map);
+    auto si = makeCompositeSpaceInformation(s, map, fineStep);
     std::mt19937_64 rng(42);
     ob::ScopedState<> a(si), b(si), last(si);
     int denseCollisions = 0, conservativeRejects = 0, agreedFree = 0;
@@ -204,7 +207,7 @@ TEST_CASE("ompl layer: robot motion validator never misses a dense exact collisi
 {
     const Scenario s = crowdedScenario();
     auto map = std::make_shared<ObstacleMap>(s.map);
-    auto si = makeRobotSpaceInformation(s, 0, map);
+    auto si = makeRobotSpaceInformation(s, 0, map, fineStep);
     std::mt19937_64 rng(7);
     ob::ScopedState<ob::SE2StateSpace> a(si), b(si);
     int collisions = 0;
@@ -218,7 +221,7 @@ TEST_CASE("ompl layer: robot motion validator never misses a dense exact collisi
         collisions += dense;
         if (dense)
             CHECK_FALSE(si->checkMotion(a.get(), b.get()));
-        CHECK(si->checkMotion(a.get(), b.get()) == motionValidOnMap(*map, {from, to, 3.2, 0.8}, defaultMaxStep));
+        CHECK(si->checkMotion(a.get(), b.get()) == motionValidOnMap(*map, {from, to, 3.2, 0.8}, fineStep));
     }
     CHECK(collisions > 500);
 }
@@ -231,23 +234,23 @@ TEST_CASE("ompl layer: grazing motions at clearance just above and below the ste
     {
         const FootprintMotion parked{{30.0, 30.0, 0.0}, {30.0, 30.0, 0.0}, 3.2, 0.8};
         const FootprintMotion passing{{20.0, 30.8 + gap, 0.0}, {40.0, 30.8 + gap, 0.0}, 3.2, 0.8};
-        const bool collides = motionsMayCollide(parked, passing, defaultMaxStep);
+        const bool collides = motionsMayCollide(parked, passing, fineStep);
         INFO("gap " << gap);
-        if (gap > defaultMaxStep)
+        if (gap > fineStep)
             CHECK_FALSE(collides);
         if (gap < 0.0)
             CHECK(collides);
     }
     const FootprintMotion parked{{30.0, 30.0, 0.0}, {30.0, 30.0, 0.0}, 3.2, 0.8};
     const FootprintMotion through{{20.0, 30.5, 0.0}, {40.0, 30.5, 0.0}, 3.2, 0.8};
-    CHECK(motionsMayCollide(parked, through, defaultMaxStep));
+    CHECK(motionsMayCollide(parked, through, fineStep));
 }
 
 TEST_CASE("ompl layer: RRT-Connect on the composite space of paper-1 finds a checked path", "[ompl]")
 {
     const Scenario s = resolveScenario("paper-1");
     auto map = std::make_shared<ObstacleMap>(s.map);
-    auto si = makeCompositeSpaceInformation(s, map);
+    auto si = makeCompositeSpaceInformation(s, map, fineStep);
     ob::ScopedState<> start(si), goal(si);
     setCompositeStart(s, start.get());
     setCompositeGoal(s, goal.get());

@@ -26,6 +26,16 @@ namespace junction::problems
         }
     } // namespace
 
+    LatticePipelineSettings LatticePipelineSettings::fromParams(const ParamSet &params)
+    {
+        LatticePipelineSettings s;
+        s.iterations = static_cast<unsigned int>(params.integer("iterations"));
+        s.goalBias = params.real("goal_bias");
+        s.fastWaiting = params.boolean("fast_waiting");
+        s.maxStep = params.real("max_step");
+        return s;
+    }
+
     LatticePipeline::LatticePipeline(Scenario scenario, LatticePipelineSettings settings)
       : settings_(settings)
     {
@@ -114,11 +124,16 @@ namespace junction::problems
             names.push_back("paper-1"); // resolveScenario then reports where it looked
         const std::string def = std::find(names.begin(), names.end(), "paper-1") != names.end() ? "paper-1" : names[0];
         p.declareChoice("scenario", def, names, "built-in scenario (junction list scenarios)");
-        p.declareInteger("iterations", 500, 1, 100000000, "dRRT* iteration budget of one evaluation");
-        p.declareReal("goal_bias", 0.2, 0.0, 1.0, "probability of a greedy expansion towards the goal");
-        p.declareBoolean("fast_waiting", true, "fast-dRRT: robots in conflict wait instead of dropping the expansion");
-        p.declareReal("max_step", 0.1, 0.001, 1.0,
-                      "largest displacement of a footprint point between collision-check samples");
+        const ParamSet knobs = DrrtStar::parameters();
+        for (ParamSpec spec : knobs.specs())
+        {
+            if (spec.name == "iterations")
+            {
+                spec.defaultValue = std::to_string(LatticePipelineSettings{}.iterations);
+                spec.help = "dRRT* iteration budget of one evaluation";
+            }
+            p.declare(std::move(spec));
+        }
         p.declareReal("b_min", 1.0, 0.05, 1000.0, "lower bound of every lattice base b_i");
         p.declareReal("b_max", 6.0, 0.05, 1000.0, "upper bound of every lattice base b_i");
         p.declareReal("h_min", 0.5, 0.01, 1000.0, "lower bound of every lattice height h_i");
@@ -140,11 +155,7 @@ namespace junction::problems
             throw ParamError(owner + ": b_min must be below b_max");
         if (!(hMin < hMax))
             throw ParamError(owner + ": h_min must be below h_max");
-        LatticePipelineSettings settings;
-        settings.iterations = static_cast<unsigned int>(params.integer("iterations"));
-        settings.goalBias = params.real("goal_bias");
-        settings.fastWaiting = params.boolean("fast_waiting");
-        settings.maxStep = params.real("max_step");
+        const LatticePipelineSettings settings = LatticePipelineSettings::fromParams(params);
         ParamValues values = params.values();
         for (auto &[key, value] : values)
             if (key == "scenario")

@@ -6,6 +6,7 @@
 // projection for the planners that need one. Decisions are explained in docs/comparison.md.
 
 #include "junction/planners/StateSpaces.h"
+#include "junction/planners/scenario/FootprintSweep.h"
 #include "junction/planners/scenario/ObstacleMap.h"
 #include "junction/planners/scenario/Scenario.h"
 #include "junction/planners/scenario/Trajectory.h"
@@ -82,7 +83,7 @@ namespace junction::planners
     struct CentralizedSettings
     {
         /** Resolution of the conservative motion checks (FootprintSweep.h), the same as dRRT*'s. */
-        double maxStep = 0.1;
+        double maxStep = defaultMaxStep;
         /** Per-robot goal tolerance of RobotwiseGoal; paths are completed to the exact goals. */
         double goalTolerance = 0.1;
         /** Robots in the default projection (the first ones in scenario order). */

@@ -4,6 +4,7 @@
 // fast-dRRT (Mangette, Tokekar, ICRA 2020). Searches the tensor product of the robots' lattice
 // roadmaps implicitly; details and interpretations in docs/planning.md.
 
+#include "junction/framework/Params.h"
 #include "junction/framework/Rng.h"
 #include "junction/planners/SeededPlanner.h"
 #include "junction/planners/lattice/CompositeConflicts.h"
@@ -33,6 +34,11 @@ namespace junction::planners
     class DrrtStar : public ompl::base::Planner, public planners::SeededPlanner
     {
     public:
+        /** dRRT*'s knobs, the one declaration of their defaults, ranges and help: the planner's OMPL
+            parameters and its initial values are made from it, the lattice problem offers it.
+            iterations (default 2000), goal_bias (0.2), fast_waiting (true), max_step (defaultMaxStep). */
+        static ParamSet parameters();
+
         /** `si` is the composite space: a CompoundStateSpace whose component i is an SE2 space (or
             derived) for robot i; one lattice per robot. */
         DrrtStar(const ompl::base::SpaceInformationPtr &si, Lattices roadmaps, std::vector<RobotSpec> robots);
@@ -68,7 +74,8 @@ namespace junction::planners
             return fastWaiting_;
         }
         /** Resolution of the conservative robot-robot test: no footprint point moves more than this
-            between two samples, and each footprint grows by at most half of it. */
+            between two samples, and each footprint grows by at most half of it. Any positive value:
+            a benchmark hands dRRT* its problem's resolution, which may lie outside max_step's range. */
         void setMaxStep(double maxStep);
         double getMaxStep() const
         {
@@ -192,10 +199,10 @@ namespace junction::planners
         std::vector<RobotMotionTable> tables_;
         std::unique_ptr<CompositeConflicts> conflicts_;
 
-        unsigned int iterations_ = 2000;
-        double goalBias_ = 0.2;
-        bool fastWaiting_ = true;
-        double maxStep_ = 0.1;
+        unsigned int iterations_ = 0; // the knobs, set from parameters()
+        double goalBias_ = 0.0;
+        bool fastWaiting_ = false;
+        double maxStep_ = 0.0;
         std::uint64_t seed_ = 1;
 
         // The tree: node n's composite vertex is vertices_[n * N, (n + 1) * N).

@@ -106,7 +106,7 @@ namespace junction::planners
         Order order_ = Order::Scenario;
         double timeStep_ = 0.25;
         double horizon_ = 60.0;
-        double maxStep_ = 0.1;
+        double maxStep_ = defaultMaxStep;
 
         std::vector<std::size_t> priorities_;
         std::vector<RobotTrajectory> trajectories_;

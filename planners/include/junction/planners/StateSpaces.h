@@ -16,8 +16,6 @@ namespace junction::planners
 
     /** OMPL's SE(2) distance is |dxy| + headingWeight * |dtheta|; 0.5 is OMPL's default. */
     constexpr double defaultHeadingWeight = 0.5;
-    /** Largest displacement of any footprint point between two samples of a motion check. */
-    constexpr double defaultMaxStep = 0.05;
 
     /** SE(2) space of one robot with bounds [0, W] x [0, H], named after the robot. */
     std::shared_ptr<ompl::base::SE2StateSpace> makeRobotSpace(const MapSpec &map, const std::string &name,
@@ -38,17 +36,16 @@ namespace junction::planners
     /** Every robot of the composite state at its pose, in order. */
     void setCompositePoses(ompl::base::State *composite, const std::vector<Pose> &poses);
 
-    /** One robot against the map: MapValidityChecker and MapMotionValidator installed,
-        setup() done. */
+    /** One robot against the map: MapValidityChecker and MapMotionValidator installed (maxStep: the
+        resolution of its motion checks, FootprintSweep.h), setup() done. */
     ompl::base::SpaceInformationPtr makeRobotSpaceInformation(const Scenario &scenario, std::size_t robot,
-                                                              std::shared_ptr<const ObstacleMap> map,
-                                                              double maxStep = defaultMaxStep,
+                                                              std::shared_ptr<const ObstacleMap> map, double maxStep,
                                                               double headingWeight = defaultHeadingWeight);
 
     /** All robots: CompositeValidityChecker and CompositeMotionValidator installed, setup() done. */
     ompl::base::SpaceInformationPtr makeCompositeSpaceInformation(const Scenario &scenario,
                                                                   std::shared_ptr<const ObstacleMap> map,
-                                                                  double maxStep = defaultMaxStep,
+                                                                  double maxStep,
                                                                   double headingWeight = defaultHeadingWeight);
 
     /** The composite state with every robot at its start (or goal). */

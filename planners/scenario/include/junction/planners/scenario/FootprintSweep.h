@@ -18,6 +18,10 @@ namespace junction::planners
 {
     class ObstacleMap;
 
+    /** The resolution maxStep of the conservative checks wherever none is given: the centralized
+        problem, the lattices, dRRT*, prioritized planning and the lattice problem's max_step. */
+    constexpr double defaultMaxStep = 0.1;
+
     /** Centre on the segment, heading along the shorter arc; t in [0, 1]. */
     Pose poseOnMotion(const Pose &from, const Pose &to, double t);
 

@@ -20,14 +20,19 @@
 
 namespace junction::problems
 {
+    /** dRRT*'s knobs for one evaluation: DrrtStar::parameters()'s defaults, but a budget of 500
+        iterations (the lattice problem's default). */
     struct LatticePipelineSettings
     {
         unsigned int iterations = 500; // dRRT* iteration budget per evaluation
-        double goalBias = 0.2;
-        bool fastWaiting = true;
+        double goalBias = planners::DrrtStar::parameters().real("goal_bias");
+        bool fastWaiting = planners::DrrtStar::parameters().boolean("fast_waiting");
         /** Resolution of the conservative checks: largest displacement of a footprint point
             between two samples, for robot-map edge checks and robot-robot steps alike. */
-        double maxStep = 0.1;
+        double maxStep = planners::DrrtStar::parameters().real("max_step");
+
+        /** From the values of DrrtStar::parameters() (or of a ParamSet that includes them). */
+        static LatticePipelineSettings fromParams(const ParamSet &params);
     };
 
     /** Everything one planning run produced; the roadmaps are kept for pictures. */

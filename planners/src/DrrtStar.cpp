@@ -1,5 +1,6 @@
 #include "junction/planners/DrrtStar.h"
 
+#include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/StateSpaces.h"
 #include "junction/planners/scenario/PlanningError.h"
 
@@ -7,8 +8,6 @@
 #include <cmath>
 #include <functional>
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <sstream>
 #include <stdexcept>
@@ -21,18 +20,6 @@ namespace junction::planners
     {
         constexpr double costTolerance = 1e-9;
 
-        const ob::SE2StateSpace::StateType &robotState(const ob::State *state, std::size_t i)
-        {
-            return *state->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(static_cast<unsigned int>(i));
-        }
-
-        bool samePose(const ob::SE2StateSpace::StateType &s, const Pose &p)
-        {
-            constexpr double tol = 1e-6;
-            return std::abs(s.getX() - p.x) <= tol && std::abs(s.getY() - p.y) <= tol &&
-                   std::abs(angleDifference(s.getYaw(), p.theta)) <= tol;
-        }
-
         std::uint64_t hashVertex(const std::uint32_t *v, std::size_t n)
         {
             std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -40,10 +27,41 @@ namespace junction::planners
                 h = (h ^ v[i]) * 0x100000001b3ULL;
             return h;
         }
+
+        /** OMPL's range suggestion "lo:step:hi" (twenty steps for reals), or "0,1", of a knob. */
+        std::string omplSuggestion(const ParamSpec &spec)
+        {
+            if (spec.type == ParamType::Boolean)
+                return "0,1";
+            if (spec.type == ParamType::Integer)
+                return std::to_string(std::llround(spec.lower)) + ":1:" + std::to_string(std::llround(spec.upper));
+            std::ostringstream out;
+            out << spec.lower << ":" << (spec.upper - spec.lower) / 20.0 << ":" << spec.upper;
+            return out.str();
+        }
+
+        const ParamSpec &knob(const ParamSet &knobs, const std::string &name)
+        {
+            for (const ParamSpec &spec : knobs.specs())
+                if (spec.name == name)
+                    return spec;
+            throw PlanningError("dRRT*: no knob " + name);
+        }
     } // namespace
 
-    DrrtStar::DrrtStar(const ob::SpaceInformationPtr &si, std::vector<const LatticeRoadmap *> roadmaps,
-                       std::vector<RobotSpec> robots)
+    ParamSet DrrtStar::parameters()
+    {
+        ParamSet p("dRRT*");
+        p.declareInteger("iterations", 2000, 1, 100000000,
+                         "iteration budget of one solve; each iteration is one expansion attempt");
+        p.declareReal("goal_bias", 0.2, 0.0, 1.0, "probability of a greedy expansion towards the goal");
+        p.declareBoolean("fast_waiting", true, "fast-dRRT: robots in conflict wait instead of dropping the expansion");
+        p.declareReal("max_step", defaultMaxStep, 0.001, 1.0,
+                      "largest displacement of a footprint point between collision-check samples");
+        return p;
+    }
+
+    DrrtStar::DrrtStar(const ob::SpaceInformationPtr &si, Lattices roadmaps, std::vector<RobotSpec> robots)
       : ob::Planner(si, "dRRT*")
       , roadmaps_(std::move(roadmaps))
       , robots_(std::move(robots))
@@ -59,11 +77,19 @@ namespace junction::planners
         specs_.optimizingPaths = true;
         specs_.directed = true;
         specs_.approximateSolutions = false;
+        const ParamSet knobs = parameters();
+        iterations_ = static_cast<unsigned int>(knobs.integer("iterations"));
+        setGoalBias(knobs.real("goal_bias"));
+        fastWaiting_ = knobs.boolean("fast_waiting");
+        setMaxStep(knobs.real("max_step"));
         declareParam<unsigned int>("iterations", this, &DrrtStar::setIterations, &DrrtStar::getIterations,
-                                   "1:1:100000000");
-        declareParam<double>("goal_bias", this, &DrrtStar::setGoalBias, &DrrtStar::getGoalBias, "0.:.05:1.");
-        declareParam<bool>("fast_waiting", this, &DrrtStar::setFastWaiting, &DrrtStar::getFastWaiting, "0,1");
-        declareParam<double>("max_step", this, &DrrtStar::setMaxStep, &DrrtStar::getMaxStep, "0.001:0.01:1.");
+                                   omplSuggestion(knob(knobs, "iterations")));
+        declareParam<double>("goal_bias", this, &DrrtStar::setGoalBias, &DrrtStar::getGoalBias,
+                             omplSuggestion(knob(knobs, "goal_bias")));
+        declareParam<bool>("fast_waiting", this, &DrrtStar::setFastWaiting, &DrrtStar::getFastWaiting,
+                           omplSuggestion(knob(knobs, "fast_waiting")));
+        declareParam<double>("max_step", this, &DrrtStar::setMaxStep, &DrrtStar::getMaxStep,
+                             omplSuggestion(knob(knobs, "max_step")));
         addPlannerProgressProperty("best cost REAL",
                                    [this]
                                    {
@@ -82,8 +108,9 @@ namespace junction::planners
 
     void DrrtStar::setGoalBias(double bias)
     {
-        if (!(bias >= 0.0 && bias <= 1.0))
-            throw PlanningError("dRRT*: goal_bias must be in [0, 1]");
+        static const ParamSpec range = knob(parameters(), "goal_bias");
+        if (!(bias >= range.lower && bias <= range.upper))
+            throw PlanningError("dRRT*: goal_bias must be " + range.allowed());
         goalBias_ = bias;
     }
 
@@ -634,24 +661,15 @@ namespace junction::planners
     ob::PlannerStatus DrrtStar::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
-        const ob::State *start = pis_.nextStart();
-        if (start == nullptr)
-            return ob::PlannerStatus::INVALID_START;
-        for (std::size_t i = 0; i < robotCount_; ++i)
-            if (!samePose(robotState(start, i), roadmaps_[i]->vertex(roadmaps_[i]->start()).pose))
-            {
-                OMPL_ERROR("%s: the start of robot %zu is not its lattice start", getName().c_str(), i);
-                return ob::PlannerStatus::INVALID_START;
-            }
-        const auto *goal = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
-        if (goal == nullptr)
-            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-        for (std::size_t i = 0; i < robotCount_; ++i)
-            if (!samePose(robotState(goal->getState(), i), roadmaps_[i]->vertex(roadmaps_[i]->goal()).pose))
-            {
-                OMPL_ERROR("%s: the goal of robot %zu is not its lattice goal", getName().c_str(), i);
-                return ob::PlannerStatus::INVALID_GOAL;
-            }
+        // A lattice starts and ends at its robot's start and goal poses (LatticeRoadmap.h).
+        std::vector<Pose> starts, goals;
+        for (const auto &r : roadmaps_)
+        {
+            starts.push_back(r->vertex(r->start()).pose);
+            goals.push_back(r->vertex(r->goal()).pose);
+        }
+        if (const auto refused = checkScenarioEnds(*this, pis_.nextStart(), starts, goals))
+            return *refused;
 
         resetTree();
         if (!conflicts_)

@@ -2,17 +2,13 @@
 
 #include "junction/framework/Rng.h"
 #include "junction/planners/ReferencePlanner.h"
-#include "junction/planners/StateSpaces.h"
 #include "junction/planners/scenario/PlanningError.h"
 
 #include <algorithm>
 #include <bit>
 #include <chrono>
 #include <cmath>
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <stdexcept>
 
 namespace junction::problems
@@ -30,16 +26,26 @@ namespace junction::problems
         }
     } // namespace
 
-    LatticePipeline::LatticePipeline(Scenario scenario, LatticePipelineSettings settings)
-      : scenario_(std::move(scenario))
-      , settings_(settings)
+    LatticePipelineSettings LatticePipelineSettings::fromParams(const ParamSet &params)
     {
-        if (scenario_.robots.empty())
-            throw PlanningError("lattice planner: scenario " + scenario_.name + " has no robots");
-        for (const RobotSpec &robot : scenario_.robots)
+        LatticePipelineSettings s;
+        s.iterations = static_cast<unsigned int>(params.integer("iterations"));
+        s.goalBias = params.real("goal_bias");
+        s.fastWaiting = params.boolean("fast_waiting");
+        s.maxStep = params.real("max_step");
+        return s;
+    }
+
+    LatticePipeline::LatticePipeline(Scenario scenario, LatticePipelineSettings settings)
+      : settings_(settings)
+    {
+        if (scenario.robots.empty())
+            throw PlanningError("lattice planner: scenario " + scenario.name + " has no robots");
+        for (const RobotSpec &robot : scenario.robots)
             references_.emplace_back(referenceOf(robot));
-        map_ = std::make_shared<ObstacleMap>(scenario_.map);
-        si_ = makeCompositeSpaceInformation(scenario_, map_, settings_.maxStep);
+        CentralizedSettings problem;
+        problem.maxStep = settings_.maxStep;
+        problem_ = std::make_unique<CentralizedProblem>(std::move(scenario), problem);
     }
 
     LatticePipeline::~LatticePipeline() = default;
@@ -49,17 +55,17 @@ namespace junction::problems
         using Clock = std::chrono::steady_clock;
         const auto started = Clock::now();
         auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-        const std::size_t n = scenario_.robots.size();
+        const Scenario &scenario = problem_->scenario();
+        const ObstacleMap &map = *problem_->map();
+        const std::size_t n = scenario.robots.size();
         if (x.size() != 2 * n)
             throw PlanningError("lattice planner: x has " + std::to_string(x.size()) + " values, " +
                                 std::to_string(2 * n) + " expected (b_i, h_i per robot)");
         LatticePlan out;
-        std::vector<const LatticeRoadmap *> roadmaps;
         for (std::size_t i = 0; i < n; ++i)
         {
-            out.roadmaps.push_back(std::make_unique<LatticeRoadmap>(scenario_.robots[i], references_[i], x[2 * i],
-                                                                    x[2 * i + 1], *map_, settings_.maxStep));
-            roadmaps.push_back(out.roadmaps.back().get());
+            out.roadmaps.push_back(std::make_shared<const LatticeRoadmap>(scenario.robots[i], references_[i], x[2 * i],
+                                                                          x[2 * i + 1], map, settings_.maxStep));
             const LatticeRoadmap &r = *out.roadmaps.back();
             out.connected = out.connected && r.costToGo()[r.start()] < LatticeRoadmap::unreachable;
         }
@@ -73,25 +79,14 @@ namespace junction::problems
             return finish();
 
         const auto searchStarted = Clock::now();
-        std::vector<Pose> starts, goals;
-        for (const auto *r : roadmaps)
-        {
-            starts.push_back(r->vertex(r->start()).pose);
-            goals.push_back(r->vertex(r->goal()).pose);
-        }
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
-        ob::ScopedState<> start(si_), goal(si_);
-        setCompositePoses(start.get(), starts);
-        setCompositePoses(goal.get(), goals);
-        pdef->setStartAndGoalStates(start, goal);
-
-        DrrtStar planner(si_, roadmaps, scenario_.robots);
+        // A lattice starts and ends at its robot's start and goal poses, the problem's.
+        DrrtStar planner(problem_->spaceInformation(), out.roadmaps, scenario.robots);
         planner.setIterations(settings_.iterations);
         planner.setGoalBias(settings_.goalBias);
         planner.setFastWaiting(settings_.fastWaiting);
         planner.setMaxStep(settings_.maxStep);
         planner.setSeed(seed);
-        planner.setProblemDefinition(pdef);
+        planner.setProblemDefinition(problem_->newProblemDefinition());
         planner.setup();
         const ob::PlannerStatus status = planner.solve(ob::plannerNonTerminatingCondition());
         out.iterations = planner.iterationsDone();
@@ -108,12 +103,12 @@ namespace junction::problems
         {
             std::vector<Pose> poses(n);
             for (std::size_t i = 0; i < n; ++i)
-                poses[i] = roadmaps[i]->vertex(v[i]).pose;
+                poses[i] = out.roadmaps[i]->vertex(v[i]).pose;
             out.steps.push_back(std::move(poses));
         }
         const auto validationStarted = Clock::now();
-        out.trajectories = buildTrajectories(scenario_.robots, out.steps);
-        out.validation = validateTrajectories(scenario_, out.trajectories);
+        out.trajectories = buildTrajectories(scenario.robots, out.steps);
+        out.validation = validateTrajectories(scenario, out.trajectories);
         out.validationSeconds = since(validationStarted);
         out.solved = out.validation.valid;
         for (const RobotTrajectory &t : out.trajectories)
@@ -129,11 +124,16 @@ namespace junction::problems
             names.push_back("paper-1"); // resolveScenario then reports where it looked
         const std::string def = std::find(names.begin(), names.end(), "paper-1") != names.end() ? "paper-1" : names[0];
         p.declareChoice("scenario", def, names, "built-in scenario (junction list scenarios)");
-        p.declareInteger("iterations", 500, 1, 100000000, "dRRT* iteration budget of one evaluation");
-        p.declareReal("goal_bias", 0.2, 0.0, 1.0, "probability of a greedy expansion towards the goal");
-        p.declareBoolean("fast_waiting", true, "fast-dRRT: robots in conflict wait instead of dropping the expansion");
-        p.declareReal("max_step", 0.1, 0.001, 1.0,
-                      "largest displacement of a footprint point between collision-check samples");
+        const ParamSet knobs = DrrtStar::parameters();
+        for (ParamSpec spec : knobs.specs())
+        {
+            if (spec.name == "iterations")
+            {
+                spec.defaultValue = std::to_string(LatticePipelineSettings{}.iterations);
+                spec.help = "dRRT* iteration budget of one evaluation";
+            }
+            p.declare(std::move(spec));
+        }
         p.declareReal("b_min", 1.0, 0.05, 1000.0, "lower bound of every lattice base b_i");
         p.declareReal("b_max", 6.0, 0.05, 1000.0, "upper bound of every lattice base b_i");
         p.declareReal("h_min", 0.5, 0.01, 1000.0, "lower bound of every lattice height h_i");
@@ -155,11 +155,7 @@ namespace junction::problems
             throw ParamError(owner + ": b_min must be below b_max");
         if (!(hMin < hMax))
             throw ParamError(owner + ": h_min must be below h_max");
-        LatticePipelineSettings settings;
-        settings.iterations = static_cast<unsigned int>(params.integer("iterations"));
-        settings.goalBias = params.real("goal_bias");
-        settings.fastWaiting = params.boolean("fast_waiting");
-        settings.maxStep = params.real("max_step");
+        const LatticePipelineSettings settings = LatticePipelineSettings::fromParams(params);
         ParamValues values = params.values();
         for (auto &[key, value] : values)
             if (key == "scenario")

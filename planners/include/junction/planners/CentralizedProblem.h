@@ -6,17 +6,20 @@
 // projection for the planners that need one. Decisions are explained in docs/comparison.md.
 
 #include "junction/planners/StateSpaces.h"
+#include "junction/planners/scenario/FootprintSweep.h"
 #include "junction/planners/scenario/ObstacleMap.h"
 #include "junction/planners/scenario/Scenario.h"
 #include "junction/planners/scenario/Trajectory.h"
 #include "junction/planners/scenario/Validator.h"
 
 #include <memory>
+#include <ompl/base/Planner.h>
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,7 +83,7 @@ namespace junction::planners
     struct CentralizedSettings
     {
         /** Resolution of the conservative motion checks (FootprintSweep.h), the same as dRRT*'s. */
-        double maxStep = 0.1;
+        double maxStep = defaultMaxStep;
         /** Per-robot goal tolerance of RobotwiseGoal; paths are completed to the exact goals. */
         double goalTolerance = 0.1;
         /** Robots in the default projection (the first ones in scenario order). */
@@ -124,6 +127,9 @@ namespace junction::planners
         {
             return goal_->get();
         }
+        /** A new problem definition with the setup's start, goal and objective, for a planner that
+            must not share the setup's (LatticePipeline::plan runs concurrently on one problem). */
+        ompl::base::ProblemDefinitionPtr newProblemDefinition() const;
 
     private:
         Scenario scenario_;
@@ -136,6 +142,15 @@ namespace junction::planners
 
     /** True when every robot of the composite state is at the pose within 1e-6 (position and radians). */
     bool atPoses(const ompl::base::State *composite, const std::vector<Pose> &poses);
+
+    /** The first check of every planner of a scenario (dRRT*, PP, OptimizerPlanner): its start state
+        (`start`, the planner's next start, may be null) has every robot at `starts`, and every robot at
+        `goals` satisfies the planner's goal. Returns the status to give up with (INVALID_START or
+        INVALID_GOAL, logged with the planner's name), or nothing when both hold. */
+    std::optional<ompl::base::PlannerStatus> checkScenarioEnds(const ompl::base::Planner &planner,
+                                                               const ompl::base::State *start,
+                                                               const std::vector<Pose> &starts,
+                                                               const std::vector<Pose> &goals);
 
     /** The composite path through the given poses. */
     ompl::geometric::PathGeometric compositePath(const ompl::base::SpaceInformationPtr &si,

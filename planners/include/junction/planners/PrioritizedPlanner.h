@@ -31,8 +31,7 @@ namespace junction::planners
         };
 
         /** `si` is the composite space (StateSpaces.h); one lattice per scenario robot. */
-        PrioritizedPlanner(const ompl::base::SpaceInformationPtr &si, Scenario scenario,
-                           std::vector<std::unique_ptr<LatticeRoadmap>> lattices);
+        PrioritizedPlanner(const ompl::base::SpaceInformationPtr &si, Scenario scenario, Lattices lattices);
         ~PrioritizedPlanner() override;
 
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
@@ -103,11 +102,11 @@ namespace junction::planners
         bool collides(const FootprintMotion &motion, double t0, double t1, const Reservation &other) const;
 
         Scenario scenario_;
-        std::vector<std::unique_ptr<LatticeRoadmap>> lattices_;
+        Lattices lattices_;
         Order order_ = Order::Scenario;
         double timeStep_ = 0.25;
         double horizon_ = 60.0;
-        double maxStep_ = 0.1;
+        double maxStep_ = defaultMaxStep;
 
         std::vector<std::size_t> priorities_;
         std::vector<RobotTrajectory> trajectories_;

@@ -5,6 +5,7 @@
 #include "junction/framework/Params.h"
 #include "junction/framework/Problem.h"
 #include "junction/framework/Registry.h"
+#include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/DrrtStar.h"
 #include "junction/planners/lattice/LatticeRoadmap.h"
 #include "junction/planners/scenario/ObstacleMap.h"
@@ -17,27 +18,27 @@
 #include <span>
 #include <vector>
 
-namespace ompl::base
-{
-    class SpaceInformation;
-}
-
 namespace junction::problems
 {
+    /** dRRT*'s knobs for one evaluation: DrrtStar::parameters()'s defaults, but a budget of 500
+        iterations (the lattice problem's default). */
     struct LatticePipelineSettings
     {
         unsigned int iterations = 500; // dRRT* iteration budget per evaluation
-        double goalBias = 0.2;
-        bool fastWaiting = true;
+        double goalBias = planners::DrrtStar::parameters().real("goal_bias");
+        bool fastWaiting = planners::DrrtStar::parameters().boolean("fast_waiting");
         /** Resolution of the conservative checks: largest displacement of a footprint point
             between two samples, for robot-map edge checks and robot-robot steps alike. */
-        double maxStep = 0.1;
+        double maxStep = planners::DrrtStar::parameters().real("max_step");
+
+        /** From the values of DrrtStar::parameters() (or of a ParamSet that includes them). */
+        static LatticePipelineSettings fromParams(const ParamSet &params);
     };
 
     /** Everything one planning run produced; the roadmaps are kept for pictures. */
     struct LatticePlan
     {
-        std::vector<std::unique_ptr<planners::LatticeRoadmap>> roadmaps;
+        planners::Lattices roadmaps;
         /** False when some robot's lattice does not connect its start to its goal. */
         bool connected = true;
         bool solved = false;            // dRRT* returned a path and the validator accepted it
@@ -66,7 +67,12 @@ namespace junction::problems
 
         const planners::Scenario &scenario() const
         {
-            return scenario_;
+            return problem_->scenario();
+        }
+        /** The OMPL problem of the scenario that dRRT* plans on. */
+        const planners::CentralizedProblem &problem() const
+        {
+            return *problem_;
         }
         const LatticePipelineSettings &settings() const
         {
@@ -80,11 +86,9 @@ namespace junction::problems
         LatticePlan plan(std::span<const double> x, std::uint64_t seed) const;
 
     private:
-        planners::Scenario scenario_;
         LatticePipelineSettings settings_;
         std::vector<planners::ReferencePath> references_;
-        std::shared_ptr<const planners::ObstacleMap> map_;
-        std::shared_ptr<ompl::base::SpaceInformation> si_;
+        std::unique_ptr<planners::CentralizedProblem> problem_;
     };
 
     /** The registry problem `lattice`: f(x) = sum_i L(P_i) when dRRT* finds a solution that the

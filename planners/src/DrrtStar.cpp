@@ -119,19 +119,21 @@ namespace junction::planners
         if (!(maxStep > 0.0))
             throw PlanningError("dRRT*: max_step must be positive");
         maxStep_ = maxStep;
-        conflicts_.reset();
+        if (roadmap_)
+            roadmap_->setMaxStep(maxStep); // drops the conflict cache
     }
 
     const CompositeConflicts::Stats &DrrtStar::conflictStats() const
     {
         static const CompositeConflicts::Stats none;
-        return conflicts_ ? conflicts_->stats() : none;
+        return roadmap_ ? roadmap_->conflictStats() : none;
     }
 
     void DrrtStar::setup()
     {
         ob::Planner::setup();
-        buildGraphs();
+        if (!roadmap_) // the lattices do not change; the conflict cache is kept across solves
+            roadmap_ = std::make_unique<CompositeRoadmap>(roadmaps_, robots_, maxStep_);
     }
 
     void DrrtStar::clear()
@@ -150,8 +152,8 @@ namespace junction::planners
         children_.clear();
         index_.clear();
         byVertex_.assign(robotCount_, {});
-        for (std::size_t i = 0; i < robotCount_ && i < graphs_.size(); ++i)
-            byVertex_[i].assign(graphs_[i].position.size(), {});
+        for (std::size_t i = 0; i < robotCount_ && roadmap_; ++i)
+            byVertex_[i].assign(graph(i).position.size(), {});
         goalNode_ = -1;
         firstSolutionIteration_ = 0;
         firstSolutionCost_ = std::numeric_limits<double>::infinity();
@@ -159,127 +161,6 @@ namespace junction::planners
         bestCost_ = std::numeric_limits<double>::infinity();
         iterationsDone_ = 0;
         progress_ = {};
-    }
-
-    void DrrtStar::buildGraphs()
-    {
-        graphs_.assign(robotCount_, {});
-        tables_.clear();
-        for (std::size_t i = 0; i < robotCount_; ++i)
-        {
-            const LatticeRoadmap &roadmap = *roadmaps_[i];
-            const LatticeGraph &g = roadmap.graph();
-            RobotGraph &rg = graphs_[i];
-            const std::size_t nv = roadmap.numVertices();
-            rg.firstOut.assign(nv + 1, 0);
-            rg.out.clear();
-            rg.out.reserve(roadmap.numEdges());
-            rg.position.resize(nv);
-            rg.station.resize(nv);
-            rg.remainingArc.resize(nv);
-            rg.costToGo = roadmap.costToGo();
-            rg.lo = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-            rg.hi = {-rg.lo.x, -rg.lo.y};
-            const double length = robots_[i].length;
-            const double width = robots_[i].width;
-            RobotMotionTable table;
-            table.reach = halfDiagonal(length, width);
-            table.motions.resize(roadmap.numEdges() + nv);
-            for (std::size_t v = 0; v < nv; ++v)
-            {
-                const LatticeVertex &lv = g[v];
-                rg.position[v] = {lv.pose.x, lv.pose.y};
-                rg.station[v] = lv.station;
-                rg.remainingArc[v] = roadmap.pathLength() - lv.arc;
-                rg.lo = {std::min(rg.lo.x, lv.pose.x), std::min(rg.lo.y, lv.pose.y)};
-                rg.hi = {std::max(rg.hi.x, lv.pose.x), std::max(rg.hi.y, lv.pose.y)};
-                rg.firstOut[v] = static_cast<std::uint32_t>(rg.out.size());
-                for (const auto &e : boost::make_iterator_range(boost::out_edges(v, g)))
-                {
-                    const auto w = boost::target(e, g);
-                    rg.out.push_back({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(g[e].id), g[e].length});
-                    table.motions[g[e].id] = {lv.pose, g[w].pose, length, width};
-                }
-                table.motions[roadmap.numEdges() + v] = {lv.pose, lv.pose, length, width};
-            }
-            rg.firstOut[nv] = static_cast<std::uint32_t>(rg.out.size());
-            rg.firstIn.assign(nv + 1, 0);
-            rg.in.clear();
-            for (std::size_t v = 0; v < nv; ++v)
-            {
-                rg.firstIn[v] = static_cast<std::uint32_t>(rg.in.size());
-                for (const auto &e : boost::make_iterator_range(boost::in_edges(v, g)))
-                    rg.in.push_back(static_cast<std::uint32_t>(boost::source(e, g)));
-            }
-            rg.firstIn[nv] = static_cast<std::uint32_t>(rg.in.size());
-            rg.start = static_cast<std::uint32_t>(roadmap.start());
-            rg.goal = static_cast<std::uint32_t>(roadmap.goal());
-            rg.waitBase = static_cast<std::uint32_t>(roadmap.numEdges());
-            tables_.push_back(std::move(table));
-        }
-    }
-
-    bool DrrtStar::motionBetween(std::size_t i, std::uint32_t u, std::uint32_t v, std::uint32_t &motion,
-                                 double &length) const
-    {
-        const RobotGraph &rg = graphs_[i];
-        if (u == v)
-        {
-            motion = rg.waitBase + u;
-            length = 0.0;
-            return true;
-        }
-        for (std::uint32_t k = rg.firstOut[u]; k < rg.firstOut[u + 1]; ++k)
-            if (rg.out[k].target == v)
-            {
-                motion = rg.out[k].motion;
-                length = rg.out[k].length;
-                return true;
-            }
-        return false;
-    }
-
-    bool DrrtStar::adjacent(const std::uint32_t *from, const std::uint32_t *to) const
-    {
-        bool moves = false;
-        for (std::size_t i = 0; i < robotCount_; ++i)
-        {
-            if (from[i] == to[i])
-                continue;
-            // Edges raise the station by 1 to 3: a cheap reject before scanning the out-edges.
-            const int ds = graphs_[i].station[to[i]] - graphs_[i].station[from[i]];
-            if (ds < 1 || ds > 3)
-                return false;
-            std::uint32_t motion;
-            double length;
-            if (!motionBetween(i, from[i], to[i], motion, length))
-                return false;
-            moves = true;
-        }
-        return moves;
-    }
-
-    double DrrtStar::stepCost(const std::uint32_t *from, const std::uint32_t *to,
-                              std::vector<std::uint32_t> &motions) const
-    {
-        double cost = 0.0;
-        for (std::size_t i = 0; i < robotCount_; ++i)
-        {
-            double length;
-            if (!motionBetween(i, from[i], to[i], motions[i], length))
-                return -1.0;
-            cost += length;
-        }
-        return cost;
-    }
-
-    bool DrrtStar::stepFree(const std::vector<std::uint32_t> &motions)
-    {
-        for (std::size_t i = 0; i < robotCount_; ++i)
-            for (std::size_t j = i + 1; j < robotCount_; ++j)
-                if (conflicts_->conflict(i, motions[i], j, motions[j]))
-                    return false;
-        return true;
     }
 
     void DrrtStar::computeGoalDependencies()
@@ -291,13 +172,13 @@ namespace junction::planners
         {
             std::vector<std::uint32_t> path;
             std::vector<std::uint32_t> at(robotCount_), next(robotCount_);
-            at[i] = graphs_[i].start;
-            while (at[i] != graphs_[i].goal)
+            at[i] = graph(i).start;
+            while (at[i] != graph(i).goal)
             {
                 greedyTargets(at.data(), next); // only robot i's entry is used
                 std::uint32_t motion;
                 double length;
-                if (next[i] == at[i] || !motionBetween(i, at[i], next[i], motion, length))
+                if (next[i] == at[i] || !roadmap_->motionBetween(i, at[i], next[i], motion, length))
                     break;
                 path.push_back(motion);
                 at[i] = next[i];
@@ -305,7 +186,7 @@ namespace junction::planners
             for (std::size_t j = 0; j < robotCount_; ++j)
                 if (j != i)
                     for (std::uint32_t motion : path)
-                        if (conflicts_->conflict(i, motion, j, graphs_[j].waitBase + graphs_[j].goal))
+                        if (roadmap_->conflict(i, motion, j, roadmap_->waitMotion(j, graph(j).goal)))
                         {
                             mustPrecede_[j].push_back(static_cast<std::uint32_t>(i));
                             break;
@@ -350,7 +231,7 @@ namespace junction::planners
     bool DrrtStar::resolveConflicts(const std::uint32_t *from, std::vector<std::uint32_t> &to, bool sidestep)
     {
         std::vector<std::uint32_t> motions(robotCount_);
-        if (stepCost(from, to.data(), motions) < 0.0)
+        if (roadmap_->stepCost(from, to.data(), motions) < 0.0)
             return false;
         // A robot that loses a conflict (the lower priority of two moving robots, or the moving one
         // against a standing one) takes its next-best edge towards the goal when sidestepping,
@@ -363,7 +244,7 @@ namespace junction::planners
             for (std::size_t i = 0; i < robotCount_ && loser == robotCount_; ++i)
                 for (std::size_t j = i + 1; j < robotCount_; ++j)
                 {
-                    if (!conflicts_->conflict(i, motions[i], j, motions[j]))
+                    if (!roadmap_->conflict(i, motions[i], j, motions[j]))
                         continue;
                     const bool iMoves = to[i] != from[i];
                     const bool jMoves = to[j] != from[j];
@@ -374,7 +255,7 @@ namespace junction::planners
                 }
             if (loser == robotCount_)
                 break;
-            const RobotGraph &rg = graphs_[loser];
+            const RobotGraph &rg = graph(loser);
             const std::uint32_t u = from[loser];
             auto &options = alternatives[loser];
             if (sidestep && !listed[loser])
@@ -395,7 +276,7 @@ namespace junction::planners
             else
             {
                 to[loser] = u;
-                motions[loser] = rg.waitBase + u;
+                motions[loser] = roadmap_->waitMotion(loser, u);
             }
         }
         for (std::size_t i = 0; i < robotCount_; ++i)
@@ -409,7 +290,7 @@ namespace junction::planners
         // Each robot takes the first edge of a shortest path to its goal; at the goal it waits.
         for (std::size_t i = 0; i < robotCount_; ++i)
         {
-            const RobotGraph &rg = graphs_[i];
+            const RobotGraph &rg = graph(i);
             const std::uint32_t u = from[i];
             to[i] = u;
             double best = LatticeRoadmap::unreachable;
@@ -432,7 +313,7 @@ namespace junction::planners
     {
         for (std::size_t i = 0; i < robotCount_; ++i)
         {
-            const RobotGraph &rg = graphs_[i];
+            const RobotGraph &rg = graph(i);
             const std::uint32_t u = from[i];
             const Vec2 p = rg.position[u];
             const Vec2 d{sample[i].x - p.x, sample[i].y - p.y};
@@ -482,10 +363,7 @@ namespace junction::planners
 
     double DrrtStar::heuristic(const std::uint32_t *v) const
     {
-        double h = 0.0;
-        for (std::size_t i = 0; i < robotCount_; ++i)
-            h += graphs_[i].costToGo[v[i]];
-        return h;
+        return roadmap_->costToGo(v);
     }
 
     int DrrtStar::findNode(const std::uint32_t *v) const
@@ -504,8 +382,8 @@ namespace junction::planners
         double toGoal = 0.0; // squared composite distance to the goal, as nearest() measures it
         for (std::size_t i = 0; i < robotCount_; ++i)
         {
-            const Vec2 p = graphs_[i].position[v[i]];
-            const Vec2 g = graphs_[i].position[graphs_[i].goal];
+            const Vec2 p = graph(i).position[v[i]];
+            const Vec2 g = graph(i).position[graph(i).goal];
             positions_.push_back(p);
             toGoal += (p.x - g.x) * (p.x - g.x) + (p.y - g.y) * (p.y - g.y);
         }
@@ -550,9 +428,9 @@ namespace junction::planners
         DrrtProgress p;
         for (std::size_t i = 0; i < robotCount_; ++i)
         {
-            p.robotsAtGoal += v[i] == graphs_[i].goal ? 1 : 0;
-            p.remainingArc += graphs_[i].remainingArc[v[i]];
-            p.remainingCostToGo += graphs_[i].costToGo[v[i]];
+            p.robotsAtGoal += v[i] == graph(i).goal ? 1 : 0;
+            p.remainingArc += graph(i).remainingArc[v[i]];
+            p.remainingCostToGo += graph(i).costToGo[v[i]];
         }
         if (n == 0 || p.remainingArc < progress_.remainingArc)
         {
@@ -568,7 +446,7 @@ namespace junction::planners
         std::size_t best = robotCount_, bestCount = std::numeric_limits<std::size_t>::max();
         for (std::size_t r = 0; r < robotCount_ && bestCount > 0; ++r)
         {
-            const RobotGraph &rg = graphs_[r];
+            const RobotGraph &rg = graph(r);
             std::size_t count = byVertex_[r][v[r]].size();
             if (predecessors)
                 for (std::uint32_t k = rg.firstIn[v[r]]; k < rg.firstIn[v[r] + 1] && count < bestCount; ++k)
@@ -582,7 +460,7 @@ namespace junction::planners
                 best = r;
             }
         }
-        const RobotGraph &rg = graphs_[best];
+        const RobotGraph &rg = graph(best);
         for (std::uint32_t n : byVertex_[best][v[best]])
             visit(n);
         if (predecessors)
@@ -602,23 +480,23 @@ namespace junction::planners
             return -1;
         // Choose parent: the cheapest tree neighbour with a free step; the source's step is free.
         const int existing = findNode(to.data());
-        double newCost = cost_[source] + stepCost(node(source), to.data(), motions_);
+        double newCost = cost_[source] + roadmap_->stepCost(node(source), to.data(), motions_);
         std::size_t bestParent = source;
         candidates_.clear();
         forNeighbours(to.data(), true,
                       [&](std::uint32_t n)
                       {
-                          if (n == source || static_cast<int>(n) == existing || !adjacent(node(n), to.data()))
+                          if (n == source || static_cast<int>(n) == existing || !roadmap_->adjacent(node(n), to.data()))
                               return;
-                          const double c = cost_[n] + stepCost(node(n), to.data(), motions_);
+                          const double c = cost_[n] + roadmap_->stepCost(node(n), to.data(), motions_);
                           if (c < newCost - costTolerance)
                               candidates_.emplace_back(c, n);
                       });
         std::sort(candidates_.begin(), candidates_.end());
         for (const auto &[c, n] : candidates_)
         {
-            stepCost(node(n), to.data(), motions_);
-            if (stepFree(motions_))
+            roadmap_->stepCost(node(n), to.data(), motions_);
+            if (roadmap_->stepFree(motions_))
             {
                 newCost = c;
                 bestParent = n;
@@ -646,13 +524,13 @@ namespace junction::planners
         forNeighbours(node(added), false,
                       [&](std::uint32_t n)
                       {
-                          if (n != added && adjacent(node(added), node(n)))
+                          if (n != added && roadmap_->adjacent(node(added), node(n)))
                               candidates_.emplace_back(0.0, n);
                       });
         for (const auto &[unused, n] : candidates_)
         {
-            const double c = cost_[added] + stepCost(node(added), node(n), motions_);
-            if (c < cost_[n] - costTolerance && stepFree(motions_))
+            const double c = cost_[added] + roadmap_->stepCost(node(added), node(n), motions_);
+            if (c < cost_[n] - costTolerance && roadmap_->stepFree(motions_))
                 reparent(n, added, c);
         }
         return static_cast<int>(added);
@@ -672,16 +550,14 @@ namespace junction::planners
             return *refused;
 
         resetTree();
-        if (!conflicts_)
-            conflicts_ = std::make_unique<CompositeConflicts>(tables_, maxStep_);
         Rng rng(seed_);
         rng_ = &rng;
 
         CompositeVertex root(robotCount_), goalVertex(robotCount_);
         for (std::size_t i = 0; i < robotCount_; ++i)
         {
-            root[i] = graphs_[i].start;
-            goalVertex[i] = graphs_[i].goal;
+            root[i] = graph(i).start;
+            goalVertex[i] = graph(i).goal;
         }
         computeGoalDependencies();
         lowerBound_ = heuristic(root.data());
@@ -715,8 +591,7 @@ namespace junction::planners
             else
             {
                 for (std::size_t i = 0; i < robotCount_; ++i)
-                    sample[i] = {rng.uniform(graphs_[i].lo.x, graphs_[i].hi.x),
-                                 rng.uniform(graphs_[i].lo.y, graphs_[i].hi.y)};
+                    sample[i] = {rng.uniform(graph(i).lo.x, graph(i).hi.x), rng.uniform(graph(i).lo.y, graph(i).hi.y)};
                 source = nearest(sample);
                 drawPriority();
                 greedy = false;
@@ -728,9 +603,9 @@ namespace junction::planners
                 greedyTargets(from.data(), to);
                 // Do not park on a goal that a robot still to arrive has to pass.
                 for (std::size_t j = 0; j < robotCount_; ++j)
-                    if (to[j] == graphs_[j].goal && from[j] != to[j])
+                    if (to[j] == graph(j).goal && from[j] != to[j])
                         for (std::uint32_t i : mustPrecede_[j])
-                            if (from[i] != graphs_[i].goal)
+                            if (from[i] != graph(i).goal)
                                 to[j] = from[j];
             }
             else
@@ -741,7 +616,7 @@ namespace junction::planners
                     continue;
             }
             else if (std::equal(to.begin(), to.end(), from.begin()) ||
-                     stepCost(from.data(), to.data(), motions_) < 0.0 || !stepFree(motions_))
+                     roadmap_->stepCost(from.data(), to.data(), motions_) < 0.0 || !roadmap_->stepFree(motions_))
                 continue;
             const int added = connect(source, to);
             if (added < 0)

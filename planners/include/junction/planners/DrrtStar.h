@@ -8,6 +8,7 @@
 #include "junction/framework/Rng.h"
 #include "junction/planners/SeededPlanner.h"
 #include "junction/planners/lattice/CompositeConflicts.h"
+#include "junction/planners/lattice/CompositeRoadmap.h"
 #include "junction/planners/lattice/LatticeRoadmap.h"
 
 #include <atomic>
@@ -130,40 +131,14 @@ namespace junction::planners
         const CompositeConflicts::Stats &conflictStats() const;
 
     private:
-        struct OutMotion
-        {
-            std::uint32_t target;
-            std::uint32_t motion;
-            double length;
-        };
+        using RobotGraph = CompositeRoadmap::RobotGraph;
+        using OutMotion = CompositeRoadmap::OutMotion;
 
-        /** Flat per-robot copy of the roadmap for the inner loops. */
-        struct RobotGraph
+        const RobotGraph &graph(std::size_t i) const
         {
-            std::vector<std::uint32_t> firstOut; // CSR offsets, size V + 1
-            std::vector<OutMotion> out;
-            std::vector<std::uint32_t> firstIn;
-            std::vector<std::uint32_t> in; // sources of the in-edges
-            std::vector<Vec2> position;
-            std::vector<double> costToGo;
-            std::vector<double> remainingArc;
-            std::vector<int> station;
-            std::uint32_t start = 0;
-            std::uint32_t goal = 0;
-            std::uint32_t waitBase = 0; // motion id of waiting at v is waitBase + v
-            Vec2 lo, hi;                // bounding box of the vertices, for sampling
-        };
-
-        void buildGraphs();
+            return roadmap_->graph(i);
+        }
         void resetTree();
-        /** Motion of robot i from u to v (v == u: wait) and its length; false when no such edge. */
-        bool motionBetween(std::size_t i, std::uint32_t u, std::uint32_t v, std::uint32_t &motion,
-                           double &length) const;
-        /** True when every robot can go from `from` to `to` in one composite step. */
-        bool adjacent(const std::uint32_t *from, const std::uint32_t *to) const;
-        /** Cost of the step, or -1 when some robot has no such edge. */
-        double stepCost(const std::uint32_t *from, const std::uint32_t *to, std::vector<std::uint32_t> &motions) const;
-        bool stepFree(const std::vector<std::uint32_t> &motions);
         /** fast-dRRT: while two robots' motions conflict, the one of lower priority (or the moving
             one against a standing one) waits, or with `sidestep` first tries its next-best edges
             towards the goal; false when nothing is left moving. */
@@ -195,9 +170,7 @@ namespace junction::planners
         Lattices roadmaps_;
         std::vector<RobotSpec> robots_;
         std::size_t robotCount_;
-        std::vector<RobotGraph> graphs_;
-        std::vector<RobotMotionTable> tables_;
-        std::unique_ptr<CompositeConflicts> conflicts_;
+        std::unique_ptr<CompositeRoadmap> roadmap_; // made by setup()
 
         unsigned int iterations_ = 0; // the knobs, set from parameters()
         double goalBias_ = 0.0;

@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 
 using namespace junction::planners;
-using namespace junction::planners::test;
+using namespace junction::test;
 
 TEST_CASE("composite roadmap: per-robot graphs, motions, steps and their conflicts", "[composite]")
 {

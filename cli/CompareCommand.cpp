@@ -26,7 +26,7 @@ namespace junction::cli
             std::string out;
             std::uint64_t seed = 1;
             bool simplify = false;
-            double maxStep = 0.1;
+            double maxStep = planners::defaultMaxStep;
             double goalTolerance = 0.1;
             double memory = 4096.0;
             bool listPlanners = false;
@@ -55,7 +55,7 @@ namespace junction::cli
                 << o.seed;
             if (o.simplify)
                 out << " --simplify";
-            if (o.maxStep != 0.1)
+            if (o.maxStep != planners::defaultMaxStep)
                 out << " --max-step " << o.maxStep;
             if (o.goalTolerance != 0.1)
                 out << " --goal-tolerance " << o.goalTolerance;

@@ -1,5 +1,7 @@
 #include "junction/planners/CentralizedProblem.h"
 
+#include "junction/planners/MotionValidators.h"
+#include "junction/planners/ValidityCheckers.h"
 #include "junction/planners/scenario/PlanningError.h"
 
 #include <cmath>
@@ -11,6 +13,31 @@ namespace junction::planners
 {
     namespace ob = ompl::base;
     namespace og = ompl::geometric;
+
+    ob::SpaceInformationPtr makeRobotSpaceInformation(const Scenario &scenario, std::size_t robot,
+                                                      std::shared_ptr<const ObstacleMap> map, double maxStep,
+                                                      double headingWeight)
+    {
+        const RobotSpec &r = scenario.robots.at(robot);
+        auto si = std::make_shared<ob::SpaceInformation>(makeRobotSpace(scenario.map, "robot-" + r.id, headingWeight));
+        const Footprint footprint{r.length, r.width};
+        si->setStateValidityChecker(std::make_shared<MapValidityChecker>(si.get(), map, footprint));
+        si->setMotionValidator(std::make_shared<MapMotionValidator>(si.get(), map, footprint, maxStep));
+        si->setup();
+        return si;
+    }
+
+    ob::SpaceInformationPtr makeCompositeSpaceInformation(const Scenario &scenario,
+                                                          std::shared_ptr<const ObstacleMap> map, double maxStep,
+                                                          double headingWeight)
+    {
+        auto si = std::make_shared<ob::SpaceInformation>(makeCompositeSpace(scenario, headingWeight));
+        si->setStateValidityChecker(std::make_shared<CompositeValidityChecker>(si.get(), map, footprints(scenario)));
+        si->setMotionValidator(
+            std::make_shared<CompositeMotionValidator>(si.get(), map, footprints(scenario), maxStep));
+        si->setup();
+        return si;
+    }
 
     RobotwiseGoal::RobotwiseGoal(const ob::SpaceInformationPtr &si, const Scenario &scenario, double tolerance)
       : ob::GoalState(si)

@@ -1,6 +1,7 @@
 // OMPL layer: robot and composite spaces, validity checkers, and motion validators that never miss a
 // collision a dense exact check finds.
 
+#include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/MotionValidators.h"
 #include "junction/planners/StateSpaces.h"
 #include "junction/planners/ValidityCheckers.h"

@@ -25,6 +25,18 @@
 
 namespace junction::planners
 {
+    /** One robot against the map: MapValidityChecker and MapMotionValidator installed (maxStep: the
+        resolution of its motion checks, FootprintSweep.h), setup() done. */
+    ompl::base::SpaceInformationPtr makeRobotSpaceInformation(const Scenario &scenario, std::size_t robot,
+                                                              std::shared_ptr<const ObstacleMap> map, double maxStep,
+                                                              double headingWeight = defaultHeadingWeight);
+
+    /** All robots: CompositeValidityChecker and CompositeMotionValidator installed, setup() done. */
+    ompl::base::SpaceInformationPtr makeCompositeSpaceInformation(const Scenario &scenario,
+                                                                  std::shared_ptr<const ObstacleMap> map,
+                                                                  double maxStep,
+                                                                  double headingWeight = defaultHeadingWeight);
+
     /** The composite goal: satisfied when every robot is within `tolerance` of its goal pose in its
         own SE(2) metric (|dxy| + heading weight * |dtheta|). It derives from GoalState, so planners
         that want one goal state (dRRT*, prioritized planning) get the exact composite goal, and goal

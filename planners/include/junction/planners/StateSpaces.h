@@ -1,6 +1,7 @@
 #pragma once
-// OMPL state spaces of a scenario: one SE(2) space per robot (bounds = the map) and their compound,
-// plus configured SpaceInformation objects with Junction's validity checkers and motion validators.
+// OMPL state spaces of a scenario: one SE(2) space per robot (bounds = the map), their compound, and
+// poses in and out of their states. The space informations with Junction's checkers installed are
+// made in CentralizedProblem.h (the checkers include this header, so this one does not include them).
 
 #include "junction/planners/scenario/Geometry.h"
 #include "junction/planners/scenario/Scenario.h"
@@ -35,18 +36,6 @@ namespace junction::planners
     std::vector<Pose> robotPoses(const ompl::base::State *composite, std::size_t robotCount);
     /** Every robot of the composite state at its pose, in order. */
     void setCompositePoses(ompl::base::State *composite, const std::vector<Pose> &poses);
-
-    /** One robot against the map: MapValidityChecker and MapMotionValidator installed (maxStep: the
-        resolution of its motion checks, FootprintSweep.h), setup() done. */
-    ompl::base::SpaceInformationPtr makeRobotSpaceInformation(const Scenario &scenario, std::size_t robot,
-                                                              std::shared_ptr<const ObstacleMap> map, double maxStep,
-                                                              double headingWeight = defaultHeadingWeight);
-
-    /** All robots: CompositeValidityChecker and CompositeMotionValidator installed, setup() done. */
-    ompl::base::SpaceInformationPtr makeCompositeSpaceInformation(const Scenario &scenario,
-                                                                  std::shared_ptr<const ObstacleMap> map,
-                                                                  double maxStep,
-                                                                  double headingWeight = defaultHeadingWeight);
 
     /** The composite state with every robot at its start (or goal). */
     void setCompositeStart(const Scenario &scenario, ompl::base::State *composite);

@@ -31,15 +31,6 @@ namespace
         }
         return out;
     }
-
-    std::vector<std::string> lines(const std::string &path)
-    {
-        std::vector<std::string> out;
-        std::ifstream in(path);
-        for (std::string line; std::getline(in, line);)
-            out.push_back(line);
-        return out;
-    }
 } // namespace
 
 TEST_CASE("bench runs as a resumable study and renders its tables from the records", "[cli][bench]")
@@ -56,7 +47,7 @@ TEST_CASE("bench runs as a resumable study and renders its tables from the recor
 
     // 6 functions x 3 optimizers x 3 runs, run k with optimizer seed k on instance k.
     const std::string results = dir + "/records/results.jsonl";
-    const auto records = lines(results);
+    const auto records = junction::test::fileLines(results);
     REQUIRE(records.size() == 54);
     for (const auto &line : records)
     {
@@ -74,7 +65,7 @@ TEST_CASE("bench runs as a resumable study and renders its tables from the recor
     REQUIRE(again.exitCode == 0);
     CHECK(again.out.find("54 of the 54 runs were already recorded") != std::string::npos);
     CHECK(tables(again.out) == tables(fresh.out));
-    CHECK(lines(results).size() == 54);
+    CHECK(junction::test::fileLines(results).size() == 54);
 
     // A bench stopped after 20 runs (and half a line) finishes the rest with the same tables.
     std::string kept;
@@ -86,7 +77,7 @@ TEST_CASE("bench runs as a resumable study and renders its tables from the recor
     REQUIRE(resumed.exitCode == 0);
     CHECK(resumed.out.find("20 of the 54 runs were already recorded") != std::string::npos);
     CHECK(tables(resumed.out) == tables(fresh.out));
-    CHECK(lines(results).size() == 54);
+    CHECK(junction::test::fileLines(results).size() == 54);
 
     // Without --results the records go to a temporary folder; the tables do not change.
     const auto temporary = runJunction(kBench);

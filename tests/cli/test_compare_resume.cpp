@@ -5,52 +5,19 @@
 
 #include <catch2/catch.hpp>
 #include <chrono>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
+using junction::test::fileLines;
 using junction::test::runJunction;
 using junction::test::slurp;
-
-extern char **environ;
-
-namespace
-{
-    std::vector<std::string> lines(const std::string &path)
-    {
-        std::ifstream in(path);
-        std::vector<std::string> out;
-        for (std::string line; std::getline(in, line);)
-            out.push_back(line);
-        return out;
-    }
-
-    pid_t spawnJunction(std::vector<std::string> args)
-    {
-        const std::string junction = std::string(JUNCTION_BINARY_DIR) + "/cli/junction";
-        args.insert(args.begin(), junction);
-        std::vector<char *> argv;
-        for (auto &a : args)
-            argv.push_back(a.data());
-        argv.push_back(nullptr);
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-        pid_t pid = 0;
-        const int rc = posix_spawn(&pid, junction.c_str(), &actions, nullptr, argv.data(), environ);
-        posix_spawn_file_actions_destroy(&actions);
-        REQUIRE(rc == 0);
-        return pid;
-    }
-} // namespace
+using junction::test::spawnJunction;
 
 TEST_CASE("junction compare killed after its first run resumes without losing or repeating a run", "[cli][compare]")
 {
@@ -62,13 +29,13 @@ TEST_CASE("junction compare killed after its first run resumes without losing or
                                            "0.5",     "--runs",     "2",       "--out",      dir};
     const pid_t pid = spawnJunction(args);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (lines(results).empty() && std::chrono::steady_clock::now() < deadline)
+    while (fileLines(results).empty() && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
     ::kill(pid, SIGKILL);
     int status = 0;
     REQUIRE(::waitpid(pid, &status, 0) == pid);
     REQUIRE(WIFSIGNALED(status));
-    const std::size_t saved = lines(results).size();
+    const std::size_t saved = fileLines(results).size();
     REQUIRE(saved >= 1);
     CHECK(saved < 4);
 
@@ -77,13 +44,13 @@ TEST_CASE("junction compare killed after its first run resumes without losing or
     REQUIRE(r.exitCode == 0);
     CHECK(r.out.find("resumed: " + std::to_string(saved) + " of 4 runs") != std::string::npos);
     std::set<std::string> keys;
-    for (const std::string &line : lines(results))
+    for (const std::string &line : fileLines(results))
     {
         const auto j = nlohmann::json::parse(line);
         CHECK(keys.insert(j.at("planner").get<std::string>() + "#" + std::to_string(j.at("run").get<int>())).second);
     }
     CHECK(keys == std::set<std::string>{"RRTstar#0", "RRTstar#1", "PP#0", "PP#1"});
-    const std::vector<std::string> csv = lines(dir + "/runs.csv");
+    const std::vector<std::string> csv = fileLines(dir + "/runs.csv");
     REQUIRE(csv.size() == 5);
     CHECK(csv[1].rfind("paper-1,2,RRTstar,0,", 0) == 0);
     CHECK(csv[2].rfind("paper-1,2,RRTstar,1,", 0) == 0);
@@ -104,7 +71,7 @@ TEST_CASE("junction compare resumes from a records file cut inside a record, and
     const std::string whole = root + "/whole", cut = root + "/cut";
     const std::string args = "compare --scenario paper-1 --planners 'dRRT*,PP' --time 0.5 --runs 2 --out ";
     REQUIRE(runJunction(args + whole).exitCode == 0);
-    const std::vector<std::string> records = lines(whole + "/results.jsonl");
+    const std::vector<std::string> records = fileLines(whole + "/results.jsonl");
     REQUIRE(records.size() == 4);
 
     // Killed while it wrote its third record: two complete lines and half of one.
@@ -118,7 +85,7 @@ TEST_CASE("junction compare resumes from a records file cut inside a record, and
     INFO(resumed.err);
     REQUIRE(resumed.exitCode == 0);
     CHECK(resumed.out.find("resumed: 2 of 4 runs") != std::string::npos);
-    const std::vector<std::string> after = lines(cut + "/results.jsonl");
+    const std::vector<std::string> after = fileLines(cut + "/results.jsonl");
     REQUIRE(after.size() == 4);
     CHECK(after[0] == records[0]); // kept as they were
     CHECK(after[1] == records[1]);
@@ -131,7 +98,7 @@ TEST_CASE("junction compare resumes from a records file cut inside a record, and
         CHECK(j.at("sum_path_length").get<double>() == Approx(72.0));
     }
     CHECK(keys == std::set<std::string>{"dRRT*#0", "dRRT*#1", "PP#0", "PP#1"});
-    const std::vector<std::string> csv = lines(cut + "/runs.csv");
+    const std::vector<std::string> csv = fileLines(cut + "/runs.csv");
     REQUIRE(csv.size() == 5);
     CHECK(csv[1].rfind("paper-1,2,dRRT*,0,Exact solution,1,1,", 0) == 0);
     CHECK(csv[2].rfind("paper-1,2,dRRT*,1,Exact solution,1,1,", 0) == 0);
@@ -145,11 +112,11 @@ TEST_CASE("junction compare resumes from a records file cut inside a record, and
         runJunction("compare --scenario paper-1 --planners 'dRRT*,PP,RRTConnect' --time 0.5 --runs 3 --out " + cut);
     REQUIRE(extended.exitCode == 0);
     CHECK(extended.out.find("resumed: 4 of 9 runs") != std::string::npos);
-    CHECK(lines(cut + "/results.jsonl").size() == 9);
-    CHECK(lines(cut + "/runs.csv").size() == 10);
+    CHECK(fileLines(cut + "/results.jsonl").size() == 9);
+    CHECK(fileLines(cut + "/runs.csv").size() == 10);
     // Dropping a planner is refused, and nothing is rewritten.
     const auto dropped = runJunction("compare --scenario paper-1 --planners PP --time 0.5 --runs 3 --out " + cut);
     CHECK(dropped.exitCode == 1);
     CHECK(dropped.err.find("is not a cell of this comparison") != std::string::npos);
-    CHECK(lines(cut + "/runs.csv").size() == 10);
+    CHECK(fileLines(cut + "/runs.csv").size() == 10);
 }

@@ -1,5 +1,6 @@
 // The generic cell runner on a client that is not an optimizer study, and the study's run-index
 // seeding, instance parameter and per-problem budgets that `junction bench optimizers` relies on.
+#include "CommandRunner.h"
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/study/CellRunner.h"
@@ -41,15 +42,6 @@ namespace
         };
         return job;
     }
-
-    std::vector<std::string> lines(const std::string &path)
-    {
-        std::vector<std::string> out;
-        std::ifstream in(path);
-        for (std::string line; std::getline(in, line);)
-            out.push_back(line);
-        return out;
-    }
 } // namespace
 
 TEST_CASE("the cell runner writes one line per cell and resumes by cell key", "[studies][cells]")
@@ -76,7 +68,7 @@ TEST_CASE("the cell runner writes one line per cell and resumes by cell key", "[
     CHECK(last.cellsDone == 4);
     CHECK(last.workTotal == 1 + 3 + 4 + 6);
     CHECK(last.workDone == last.workTotal);
-    const auto written = lines(resultsFilePath(folder));
+    const auto written = junction::test::fileLines(resultsFilePath(folder));
     CHECK(written.size() == 6);
     CHECK(std::set<std::string>(written.begin(), written.end()).count("{\"cell\":\"c5\",\"square\":25}") == 1);
 

@@ -1,15 +1,14 @@
 // Kills `junction study` with SIGKILL while it writes results, restarts it, and checks that the
 // final results equal those of an uninterrupted run: nothing lost, nothing duplicated.
+#include "CommandRunner.h"
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/study/StudyRunner.h"
 
 #include <catch2/catch.hpp>
 #include <chrono>
-#include <fcntl.h>
 #include <fstream>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -17,44 +16,18 @@
 using namespace junction;
 using namespace junction::test;
 
-extern char **environ;
-
 namespace
 {
     const std::string kJunction = std::string(JUNCTION_BINARY_DIR) + "/cli/junction";
 
     pid_t spawnStudy(const std::string &studyFile, const std::string &output, const std::string &jobs)
     {
-        std::vector<std::string> args = {kJunction, "study", studyFile, "--output", output, "--jobs", jobs};
-        std::vector<char *> argv;
-        for (auto &a : args)
-            argv.push_back(a.data());
-        argv.push_back(nullptr);
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-        pid_t pid = 0;
-        const int rc = posix_spawn(&pid, kJunction.c_str(), &actions, nullptr, argv.data(), environ);
-        posix_spawn_file_actions_destroy(&actions);
-        REQUIRE(rc == 0);
-        return pid;
-    }
-
-    int waitExit(pid_t pid)
-    {
-        int status = 0;
-        REQUIRE(::waitpid(pid, &status, 0) == pid);
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+        return test::spawnJunction({"study", studyFile, "--output", output, "--jobs", jobs});
     }
 
     std::size_t countLines(const std::string &path)
     {
-        std::ifstream in(path);
-        std::size_t n = 0;
-        for (std::string line; std::getline(in, line);)
-            ++n;
-        return n;
+        return test::fileLines(path).size();
     }
 
     /** SIGKILLs the study once the results file has at least `lines` lines; false if it finished first. */
@@ -66,7 +39,7 @@ namespace
             if (countLines(results) >= lines)
             {
                 ::kill(pid, SIGKILL);
-                return waitExit(pid) == -SIGKILL;
+                return test::waitExit(pid) == -SIGKILL;
             }
             int status = 0;
             if (::waitpid(pid, &status, WNOHANG) == pid)
@@ -74,7 +47,7 @@ namespace
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
         }
         ::kill(pid, SIGKILL);
-        waitExit(pid);
+        test::waitExit(pid);
         FAIL("the study wrote no results within 60 s");
         return false;
     }
@@ -90,7 +63,7 @@ TEST_CASE("a study killed with SIGKILL and restarted loses and duplicates no run
                               "optimizers: [random-search]\nruns: 30\nbudget: 10000\nseed: 11\n");
     const std::string killed = dir.file("killed"), reference = dir.file("reference");
 
-    REQUIRE(waitExit(spawnStudy(file, reference, "1")) == 0);
+    REQUIRE(test::waitExit(spawnStudy(file, reference, "1")) == 0);
     const auto expected = canonicalRecords(resultsFilePath(reference));
     REQUIRE(expected.size() == 90);
 
@@ -105,7 +78,7 @@ TEST_CASE("a study killed with SIGKILL and restarted loses and duplicates no run
     const std::size_t beforeRestart = readResults(resultsFilePath(killed)).records.size();
     CHECK(beforeRestart < 90);
 
-    REQUIRE(waitExit(spawnStudy(file, killed, "2")) == 0);
+    REQUIRE(test::waitExit(spawnStudy(file, killed, "2")) == 0);
     CHECK(countLines(resultsFilePath(killed)) == 90);
     CHECK(canonicalRecords(resultsFilePath(killed)) == expected);
 }
@@ -121,8 +94,8 @@ TEST_CASE("two studies cannot write to one folder at once", "[studies][kill]")
     const pid_t first = spawnStudy(file, out, "1");
     while (countLines(resultsFilePath(out)) < 1)
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    const int second = waitExit(spawnStudy(file, out, "1"));
+    const int second = test::waitExit(spawnStudy(file, out, "1"));
     ::kill(first, SIGKILL);
-    waitExit(first);
+    test::waitExit(first);
     CHECK(second == 1);
 }

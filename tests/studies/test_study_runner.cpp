@@ -1,3 +1,4 @@
+#include "CommandRunner.h"
 #include "StudyTesting.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/study/StudyRunner.h"
@@ -40,15 +41,6 @@ namespace
         options.jobs = jobs;
         options.output = folder;
         return runStudy(s, r.problems, r.optimizers, options);
-    }
-
-    std::vector<std::string> lines(const std::string &path)
-    {
-        std::vector<std::string> out;
-        std::ifstream in(path);
-        for (std::string line; std::getline(in, line);)
-            out.push_back(line);
-        return out;
     }
 } // namespace
 
@@ -117,7 +109,7 @@ TEST_CASE("a restarted study skips finished runs and repairs a cut last line", "
 
     // Keep 10 complete records and half of the 11th, as a kill during a write would leave them.
     const std::string path = resultsFilePath(dir.file("part"));
-    const auto all = lines(resultsFilePath(dir.file("full")));
+    const auto all = junction::test::fileLines(resultsFilePath(dir.file("full")));
     std::string text;
     for (std::size_t i = 0; i < 10; ++i)
         text += all[i] + "\n";
@@ -129,12 +121,12 @@ TEST_CASE("a restarted study skips finished runs and repairs a cut last line", "
     CHECK(resumed.skipped == 10);
     CHECK(resumed.completed == 14);
     CHECK(canonicalRecords(path) == expected);
-    CHECK(lines(path).size() == 24);
+    CHECK(junction::test::fileLines(path).size() == 24);
 
     const StudySummary again = run(r, s, dir.file("part"), 2);
     CHECK(again.completed == 0);
     CHECK(again.skipped == 24);
-    CHECK(lines(path).size() == 24);
+    CHECK(junction::test::fileLines(path).size() == 24);
 }
 
 TEST_CASE("more runs extend a study; a changed study is refused", "[studies][runner]")

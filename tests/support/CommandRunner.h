@@ -1,11 +1,19 @@
 #pragma once
-// Runs the built junction binary in a shell and captures exit code, stdout and stderr.
+// Runs the built junction binary: in a shell, capturing exit code, stdout and stderr; or spawned in
+// the background (for tests that kill it mid-run).
 
 #include <cstdio>
+#include <fcntl.h>
 #include <fstream>
+#include <spawn.h>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+extern char **environ;
 
 namespace junction::test
 {
@@ -40,5 +48,45 @@ namespace junction::test
         std::remove((base + ".out").c_str());
         std::remove((base + ".err").c_str());
         return r;
+    }
+
+    /** Starts junction with `args` (no shell), stdout and stderr to /dev/null; returns its pid. */
+    inline pid_t spawnJunction(std::vector<std::string> args)
+    {
+        const std::string junction = std::string(JUNCTION_BINARY_DIR) + "/cli/junction";
+        args.insert(args.begin(), junction);
+        std::vector<char *> argv;
+        for (auto &a : args)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+        pid_t pid = 0;
+        const int rc = posix_spawn(&pid, junction.c_str(), &actions, nullptr, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&actions);
+        if (rc != 0)
+            throw std::runtime_error("cannot spawn " + junction);
+        return pid;
+    }
+
+    /** Waits for the process: its exit code, or minus the signal that ended it. */
+    inline int waitExit(pid_t pid)
+    {
+        int status = 0;
+        if (::waitpid(pid, &status, 0) != pid)
+            throw std::runtime_error("waitpid failed");
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    }
+
+    /** The lines of a file (none when it is missing). */
+    inline std::vector<std::string> fileLines(const std::string &path)
+    {
+        std::ifstream in(path);
+        std::vector<std::string> out;
+        for (std::string line; std::getline(in, line);)
+            out.push_back(line);
+        return out;
     }
 } // namespace junction::test

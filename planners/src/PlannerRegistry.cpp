@@ -109,7 +109,9 @@ namespace junction::planners
 
             static ParamSet parameters()
             {
-                return omplParameters(P(schemaSpace()).params());
+                // Read once: every create() and listing asks for the schema.
+                static const ParamSet params = omplParameters(P(schemaSpace()).params());
+                return params;
             }
 
             ob::PlannerPtr allocate(const PlannerContext &context) const override
@@ -131,10 +133,11 @@ namespace junction::planners
             p.declareReal("height", defaultLatticeHeight, 0.01, 1000.0, "lattice height h of every robot");
         }
 
-        Lattices lattices(const PlannerContext &c, const ParamSet &p)
+        /** Every robot's lattice with the base and height of `p`. */
+        Lattices lattices(const CentralizedProblem &problem, const ParamSet &p)
         {
-            return buildLattices(c.problem->scenario(), *c.problem->map(), p.real("base"), p.real("height"),
-                                 c.problem->settings().maxStep);
+            return buildLattices(problem.scenario(), *problem.map(), p.real("base"), p.real("height"),
+                                 problem.settings().maxStep);
         }
 
         /** A Junction planner P on default lattices: base and height, then P's own OMPL parameters
@@ -146,26 +149,24 @@ namespace junction::planners
 
             static ParamSet parameters()
             {
-                ParamSet p;
-                declareLattice(p);
-                const CentralizedProblem &schema = *schemaProblem();
-                const ParamSet own =
-                    omplParameters(make(schema, buildLattices(schema.scenario(), *schema.map(), defaultLatticeBase,
-                                                              defaultLatticeHeight, schema.settings().maxStep))
-                                       ->params());
-                for (const ParamSpec &spec : own.specs())
-                    if (spec.name != "max_step")
-                        p.declare(spec);
-                return p;
+                // Read once: every create() and listing asks for the schema.
+                static const ParamSet params = []
+                {
+                    ParamSet p;
+                    declareLattice(p);
+                    const CentralizedProblem &schema = *schemaProblem();
+                    const ParamSet own = omplParameters(make(schema, lattices(schema, p))->params());
+                    for (const ParamSpec &spec : own.specs())
+                        if (spec.name != "max_step")
+                            p.declare(spec);
+                    return p;
+                }();
+                return params;
             }
 
             ob::PlannerPtr allocate(const PlannerContext &context) const override
             {
-                ParamSet latticeParams;
-                declareLattice(latticeParams);
-                latticeParams.set("base", params_.text("base"));
-                latticeParams.set("height", params_.text("height"));
-                auto planner = make(*context.problem, lattices(context, latticeParams));
+                auto planner = make(*context.problem, lattices(*context.problem, params_));
                 applyOmplParameters(*planner, params_);
                 planner->setName(params_.owner());
                 return planner;
@@ -193,14 +194,9 @@ namespace junction::planners
 
             static std::shared_ptr<P> make(const CentralizedProblem &problem, Lattices lattices)
             {
-                std::shared_ptr<P> planner;
+                auto planner = std::make_shared<P>(problem.spaceInformation(), problem.scenario(), std::move(lattices));
                 if constexpr (std::is_same_v<P, LatticeDrrtStar>)
-                {
-                    planner = std::make_shared<P>(problem.spaceInformation(), problem.scenario(), std::move(lattices));
                     planner->setIterations(100000000); // the time limit ends the run
-                }
-                else
-                    planner = std::make_shared<P>(problem.spaceInformation(), problem.scenario(), std::move(lattices));
                 planner->setMaxStep(problem.settings().maxStep);
                 return planner;
             }

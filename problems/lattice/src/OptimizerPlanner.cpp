@@ -6,6 +6,7 @@
 #include "junction/problems/lattice/Solve.h"
 
 #include <algorithm>
+#include <iomanip>
 #include <limits>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
@@ -123,7 +124,10 @@ namespace junction::problems
             {
                 ParamSet problem = LatticeRoadmapProblem::parameters();
                 problem.setOwner(params_.owner());
-                problem.set("max_step", std::to_string(context.problem->settings().maxStep));
+                // The problem's resolution, in full: std::to_string would round it to six decimals.
+                std::ostringstream maxStep;
+                maxStep << std::setprecision(17) << context.problem->settings().maxStep;
+                problem.set("max_step", maxStep.str());
                 for (const auto &[key, value] : params_.values())
                     if (problem.contains(key) && params_.text(key) != defaultText(key))
                         problem.set(key, value);

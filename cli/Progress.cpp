@@ -55,9 +55,9 @@ namespace junction::cli
         options.progress = [&](const StudyProgress &p)
         {
             if (!progress)
-                progress = std::make_unique<Progress>(label, p.evaluationsTotal);
-            progress->update(p.evaluationsDone,
-                             "runs " + std::to_string(p.runsSkipped + p.runsDone) + "/" + std::to_string(p.runsTotal));
+                progress = std::make_unique<Progress>(label, p.workTotal);
+            progress->update(p.workDone, "runs " + std::to_string(p.cellsSkipped + p.cellsDone) + "/" +
+                                             std::to_string(p.cellsTotal));
         };
         const StudySummary summary = runStudy(study, context.problems, context.optimizers, options);
         if (progress)

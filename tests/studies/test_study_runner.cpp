@@ -179,8 +179,8 @@ TEST_CASE("an optimizer that stops early is recorded with its evaluations", "[st
     options.output = dir.file("out");
     options.progress = [&](const StudyProgress &p)
     {
-        lastDone = p.evaluationsDone;
-        lastTotal = p.evaluationsTotal;
+        lastDone = p.workDone;
+        lastTotal = p.workTotal;
     };
     runStudy(s, r.problems, r.optimizers, options);
     const auto records = readResults(resultsFilePath(dir.file("out"))).records;

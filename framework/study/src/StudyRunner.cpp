@@ -149,10 +149,7 @@ namespace junction
 
         CellRunOptions run;
         run.jobs = workers;
-        if (options.progress)
-            run.progress = [&](const CellProgress &p) {
-                options.progress({p.cellsTotal, p.cellsSkipped, p.cellsDone, p.workTotal, p.workDone});
-            };
+        run.progress = options.progress;
         CellRunSummary done;
         try
         {

@@ -14,14 +14,8 @@
 
 namespace junction
 {
-    struct StudyProgress
-    {
-        std::size_t runsTotal = 0;        // cells of the study
-        std::size_t runsSkipped = 0;      // already in the results file at the start
-        std::size_t runsDone = 0;         // finished in this invocation
-        std::size_t evaluationsTotal = 0; // of the runs to do in this invocation
-        std::size_t evaluationsDone = 0;
-    };
+    /** A study's progress: the cell runner's, a cell being a run and its work its evaluations. */
+    using StudyProgress = CellProgress;
 
     struct StudyRunOptions
     {

@@ -3,6 +3,7 @@
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Rng.h"
 #include "junction/framework/study/CellRunner.h"
+#include "junction/framework/study/JsonLines.h"
 #include "junction/planners/ComparisonLog.h"
 #include "junction/planners/ComparisonManifest.h"
 #include "junction/planners/ComparisonReport.h"
@@ -12,7 +13,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -176,19 +176,14 @@ namespace junction::planners
             return m;
         }
 
-        /** The records of the file in cell order (the runner has checked they are all cells and
-            dropped a cut last line). */
+        /** The records of the file in cell order (the runner has checked they are all cells; a cut
+            last line is not a record). */
         std::vector<RunRecord> savedRecords(const std::string &path, const std::vector<std::string> &keys)
         {
             std::map<std::string, RunRecord> byKey;
-            std::ifstream in(path);
-            std::size_t number = 0;
-            for (std::string line; std::getline(in, line);)
+            for (const JsonLine &line : readJsonLines(path).lines)
             {
-                ++number;
-                if (line.empty())
-                    continue;
-                RunRecord r = runRecordFromJson(line, path + ":" + std::to_string(number));
+                RunRecord r = runRecordFromJson(line.text, path + ":" + std::to_string(line.number));
                 std::string key = runKey(r.scenario, r.planner, r.run);
                 byKey.emplace(std::move(key), std::move(r));
             }

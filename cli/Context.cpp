@@ -12,8 +12,7 @@ namespace junction::cli
         registerBuiltinOptimizers(optimizers);
         registerBuiltinProblems(problems);
         problems::registerPlanningProblems(problems);
-        planners::registerOmplPlanners(planners);
-        planners::registerLatticePlanners(planners);
+        planners::registerBuiltinPlanners(planners);
         PluginRegistries registries{optimizers, problems};
         registries.offer(planners);
         for (const auto &path : plugins)

@@ -369,6 +369,12 @@ namespace junction::planners
         r.add<LatticePlannerFactory<PrioritizedPlanner>>("prioritized", "[junction] the same as PP");
     }
 
+    void registerBuiltinPlanners(PlannerRegistry &registry)
+    {
+        registerOmplPlanners(registry);
+        registerLatticePlanners(registry);
+    }
+
     ob::PlannerPtr allocatePlanner(const PlannerRegistry &registry, const std::string &text,
                                    const PlannerContext &context)
     {

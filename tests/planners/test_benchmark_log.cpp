@@ -46,8 +46,7 @@ TEST_CASE("a comparison on paper-1 validates every path, writes an OMPL log that
     settings.timeLimit = 1.0;
     settings.runs = 2;
     PlannerRegistry planners("planner");
-    registerOmplPlanners(planners);
-    registerLatticePlanners(planners);
+    registerBuiltinPlanners(planners);
     const fs::path dir = fs::path(JUNCTION_BINARY_DIR) / "test-output" / "benchmark-log";
     fs::remove_all(dir);
     // The cells one after the other, as the runner runs them with --jobs 1 (the planners layer does

@@ -50,8 +50,7 @@ namespace
     PlannerRegistry plannerRegistry(const Registry<Optimizer> &optimizers)
     {
         PlannerRegistry registry("planner");
-        registerOmplPlanners(registry);
-        registerLatticePlanners(registry);
+        registerBuiltinPlanners(registry);
         registerOptimizerPlanners(registry, optimizers);
         return registry;
     }

@@ -16,8 +16,7 @@ namespace
     PlannerRegistry registry()
     {
         PlannerRegistry planners("planner");
-        registerOmplPlanners(planners);
-        registerLatticePlanners(planners);
+        registerBuiltinPlanners(planners);
         return planners;
     }
 

@@ -380,7 +380,9 @@ namespace junction::planners
         const ObstacleMap checker(s.map);
         checkPoses(p, s, checker, robotNodes);
 
-        for (std::size_t i = 0; i < s.robots.size() && references; ++i)
+        if (!references)
+            return s; // robots without a reference keep none (enough to draw and validate)
+        for (std::size_t i = 0; i < s.robots.size(); ++i)
         {
             RobotSpec &r = s.robots[i];
             if (!r.reference.empty())

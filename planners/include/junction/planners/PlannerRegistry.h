@@ -51,6 +51,9 @@ namespace junction::planners
     void registerOmplPlanners(PlannerRegistry &registry);
     /** dRRT* and prioritized planning (PP, prioritized) on default lattices (base, height). */
     void registerLatticePlanners(PlannerRegistry &registry);
+    /** Both of the above: every planner of this layer (the optimizer planners register from
+        problems/lattice, registerOptimizerPlanners). */
+    void registerBuiltinPlanners(PlannerRegistry &registry);
 
     /** The ParamSet of an OMPL planner's declared parameters: booleans for "0,1" suggestions,
         choices for comma lists, integers or reals otherwise, ranged by the suggestion's ends. */

@@ -4,4 +4,8 @@ add_executable(junction ${cli_sources})
 target_compile_definitions(junction PRIVATE JUNCTION_VERSION="${PROJECT_VERSION}")
 target_link_libraries(junction PRIVATE junction::study junction::optimizers junction::problems junction::lattice_problem
                                        junction::planners CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp junction_warnings)
+if(TARGET junction_study_mpi)
+  target_link_libraries(junction PRIVATE junction::study_mpi)
+  target_compile_definitions(junction PRIVATE JUNCTION_HAVE_MPI)
+endif()
 install(TARGETS junction RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

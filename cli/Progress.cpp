@@ -46,14 +46,17 @@ namespace junction::cli
     }
 
     StudySummary runStudyWithProgress(const std::string &label, const StudyDefinition &study, const Context &context,
-                                      std::size_t jobs, const std::string &folder)
+                                      std::size_t jobs, const std::string &folder, const CellRunnerFunction &runner)
     {
         std::unique_ptr<Progress> progress; // made at the first report, when the work left is known
         StudyRunOptions options;
         options.jobs = jobs;
         options.output = folder;
+        options.runner = runner;
         options.progress = [&](const StudyProgress &p)
         {
+            if (label.empty())
+                return;
             if (!progress)
                 progress = std::make_unique<Progress>(label, p.workTotal);
             progress->update(p.workDone, "runs " + std::to_string(p.cellsSkipped + p.cellsDone) + "/" +

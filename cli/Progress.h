@@ -29,7 +29,9 @@ namespace junction::cli
     };
 
     /** runStudy on `jobs` threads into `folder`, with a progress line named `label` (counting
-        evaluations, showing runs done). */
+        evaluations, showing runs done; none for an empty label), its cells run by `runner` (default
+        runCells). */
     StudySummary runStudyWithProgress(const std::string &label, const StudyDefinition &study, const Context &context,
-                                      std::size_t jobs, const std::string &folder);
+                                      std::size_t jobs, const std::string &folder,
+                                      const CellRunnerFunction &runner = {});
 } // namespace junction::cli

@@ -1,6 +1,10 @@
 #include "Commands.h"
 #include "Progress.h"
+#include "junction/framework/study/LauncherRanks.h"
 #include "junction/framework/study/StudyRunner.h"
+#ifdef JUNCTION_HAVE_MPI
+#include "junction/framework/study/mpi/MpiCells.h"
+#endif
 #include "junction/planners/scenario/Scenario.h"
 
 #include <iomanip>
@@ -45,13 +49,37 @@ namespace junction::cli
 
         void run(const StudyOptions &o, Context &context)
         {
+            // Under mpirun/srun every rank runs this; rank 0 alone prints and writes (MpiCells.h).
+            const std::size_t ranks = launcherRanks();
+#ifdef JUNCTION_HAVE_MPI
+            std::unique_ptr<mpi::Session> session;
+            if (ranks > 1)
+                session = std::make_unique<mpi::Session>();
+            const bool lead = !session || session->rank() == 0;
+            const CellRunnerFunction runner = session ? session->runner() : CellRunnerFunction{};
+#else
+            if (ranks > 1)
+                throw UsageError("study: started on " + std::to_string(ranks) +
+                                 " MPI ranks, but this junction was built without MPI (install libopenmpi-dev, "
+                                 "reconfigure and rebuild); run it without mpirun, with --jobs");
+            const bool lead = true;
+            const CellRunnerFunction runner;
+#endif
             const StudyDefinition study = loadStudy(o.file, builtinSuite);
             const std::string folder = o.output.empty() ? study.output : o.output;
+            if (!lead)
+            {
+                runStudyWithProgress("", study, context, o.jobs, folder, runner);
+                return;
+            }
             std::cout << "study " << study.name << ": " << study.problems.size() << " problems x "
                       << study.optimizers.size() << " optimizers x " << study.runs << " runs, budget " << study.budget
-                      << ", seed " << study.seed << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s") << std::endl;
+                      << ", seed " << study.seed << ", " << o.jobs << " job" << (o.jobs == 1 ? "" : "s");
+            if (ranks > 1)
+                std::cout << " on each of " << ranks << " MPI ranks";
+            std::cout << std::endl;
 
-            const StudySummary summary = runStudyWithProgress("study", study, context, o.jobs, folder);
+            const StudySummary summary = runStudyWithProgress("study", study, context, o.jobs, folder, runner);
             std::cout << std::fixed << std::setprecision(1) << summary.completed << " runs done in " << summary.seconds
                       << " s";
             if (summary.skipped > 0)

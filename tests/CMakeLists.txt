@@ -44,6 +44,12 @@ junction_add_tests(lattice junction::lattice)
 junction_add_tests(planners junction::lattice_problem yaml-cpp nlohmann_json::nlohmann_json)
 junction_add_tests(studies junction::study junction::optimizers junction::problems junction::lattice_problem yaml-cpp
                    nlohmann_json::nlohmann_json)
+# Studies on MPI ranks, where the MPI runner was built and mpirun is there to start it.
+if(TARGET junction_study_mpi AND MPIEXEC_EXECUTABLE)
+  junction_add_tests(mpi junction::study yaml-cpp nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_mpi PRIVATE JUNCTION_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(test_mpi junction)
+endif()
 junction_add_tests(cli nlohmann_json::nlohmann_json)
 if(TARGET test_cli)
   add_dependencies(test_cli junction)

@@ -44,5 +44,11 @@ for lib in planners/scenario/libjunction_scenario.so planners/lattice/libjunctio
     fail=1
   fi
 done
+# MPI lives in its own optional library (framework/study/mpi): the study library never links it.
+study_lib=$(ls "$build"/framework/libjunction_study.so* 2>/dev/null | head -1)
+if [ -n "$study_lib" ] && ldd "$study_lib" | grep -i libmpi; then
+  echo "framework/libjunction_study.so links MPI"
+  fail=1
+fi
 [ "$fail" = 0 ] && echo "layers: no include runs up a layer; scenario, lattice, framework and study link no OMPL"
 exit "$fail"

@@ -139,7 +139,8 @@ namespace junction
                 try
                 {
                     self.startCell();
-                    const std::string line = job.run(cell, self);
+                    const std::string line =
+                        index < options.jobs ? job.run(cell, self) : options.remote(index - options.jobs, cell);
                     const std::size_t expected = workOf(job, cell);
                     if (self.added() < expected) // a cell that stopped early counts as fully done
                         work += expected - self.added();
@@ -164,7 +165,8 @@ namespace junction
             changed.notify_all();
         };
 
-        const std::size_t jobs = std::max<std::size_t>(1, std::min(options.jobs, pending.size()));
+        const std::size_t remote = options.remote ? options.remoteWorkers : 0;
+        const std::size_t jobs = std::max<std::size_t>(1, std::min(options.jobs + remote, pending.size()));
         std::vector<std::thread> threads;
         workersLeft = pending.empty() ? 0 : jobs;
         for (std::size_t j = 0; j < workersLeft; ++j)

@@ -153,7 +153,7 @@ namespace junction
         CellRunSummary done;
         try
         {
-            done = runCells(folder, job, run);
+            done = options.runner ? options.runner(folder, job, run) : runCells(folder, job, run);
         }
         catch (const RunnerError &e)
         {

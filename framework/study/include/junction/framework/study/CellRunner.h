@@ -94,6 +94,11 @@ namespace junction
         std::size_t jobs = 1; // worker threads
         /** Called on the calling thread about ten times a second, and once at the end. */
         std::function<void(const CellProgress &)> progress;
+        /** Workers beyond `jobs` whose cells run elsewhere (on other MPI ranks, MpiCells.h):
+            `remote(w, cell)` returns the record line of cell `cell` run by remote worker w in
+            0 .. remoteWorkers-1, or throws. Their records are written here like the local ones. */
+        std::size_t remoteWorkers = 0;
+        std::function<std::string(std::size_t worker, std::size_t cell)> remote;
     };
 
     struct CellRunSummary
@@ -105,6 +110,10 @@ namespace junction
         bool repaired = false; // a truncated last line was dropped before resuming
         double seconds = 0.0;
     };
+
+    /** How a client's cells are run: runCells, or a distributed runner (MpiCells.h) with its signature. */
+    using CellRunnerFunction =
+        std::function<CellRunSummary(const std::string &folder, const CellJob &job, const CellRunOptions &options)>;
 
     /** <folder>/results.jsonl. */
     std::string resultsFilePath(const std::string &folder);

@@ -23,6 +23,9 @@ namespace junction
         std::string output;   // results folder; empty means the study's `output`
         /** Called on the calling thread about ten times a second, and once at the end. */
         std::function<void(const StudyProgress &)> progress;
+        /** Runs the study's cells; empty means runCells on this process (MpiCells.h gives one over
+            MPI ranks). */
+        CellRunnerFunction runner;
     };
 
     /** What a study run did: the cell runner's summary. */

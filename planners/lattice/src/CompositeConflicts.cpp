@@ -2,36 +2,38 @@
 
 #include "junction/planners/scenario/PlanningError.h"
 
+#include <algorithm>
 #include <bit>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace junction::planners
 {
-    namespace
-    {
-        constexpr int motionBits = 26;
-        constexpr int pairBits = 64 - 2 * motionBits;
-    } // namespace
-
     CompositeConflicts::CompositeConflicts(std::vector<RobotMotionTable> robots, double maxStep)
       : robots_(std::move(robots))
       , maxStep_(maxStep)
     {
         if (!(maxStep > 0.0))
             throw PlanningError("composite conflicts: maxStep must be positive");
-        if (robots_.size() * robots_.size() >= (std::size_t(1) << pairBits))
-            throw PlanningError("composite conflicts: too many robots (at most 64)");
+        // The cache key packs the ordered robot pair (i n + j) and both motion ids; the widths follow
+        // the problem, so that 100 robots fit as well as 2 (63 bits: key + 1 must not wrap).
+        const std::size_t n = robots_.size();
+        std::size_t motions = 1;
         for (const auto &r : robots_)
-            if (r.motions.size() >= (std::size_t(1) << motionBits))
-                throw PlanningError("composite conflicts: too many roadmap motions for one robot");
+            motions = std::max(motions, r.motions.size());
+        motionBits_ = std::bit_width(motions);
+        const int pairBits = std::bit_width(std::max<std::size_t>(1, n * n));
+        if (pairBits + 2 * motionBits_ > 63)
+            throw PlanningError("composite conflicts: " + std::to_string(n) + " robots with up to " +
+                                std::to_string(motions) + " roadmap motions each do not fit the 63-bit cache key");
         keys_.assign(1024, 0);
         values_.assign(1024, 0);
     }
 
     std::uint64_t CompositeConflicts::key(std::size_t i, std::uint32_t a, std::size_t j, std::uint32_t b) const
     {
-        return (std::uint64_t(i * robots_.size() + j) << (2 * motionBits)) | (std::uint64_t(a) << motionBits) | b;
+        return (std::uint64_t(i * robots_.size() + j) << (2 * motionBits_)) | (std::uint64_t(a) << motionBits_) | b;
     }
 
     int CompositeConflicts::lookup(std::uint64_t k) const

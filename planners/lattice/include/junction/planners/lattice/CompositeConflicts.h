@@ -62,6 +62,7 @@ namespace junction::planners
 
         std::vector<RobotMotionTable> robots_;
         double maxStep_;
+        int motionBits_ = 0; // width of a motion id in the cache key
         std::vector<std::uint64_t> keys_;
         std::vector<std::uint8_t> values_;
         std::size_t used_ = 0;

@@ -232,6 +232,9 @@ namespace junction::planners
         check.reason = report.reason;
         check.sumLength = report.totalLength;
         check.makespan = report.makespan;
+        check.flowtime = report.flowtime;
+        check.delay = report.delay;
+        check.minClearance = report.minClearance;
         for (const RobotTrajectory &t : check.trajectories)
             check.waits += waitCount(t);
         return check;

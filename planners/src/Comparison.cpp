@@ -110,6 +110,9 @@ namespace junction::planners
                         {
                             run["sum path length REAL"] = text(check.sumLength);
                             run["makespan REAL"] = text(check.makespan);
+                            run["flowtime REAL"] = text(check.flowtime);
+                            run["delay REAL"] = text(check.delay);
+                            run["min clearance REAL"] = text(check.minClearance);
                             run["waits INTEGER"] = std::to_string(check.waits);
                         }
                     }
@@ -144,6 +147,9 @@ namespace junction::planners
             }
             r.sumLength = number(run, "sum path length REAL", std::numeric_limits<double>::quiet_NaN());
             r.makespan = number(run, "makespan REAL", std::numeric_limits<double>::quiet_NaN());
+            r.flowtime = number(run, "flowtime REAL", std::numeric_limits<double>::quiet_NaN());
+            r.delay = number(run, "delay REAL", std::numeric_limits<double>::quiet_NaN());
+            r.minClearance = number(run, "min clearance REAL", std::numeric_limits<double>::quiet_NaN());
             r.waits = static_cast<std::size_t>(number(run, "waits INTEGER", 0.0));
 
             r.ompl.properties = run;

@@ -67,6 +67,9 @@ namespace junction::planners
                         {"first_solution_time", number(r.firstSolution)},
                         {"sum_path_length", number(r.sumLength)},
                         {"makespan", number(r.makespan)},
+                        {"flowtime", number(r.flowtime)},
+                        {"delay", number(r.delay)},
+                        {"min_clearance", number(r.minClearance)},
                         {"waits", r.waits},
                         {"note", r.note},
                         {"wall_time", r.wallTime},
@@ -99,6 +102,9 @@ namespace junction::planners
             r.firstSolution = numberOr(j, "first_solution_time", nan);
             r.sumLength = numberOr(j, "sum_path_length", nan);
             r.makespan = numberOr(j, "makespan", nan);
+            r.flowtime = numberOr(j, "flowtime", nan);
+            r.delay = numberOr(j, "delay", nan);
+            r.minClearance = numberOr(j, "min_clearance", nan);
             r.waits = j.at("waits").get<std::size_t>();
             r.note = j.at("note").get<std::string>();
             r.wallTime = j.at("wall_time").get<double>();

@@ -129,14 +129,16 @@ namespace junction::planners
     {
         std::ostringstream out;
         out << "scenario,robots,planner,run,status,solved,validated,time,first_solution_time,sum_path_length,makespan,"
-               "waits,note\n";
+               "waits,note,flowtime,delay,min_clearance\n";
         for (const RunRecord &r : runs)
         {
             out << csvField(r.scenario) << "," << r.robots << "," << csvField(r.planner) << "," << r.run << ","
                 << csvField(r.status) << "," << (r.solved ? 1 : 0) << "," << (r.validated ? 1 : 0) << ","
                 << csvNumber(r.time) << "," << csvNumber(r.firstSolution) << ","
                 << (r.validated ? csvNumber(r.sumLength) : "") << "," << (r.validated ? csvNumber(r.makespan) : "")
-                << "," << (r.validated ? std::to_string(r.waits) : "") << "," << csvField(r.note) << "\n";
+                << "," << (r.validated ? std::to_string(r.waits) : "") << "," << csvField(r.note) << ","
+                << (r.validated ? csvNumber(r.flowtime) : "") << "," << (r.validated ? csvNumber(r.delay) : "") << ","
+                << (r.validated ? csvNumber(r.minClearance) : "") << "\n";
         }
         return out.str();
     }
@@ -192,6 +194,16 @@ namespace junction::planners
         table(out, runs, columns, planners,
               [](const std::vector<const RunRecord *> &s)
               { return fixed(median(validatedValues(s, &RunRecord::makespan)), 1); });
+
+        out << "## Flowtime (sum of arrival times, median of validated runs)\n\n";
+        table(out, runs, columns, planners,
+              [](const std::vector<const RunRecord *> &s)
+              { return fixed(median(validatedValues(s, &RunRecord::flowtime)), 1); });
+
+        out << "## Delay (sum of arrival - path length / speed, median of validated runs)\n\n";
+        table(out, runs, columns, planners,
+              [](const std::vector<const RunRecord *> &s)
+              { return fixed(median(validatedValues(s, &RunRecord::delay)), 1); });
 
         std::map<std::string, std::size_t> reasons;
         for (const RunRecord &r : runs)

@@ -3,6 +3,7 @@
 #include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/StateSpaces.h"
 #include "junction/planners/scenario/PlanningError.h"
+#include "junction/planners/scenario/Retiming.h"
 
 #include <algorithm>
 #include <cmath>
@@ -58,6 +59,9 @@ namespace junction::planners
         p.declareBoolean("fast_waiting", true, "fast-dRRT: robots in conflict wait instead of dropping the expansion");
         p.declareReal("max_step", defaultMaxStep, 0.001, 1.0,
                       "largest displacement of a footprint point between collision-check samples");
+        p.declareChoice("objective", "length", Objective::names(),
+                        "what a plan minimizes: sum of path lengths, or a time measure (docs/planning.md)");
+        p.declareReal("w", 0.0, 0.0, 1000.0, "weight of the flowtime in objective=weighted (length + w * flowtime)");
         return p;
     }
 
@@ -82,6 +86,7 @@ namespace junction::planners
         setGoalBias(knobs.real("goal_bias"));
         fastWaiting_ = knobs.boolean("fast_waiting");
         setMaxStep(knobs.real("max_step"));
+        objective_ = Objective::parse(knobs.choice("objective"), knobs.real("w"));
         declareParam<unsigned int>("iterations", this, &DrrtStar::setIterations, &DrrtStar::getIterations,
                                    omplSuggestion(knob(knobs, "iterations")));
         declareParam<double>("goal_bias", this, &DrrtStar::setGoalBias, &DrrtStar::getGoalBias,
@@ -90,6 +95,12 @@ namespace junction::planners
                            omplSuggestion(knob(knobs, "fast_waiting")));
         declareParam<double>("max_step", this, &DrrtStar::setMaxStep, &DrrtStar::getMaxStep,
                              omplSuggestion(knob(knobs, "max_step")));
+        std::string objectives;
+        for (const std::string &name : Objective::names())
+            objectives += (objectives.empty() ? "" : ",") + name;
+        declareParam<std::string>("objective", this, &DrrtStar::setObjective, &DrrtStar::getObjective, objectives);
+        // A suggestion with a decimal point: the planner registry then offers w as a real.
+        declareParam<double>("w", this, &DrrtStar::setWeight, &DrrtStar::getWeight, "0.0:0.5:1000.0");
         addPlannerProgressProperty("best cost REAL",
                                    [this]
                                    {
@@ -121,6 +132,16 @@ namespace junction::planners
         maxStep_ = maxStep;
         if (roadmap_)
             roadmap_->setMaxStep(maxStep); // drops the conflict cache
+    }
+
+    void DrrtStar::setObjective(const std::string &name)
+    {
+        objective_ = Objective::parse(name, objective_.weight);
+    }
+
+    void DrrtStar::setWeight(double w)
+    {
+        objective_ = Objective::parse(objective_.name(), w);
     }
 
     const CompositeConflicts::Stats &DrrtStar::conflictStats() const
@@ -549,6 +570,7 @@ namespace junction::planners
         if (const auto refused = checkScenarioEnds(*this, pis_.nextStart(), starts, goals))
             return *refused;
 
+        roadmap_->setObjective(objective_);
         resetTree();
         Rng rng(seed_);
         rng_ = &rng;
@@ -643,12 +665,24 @@ namespace junction::planners
             return ob::PlannerStatus::TIMEOUT;
 
         extractSolution();
-        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-        ob::State *state = si_->allocState();
+        CompositePoses steps;
         for (const CompositeVertex &v : solution_)
         {
+            std::vector<Pose> poses(robotCount_);
             for (std::size_t i = 0; i < robotCount_; ++i)
-                setRobotPose(state, i, roadmaps_[i]->vertex(v[i]).pose);
+                poses[i] = roadmaps_[i]->vertex(v[i]).pose;
+            steps.push_back(std::move(poses));
+        }
+        // Time objectives are executed retimed (Retiming.h): each robot at its own speed within the
+        // plan's order; the path then has a state at every event time of any robot.
+        if (objective_.timed())
+            steps = compositePoses(retimeTrajectories(robots_, steps, maxStep_));
+        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+        ob::State *state = si_->allocState();
+        for (const auto &poses : steps)
+        {
+            for (std::size_t i = 0; i < robotCount_; ++i)
+                setRobotPose(state, i, poses[i]);
             path->append(state);
         }
         si_->freeState(state);

@@ -391,20 +391,7 @@ namespace junction::planners
 
         // The composite path: every robot's pose at every waypoint time of any robot. Within two
         // consecutive times every robot moves linearly, so the composite steps are the same motion.
-        std::vector<double> times;
-        for (const RobotTrajectory &t : trajectories_)
-            for (const Waypoint &w : t.waypoints)
-                times.push_back(w.t);
-        std::sort(times.begin(), times.end());
-        times.erase(std::unique(times.begin(), times.end()), times.end());
-        CompositePoses steps;
-        for (double t : times)
-        {
-            std::vector<Pose> poses;
-            for (const RobotTrajectory &tr : trajectories_)
-                poses.push_back(tr.poseAt(t));
-            steps.push_back(std::move(poses));
-        }
+        const CompositePoses steps = compositePoses(trajectories_);
         auto path = std::make_shared<ompl::geometric::PathGeometric>(compositePath(si_, steps));
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;

@@ -65,6 +65,7 @@ namespace junction::planners
             rg.start = static_cast<std::uint32_t>(roadmap.start());
             rg.goal = static_cast<std::uint32_t>(roadmap.goal());
             rg.waitBase = static_cast<std::uint32_t>(roadmap.numEdges());
+            rg.speed = robots[i].maxSpeed;
             tables_.push_back(std::move(table));
         }
     }
@@ -112,13 +113,28 @@ namespace junction::planners
     double CompositeRoadmap::stepCost(const std::uint32_t *from, const std::uint32_t *to,
                                       std::vector<std::uint32_t> &motions) const
     {
-        double cost = 0.0;
+        double cost = 0.0, duration = 0.0;
+        std::size_t running = 0;
         for (std::size_t i = 0; i < graphs_.size(); ++i)
         {
             double length;
             if (!motionBetween(i, from[i], to[i], motions[i], length))
                 return -1.0;
             cost += length;
+            duration = std::max(duration, length / graphs_[i].speed);
+            running += from[i] != graphs_[i].goal ? 1 : 0;
+        }
+        switch (objective_.kind)
+        {
+        case ObjectiveKind::Length:
+            return cost;
+        case ObjectiveKind::Makespan:
+            return duration;
+        case ObjectiveKind::Flowtime:
+        case ObjectiveKind::Delay:
+            return duration * static_cast<double>(running);
+        case ObjectiveKind::Weighted:
+            return cost + objective_.weight * duration * static_cast<double>(running);
         }
         return cost;
     }
@@ -136,9 +152,28 @@ namespace junction::planners
 
     double CompositeRoadmap::costToGo(const std::uint32_t *v) const
     {
-        double h = 0.0;
+        double h = 0.0, time = 0.0, latest = 0.0;
         for (std::size_t i = 0; i < graphs_.size(); ++i)
-            h += graphs_[i].costToGo[v[i]];
+        {
+            const double d = graphs_[i].costToGo[v[i]];
+            h += d;
+            time += d / graphs_[i].speed;
+            latest = std::max(latest, d / graphs_[i].speed);
+        }
+        if (!(h < LatticeRoadmap::unreachable))
+            return h; // not w * inf, which is NaN for w = 0
+        switch (objective_.kind)
+        {
+        case ObjectiveKind::Length:
+            return h;
+        case ObjectiveKind::Makespan:
+            return latest;
+        case ObjectiveKind::Flowtime:
+        case ObjectiveKind::Delay:
+            return time;
+        case ObjectiveKind::Weighted:
+            return h + objective_.weight * time;
+        }
         return h;
     }
 

@@ -1,6 +1,7 @@
 #include "junction/planners/scenario/Solution.h"
 
 #include "junction/framework/AtomicFile.h"
+#include "junction/planners/scenario/Objective.h"
 #include "junction/planners/scenario/ScenarioJson.h"
 
 #include <cmath>
@@ -166,11 +167,35 @@ namespace junction::planners
             report.valid = false;
             report.reason = "the solution is marked infeasible";
         }
-        else if (std::abs(solution.cost - report.totalLength) > 1e-6 * std::max(1.0, report.totalLength))
+        else
         {
-            report.valid = false;
-            report.reason = "the claimed cost " + std::to_string(solution.cost) +
-                            " is not the measured sum of path lengths " + std::to_string(report.totalLength);
+            // The objective the cost measures (objective.name, w, free_flow); absent: sum of lengths.
+            Objective objective;
+            double freeFlow = 0.0;
+            const auto it = solution.extra.find("objective");
+            if (it != solution.extra.end())
+            {
+                try
+                {
+                    objective = Objective::parse(it->at("name").get<std::string>(), it->value("w", 0.0));
+                    freeFlow = it->value("free_flow", 0.0);
+                }
+                catch (const std::exception &e)
+                {
+                    report.valid = false;
+                    report.reason = std::string("objective: ") + e.what();
+                    return report;
+                }
+            }
+            const double measured = objective.value(report, freeFlow);
+            if (std::abs(solution.cost - measured) > 1e-6 * std::max(1.0, std::abs(measured)))
+            {
+                report.valid = false;
+                report.reason = "the claimed cost " + std::to_string(solution.cost) +
+                                (objective.timed() ? " is not the measured " + objective.name() + " "
+                                                   : " is not the measured sum of path lengths ") +
+                                std::to_string(measured);
+            }
         }
         return report;
     }

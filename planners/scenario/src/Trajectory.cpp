@@ -82,6 +82,25 @@ namespace junction::planners
         return out;
     }
 
+    CompositePoses compositePoses(const std::vector<RobotTrajectory> &trajectories)
+    {
+        std::vector<double> times;
+        for (const RobotTrajectory &t : trajectories)
+            for (const Waypoint &w : t.waypoints)
+                times.push_back(w.t);
+        std::sort(times.begin(), times.end());
+        times.erase(std::unique(times.begin(), times.end()), times.end());
+        CompositePoses steps;
+        for (double t : times)
+        {
+            std::vector<Pose> poses;
+            for (const RobotTrajectory &tr : trajectories)
+                poses.push_back(tr.poseAt(t));
+            steps.push_back(std::move(poses));
+        }
+        return steps;
+    }
+
     std::size_t waitCount(const RobotTrajectory &trajectory)
     {
         std::size_t waits = 0;

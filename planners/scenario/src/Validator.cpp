@@ -168,6 +168,8 @@ namespace junction::planners
             for (const Waypoint &p : w)
                 times.push_back(p.t);
             report.makespan = std::max(report.makespan, w.back().t);
+            report.flowtime += w.back().t;
+            report.delay += std::max(0.0, w.back().t - tr.pathLength() / spec.maxSpeed); // >= 0 up to rounding
             report.totalLength += tr.pathLength();
         }
         std::sort(times.begin(), times.end());

@@ -3,6 +3,7 @@
 #include "junction/framework/Rng.h"
 #include "junction/planners/ReferencePlanner.h"
 #include "junction/planners/scenario/PlanningError.h"
+#include "junction/planners/scenario/Retiming.h"
 
 #include <algorithm>
 #include <bit>
@@ -33,6 +34,7 @@ namespace junction::problems
         s.goalBias = params.real("goal_bias");
         s.fastWaiting = params.boolean("fast_waiting");
         s.maxStep = params.real("max_step");
+        s.objective = Objective::parse(params.choice("objective"), params.real("w"));
         return s;
     }
 
@@ -85,6 +87,8 @@ namespace junction::problems
         planner.setGoalBias(settings_.goalBias);
         planner.setFastWaiting(settings_.fastWaiting);
         planner.setMaxStep(settings_.maxStep);
+        planner.setObjective(settings_.objective.name());
+        planner.setWeight(settings_.objective.weight);
         planner.setSeed(seed);
         planner.setProblemDefinition(problem_->newProblemDefinition());
         planner.setup();
@@ -92,7 +96,10 @@ namespace junction::problems
         out.iterations = planner.iterationsDone();
         out.firstSolutionIteration = planner.firstSolutionIteration();
         out.treeSize = planner.treeSize();
-        out.lowerBound = planner.lowerBound();
+        for (std::size_t i = 0; i < n; ++i)
+            out.freeFlow += out.roadmaps[i]->costToGo()[out.roadmaps[i]->start()] / scenario.robots[i].maxSpeed;
+        // dRRT* minimizes the flowtime for delay: its bound less the free-flow times (0 up to rounding).
+        out.lowerBound = planner.lowerBound() - (settings_.objective.kind == ObjectiveKind::Delay ? out.freeFlow : 0.0);
         out.progress = planner.progress();
         out.conflicts = planner.conflictStats();
         out.searchSeconds = since(searchStarted);
@@ -107,12 +114,27 @@ namespace junction::problems
             out.steps.push_back(std::move(poses));
         }
         const auto validationStarted = Clock::now();
-        out.trajectories = buildTrajectories(scenario.robots, out.steps);
-        out.validation = validateTrajectories(scenario, out.trajectories);
+        if (settings_.objective.timed())
+        {
+            // Executed retimed; should the validator ever reject that, the synchronized steps stand.
+            out.trajectories = retimeTrajectories(scenario.robots, out.steps, settings_.maxStep);
+            out.validation = validateTrajectories(scenario, out.trajectories);
+            out.retimed = out.validation.valid;
+            if (out.retimed)
+                out.steps = compositePoses(out.trajectories);
+        }
+        if (!out.retimed)
+        {
+            out.trajectories = buildTrajectories(scenario.robots, out.steps);
+            out.validation = validateTrajectories(scenario, out.trajectories);
+        }
         out.validationSeconds = since(validationStarted);
         out.solved = out.validation.valid;
-        for (const RobotTrajectory &t : out.trajectories)
-            out.cost += t.pathLength();
+        if (settings_.objective.timed())
+            out.cost = settings_.objective.value(out.validation, out.freeFlow);
+        else
+            for (const RobotTrajectory &t : out.trajectories)
+                out.cost += t.pathLength();
         return finish();
     }
 
@@ -172,7 +194,11 @@ namespace junction::problems
             bounds_.upper.insert(bounds_.upper.end(), {bMax, hMax});
         }
         // A path in G_i has at most 2(R-1) edges (each raises the station) and each edge is at most
-        // its arc advance plus 2h long; q^1 and q^R may sit off the polyline's ends.
+        // its arc advance plus 2h long; q^1 and q^R may sit off the polyline's ends. That bounds
+        // each robot's path length U_i; a synchronized step lasts at most the sum of its robots'
+        // len_i / v_i, so every makespan is below sum_i U_i / v_i (retiming only shortens it), every
+        // flowtime below N times that (docs/planning.md, "Penalty").
+        double timeBound = 0.0;
         for (std::size_t i = 0; i < n; ++i)
         {
             const RobotSpec &r = planner_->scenario().robots[i];
@@ -180,8 +206,26 @@ namespace junction::problems
             const Vec2 a = path.point(0.0), b = path.point(path.length());
             const double ends =
                 std::hypot(a.x - r.start.x, a.y - r.start.y) + std::hypot(b.x - r.goal.x, b.y - r.goal.y);
-            penaltyBase_ += path.length() + 2.0 * ends + 4.0 * hMax * std::ceil(path.length() / bMin);
+            const double bound = path.length() + 2.0 * ends + 4.0 * hMax * std::ceil(path.length() / bMin);
+            penaltyBase_ += bound;
+            timeBound += bound / r.maxSpeed;
             referenceTotal_ += path.length();
+        }
+        const double robots = static_cast<double>(n);
+        switch (settings.objective.kind)
+        {
+        case ObjectiveKind::Length:
+            break;
+        case ObjectiveKind::Makespan:
+            penaltyBase_ = timeBound;
+            break;
+        case ObjectiveKind::Flowtime:
+        case ObjectiveKind::Delay:
+            penaltyBase_ = robots * timeBound;
+            break;
+        case ObjectiveKind::Weighted:
+            penaltyBase_ += settings.objective.weight * robots * timeBound;
+            break;
         }
         penaltyBase_ = std::ceil(penaltyBase_ + 1.0);
     }
@@ -229,7 +273,11 @@ namespace junction::problems
             {"feasible", plan.solved ? 1.0 : 0.0},
             {"connected", plan.connected ? 1.0 : 0.0},
             {"validator_rejected", !plan.solved && !plan.trajectories.empty() ? 1.0 : 0.0},
+            {"sum_length", plan.solved ? plan.validation.totalLength : 0.0},
             {"makespan", plan.solved ? plan.validation.makespan : 0.0},
+            {"flowtime", plan.solved ? plan.validation.flowtime : 0.0},
+            {"delay", plan.solved ? plan.validation.delay : 0.0},
+            {"retimed", plan.retimed ? 1.0 : 0.0},
             {"waits", static_cast<double>(waits)},
             {"min_clearance", plan.solved ? plan.validation.minClearance : 0.0},
             {"iterations", static_cast<double>(plan.iterations)},
@@ -253,7 +301,8 @@ namespace junction::problems
     void registerPlanningProblems(Registry<Problem> &registry)
     {
         registry.add<LatticeRoadmapProblem>(
-            "lattice", "Parque's lattice-roadmap planning cost: x = (b_1, h_1, ..., b_N, h_N), f = sum of path lengths "
-                       "found by dRRT*, a graded penalty when infeasible");
+            "lattice",
+            "Parque's lattice-roadmap planning cost: x = (b_1, h_1, ..., b_N, h_N), f = sum of path lengths "
+            "(or objective=makespan|flowtime|delay|weighted) found by dRRT*, a graded penalty when infeasible");
     }
 } // namespace junction::problems

@@ -97,6 +97,10 @@ namespace junction::problems
         solution.extra = settings.extra;
         solution.extra["problem"] = problem.name();
         solution.extra["evaluations"] = out.optimization.evaluations;
+        const Objective &objective = problem.planner().settings().objective;
+        if (objective.timed()) // absent: the sum of lengths, as in files written before objectives
+            solution.extra["objective"] = {
+                {"name", objective.name()}, {"w", objective.weight}, {"free_flow", out.plan.freeFlow}};
         // Every solution handed out has passed the validator, read back from its own JSON.
         out.solutionText = solutionToJson(solution).dump(1) + "\n";
         out.check = validateSolution(solutionFromJson(nlohmann::json::parse(out.solutionText), "solution.json"));

@@ -177,9 +177,12 @@ namespace junction::planners
         std::string reason;
         /** A final motion from the goal region to the exact goals was appended. */
         bool completed = false;
-        double sumLength = 0.0; // sum over robots of Euclidean path lengths
-        double makespan = 0.0;  // latest arrival
-        std::size_t waits = 0;  // sum over robots of waitCount
+        double sumLength = 0.0;    // sum over robots of Euclidean path lengths
+        double makespan = 0.0;     // latest arrival
+        double flowtime = 0.0;     // sum of arrivals
+        double delay = 0.0;        // sum of arrival - L(P_i) / v_i (ValidationReport)
+        double minClearance = 0.0; // smallest robot-robot gap (+inf: never within the horizon)
+        std::size_t waits = 0;     // sum over robots of waitCount
         std::vector<RobotTrajectory> trajectories;
     };
 

@@ -52,8 +52,11 @@ namespace junction::planners
         /** Seconds to the first solution: from the progress series of anytime planners (sampled every
             progressInterval seconds), else the run time; NaN without a solution. */
         double firstSolution = 0.0;
-        double sumLength = 0.0; // NaN unless validated
-        double makespan = 0.0;  // NaN unless validated
+        double sumLength = 0.0;    // NaN unless validated
+        double makespan = 0.0;     // NaN unless validated
+        double flowtime = 0.0;     // NaN unless validated (and in records written before it existed)
+        double delay = 0.0;        // NaN unless validated
+        double minClearance = 0.0; // NaN unless validated; +inf when no two robots came near
         std::size_t waits = 0;
         /** The validator's reason for rejecting, or the planner's failure message. */
         std::string note;

@@ -11,7 +11,8 @@
 namespace junction::planners
 {
     /** One line per run: scenario, robots, planner, run, status, solved, validated, time,
-        first_solution_time, sum_path_length, makespan, waits, note. */
+        first_solution_time, sum_path_length, makespan, waits, note, flowtime, delay, min_clearance
+        (the time measures after the note, so that readers of the older columns keep working). */
     std::string comparisonCsv(const std::vector<RunRecord> &runs);
 
     struct ReportInfo

@@ -37,7 +37,8 @@ namespace junction::planners
     public:
         /** dRRT*'s knobs, the one declaration of their defaults, ranges and help: the planner's OMPL
             parameters and its initial values are made from it, the lattice problem offers it.
-            iterations (default 2000), goal_bias (0.2), fast_waiting (true), max_step (defaultMaxStep). */
+            iterations (default 2000), goal_bias (0.2), fast_waiting (true), max_step (defaultMaxStep),
+            objective (length) and w (0, the weight of `weighted`). */
         static ParamSet parameters();
 
         /** `si` is the composite space: a CompoundStateSpace whose component i is an SE2 space (or
@@ -82,6 +83,23 @@ namespace junction::planners
         {
             return maxStep_;
         }
+        /** What the tree's costs measure (Objective.h): length (default), makespan, flowtime, delay
+            or weighted; throws PlanningError naming the allowed names. */
+        void setObjective(const std::string &name);
+        std::string getObjective() const
+        {
+            return objective_.name();
+        }
+        /** w of the weighted objective, >= 0. */
+        void setWeight(double w);
+        double getWeight() const
+        {
+            return objective_.weight;
+        }
+        const Objective &objective() const
+        {
+            return objective_;
+        }
         /** Seed of the planner's own random stream (OMPL's global generator is not used). */
         void setSeed(std::uint64_t seed) override
         {
@@ -97,12 +115,13 @@ namespace junction::planners
         {
             return solution_;
         }
-        /** Sum of robot edge lengths of the best solution; +inf if none. */
+        /** Cost of the best solution under the objective (time objectives: synchronized steps,
+            before retiming); +inf if none. */
         double bestCost() const
         {
             return bestCost_.load();
         }
-        /** Sum over robots of the lattice cost-to-go of the start: no solution is cheaper. */
+        /** H of the start under the objective: no solution is cheaper. */
         double lowerBound() const
         {
             return lowerBound_;
@@ -176,6 +195,7 @@ namespace junction::planners
         double goalBias_ = 0.0;
         bool fastWaiting_ = false;
         double maxStep_ = 0.0;
+        Objective objective_;
         std::uint64_t seed_ = 1;
 
         // The tree: node n's composite vertex is vertices_[n * N, (n + 1) * N).

@@ -7,6 +7,7 @@
 
 #include "junction/planners/lattice/CompositeConflicts.h"
 #include "junction/planners/lattice/LatticeRoadmap.h"
+#include "junction/planners/scenario/Objective.h"
 #include "junction/planners/scenario/Scenario.h"
 
 #include <cstdint>
@@ -40,6 +41,7 @@ namespace junction::planners
             std::uint32_t start = 0;
             std::uint32_t goal = 0;
             std::uint32_t waitBase = 0; // motion id of waiting at v is waitBase + v
+            double speed = 1.0;         // the robot's maximum speed v_i
             Vec2 lo, hi;                // bounding box of the vertices, for sampling
         };
 
@@ -65,10 +67,23 @@ namespace junction::planners
                            double &length) const;
         /** True when every robot can go from `from` to `to` in one composite step. */
         bool adjacent(const std::uint32_t *from, const std::uint32_t *to) const;
-        /** Cost of the step (sum of the robots' edge lengths; waiting is free) with each robot's
-            motion, or -1 when some robot has no such edge. */
+        /** The objective steps are costed by (default `length`). */
+        void setObjective(const Objective &objective)
+        {
+            objective_ = objective;
+        }
+        const Objective &objective() const
+        {
+            return objective_;
+        }
+        /** Cost of the step under the objective, with each robot's motion, or -1 when some robot has
+            no such edge. The step lasts T = max_i len_i / v_i. length: sum of the edge lengths
+            (waiting is free); makespan: T; flowtime and delay: T times the robots not yet at their
+            goal (a robot at its goal has arrived: it has no out-edge); weighted: length + w * that. */
         double stepCost(const std::uint32_t *from, const std::uint32_t *to, std::vector<std::uint32_t> &motions) const;
-        /** H: sum over robots of the lattice cost-to-go of the composite vertex. */
+        /** H, admissible for the objective. With d_i the lattice cost-to-go of robot i and t_i = d_i / v_i
+            its free-flow time to go: length sum d_i; makespan max t_i; flowtime and delay sum t_i;
+            weighted sum d_i + w sum t_i. */
         double costToGo(const std::uint32_t *v) const;
 
         /** True when robot i doing motion a and robot j doing motion b may collide (cached). */
@@ -95,6 +110,7 @@ namespace junction::planners
         std::vector<RobotGraph> graphs_;
         std::vector<RobotMotionTable> tables_;
         double maxStep_;
+        Objective objective_;
         std::unique_ptr<CompositeConflicts> conflicts_;
     };
 } // namespace junction::planners

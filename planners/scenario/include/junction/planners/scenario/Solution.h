@@ -41,6 +41,7 @@ namespace junction::planners
     Solution readSolution(const std::string &path);
 
     /** What `junction validate` checks: the trajectories (validateTrajectories), that the file
-        claims feasibility, and that its cost is the measured sum of lengths (relative 1e-6). */
+        claims feasibility, and that its cost is the measured value of its objective (relative 1e-6): the key `objective`
+        (name, w, free_flow) when present, else the sum of path lengths. */
     ValidationReport validateSolution(const Solution &solution, const ValidationSettings &settings = {});
 } // namespace junction::planners

@@ -48,6 +48,11 @@ namespace junction::planners
         last waypoint). Throws PlanningError on mismatched sizes. */
     std::vector<RobotTrajectory> buildTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps);
 
+    /** The composite path of timed trajectories: every robot's pose at every waypoint time of any
+        robot (between two consecutive times every robot moves linearly, so buildTrajectories of it
+        gives the same motion back whenever some robot drives at its maximum speed in every step). */
+    CompositePoses compositePoses(const std::vector<RobotTrajectory> &trajectories);
+
     /** Composite steps in which robot i stood still before its last move. */
     std::size_t waitCount(const RobotTrajectory &trajectory);
 } // namespace junction::planners

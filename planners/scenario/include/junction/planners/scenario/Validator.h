@@ -33,9 +33,11 @@ namespace junction::planners
         double minClearance = std::numeric_limits<double>::infinity();
         /** Smallest exact gap between a robot and an obstacle or the map border. */
         double minMapClearance = std::numeric_limits<double>::infinity();
-        double makespan = 0.0;
-        double totalLength = 0.0;
-        std::size_t samples = 0; // pose pairs examined
+        double makespan = 0.0;    // latest arrival (a robot arrives at its last waypoint)
+        double flowtime = 0.0;    // sum of the robots' arrival times
+        double delay = 0.0;       // sum of arrival_i - L(P_i) / v_i: time lost waiting or driving slower
+        double totalLength = 0.0; // sum of the path lengths L(P_i)
+        std::size_t samples = 0;  // pose pairs examined
     };
 
     /** Checks that there is one trajectory per scenario robot (matched by id) with the scenario's

@@ -30,6 +30,8 @@ namespace junction::problems
         /** Resolution of the conservative checks: largest displacement of a footprint point
             between two samples, for robot-map edge checks and robot-robot steps alike. */
         double maxStep = planners::DrrtStar::parameters().real("max_step");
+        /** What f measures (objective, w); time objectives execute the plan retimed. */
+        planners::Objective objective;
 
         /** From the values of DrrtStar::parameters() (or of a ParamSet that includes them). */
         static LatticePipelineSettings fromParams(const ParamSet &params);
@@ -42,7 +44,9 @@ namespace junction::problems
         /** False when some robot's lattice does not connect its start to its goal. */
         bool connected = true;
         bool solved = false;            // dRRT* returned a path and the validator accepted it
-        double cost = 0.0;              // sum of path lengths when solved
+        double cost = 0.0;              // the objective's value when solved (length: sum of path lengths)
+        double freeFlow = 0.0;          // sum_i (shortest lattice path of i) / v_i, the baseline of delay
+        bool retimed = false;           // the trajectories are the retimed execution (time objectives)
         planners::CompositePoses steps; // composite poses of the path, start to goal
         std::vector<planners::RobotTrajectory> trajectories;
         planners::ValidationReport validation;
@@ -91,9 +95,9 @@ namespace junction::problems
         std::unique_ptr<planners::CentralizedProblem> problem_;
     };
 
-    /** The registry problem `lattice`: f(x) = sum_i L(P_i) when dRRT* finds a solution that the
-        validator accepts; otherwise a penalty above every feasible cost that grades the failure
-        (docs/planning.md, "Penalty"). Deterministic in (run seed, x): dRRT* is seeded with
+    /** The registry problem `lattice`: f(x) = sum_i L(P_i) (or the chosen time objective) when
+        dRRT* finds a solution that the validator accepts; otherwise a penalty above every feasible
+        cost that grades the failure (docs/planning.md, "Penalty"). Deterministic in (run seed, x): dRRT* is seeded with
         deriveSeed(run seed, bits of x). evaluate() builds all its state locally, so concurrent
         calls on one object are safe (ThreadSafety::Constant). */
     class LatticeRoadmapProblem : public Problem

@@ -1,0 +1,42 @@
+#pragma once
+// What a lattice plan minimizes (docs/planning.md, "Objectives"): the paper's sum of path lengths
+// (default) or a time-aware measure of the executed trajectories. The measures themselves are the
+// validator's (ValidationReport); this names the objectives and turns measures into a cost.
+
+#include <string>
+#include <vector>
+
+namespace junction::planners
+{
+    struct ValidationReport;
+
+    enum class ObjectiveKind
+    {
+        Length,   // sum_i L(P_i), Eq. 1
+        Makespan, // max_i arrival_i
+        Flowtime, // sum_i arrival_i
+        Delay,    // sum_i (arrival_i - free-flow time of robot i along its shortest lattice path)
+        Weighted  // length + w * flowtime
+    };
+
+    struct Objective
+    {
+        ObjectiveKind kind = ObjectiveKind::Length;
+        double weight = 0.0; // w of `weighted` (time units are converted to length by it)
+
+        /** From the parameter values `objective` and `w`; throws PlanningError naming the allowed
+            names, or that w must be a finite number >= 0. */
+        static Objective parse(const std::string &name, double weight = 0.0);
+        /** The names accepted by parse, in declaration order: length|makespan|flowtime|delay|weighted. */
+        static const std::vector<std::string> &names();
+        std::string name() const;
+        /** True for every objective but `length`: the plan is then executed retimed (docs/planning.md). */
+        bool timed() const
+        {
+            return kind != ObjectiveKind::Length;
+        }
+        /** The cost of validated trajectories: `freeFlow` is sum_i (shortest lattice path of i) / v_i,
+            the baseline of `delay`. */
+        double value(const ValidationReport &report, double freeFlow) const;
+    };
+} // namespace junction::planners

@@ -18,6 +18,9 @@ namespace junction::cli
         cmd->add_option("--alpha", o->alpha, "significance level of the pairwise tests")
             ->capture_default_str()
             ->check(CLI::Range(1e-6, 0.5));
+        cmd->add_option("--measure", o->measure,
+                        "rank by this metric of each run's best evaluation (e.g. makespan, flowtime, delay, "
+                        "sum_length) instead of the cost");
         return [cmd, o, &context]
         {
             if (!*cmd)
@@ -25,6 +28,8 @@ namespace junction::cli
             o->command = "junction report " + o->results + (o->out.empty() ? "" : " --out " + o->out);
             if (o->alpha != 0.05)
                 o->command += " --alpha " + std::to_string(o->alpha);
+            if (!o->measure.empty())
+                o->command += " --measure " + o->measure;
             o->problemSection = [&context](const std::string &folder, const ResultsSet &results, std::size_t problem)
             { return problems::latticeFigures(folder, results, problem, context.problems); };
             std::cout << "report: " << writeReport(*o) << "\n";

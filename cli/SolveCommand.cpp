@@ -105,9 +105,10 @@ namespace junction::cli
                 scenario, plan.trajectories, scenario.name + ": trajectories, sum of lengths " + cost.str());
             const std::string snapshots = planners::snapshotPicture(scenario, plan.trajectories, o.snapshots);
             summary["files"] = {"solution.json", "lattices.svg", "trajectories.svg", "snapshots.svg"};
-            summary["validation"] = {{"makespan", check.makespan},
-                                     {"min_clearance", check.minClearance},
-                                     {"min_map_clearance", check.minMapClearance}};
+            summary["validation"] = {
+                {"sum_length", check.totalLength},     {"makespan", check.makespan},
+                {"flowtime", check.flowtime},          {"delay", check.delay},
+                {"min_clearance", check.minClearance}, {"min_map_clearance", check.minMapClearance}};
 
             writeFileAtomically((dir / "lattices.svg").string(), lattices);
             writeFileAtomically((dir / "trajectories.svg").string(), trajectories);
@@ -121,7 +122,8 @@ namespace junction::cli
                       << "seed         " << o.seed << "\n"
                       << "evaluations  " << result.evaluations << " / " << o.fes << "\n"
                       << "cost         " << plan.cost << "  (lower bound at this x " << plan.lowerBound << ")\n"
-                      << "makespan     " << check.makespan << "\n"
+                      << "makespan     " << check.makespan << "  (flowtime " << check.flowtime << ", delay "
+                      << check.delay << ", sum length " << check.totalLength << ")\n"
                       << "clearance    " << check.minClearance << "\n"
                       << "wall time    " << std::setprecision(3) << seconds << " s\n"
                       << "written      " << (dir / "solution.json").string() << ", summary.json, lattices.svg, "

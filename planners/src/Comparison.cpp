@@ -228,6 +228,9 @@ namespace junction::planners
                                     benchmarkLog(experiment, runs));
             }
             writeFileAtomically((std::filesystem::path(folder) / "runs.csv").string(), comparisonCsv(records));
+            for (const std::string &s : scatterScenarios(records))
+                writeFileAtomically((std::filesystem::path(folder) / scatterFile(s)).string(),
+                                    comparisonScatter(records, s));
             ReportInfo info;
             info.command = command;
             for (const RunRecord &r : records)

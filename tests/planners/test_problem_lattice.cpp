@@ -139,3 +139,60 @@ TEST_CASE("lattice problem: concurrent evaluations equal sequential ones", "[pro
     for (std::size_t k = 0; k < xs.size(); ++k)
         CHECK(futures[k].get() == sequential[k]);
 }
+
+TEST_CASE("lattice problem: time objectives, retimed, every measure; bad objective and w refused",
+          "[problem][objective]")
+{
+    const std::vector<double> x{2.5, 1.0, 3.5, 2.0, 2.0, 1.5, 4.0, 0.8};
+    LatticeRoadmapProblem byLength(crossScenario(4), defaults());
+    byLength.setRunSeed(7);
+    const Evaluation length = byLength.evaluate(x);
+    REQUIRE(length.feasible);
+    CHECK(length.cost == length.metrics.at("sum_length"));
+    CHECK(length.metrics.at("retimed") == 0.0); // the paper's objective keeps synchronized steps
+    for (const char *measure : {"sum_length", "makespan", "flowtime", "delay", "waits", "min_clearance"})
+        CHECK(length.metrics.count(measure) == 1);
+    CHECK(length.metrics.at("flowtime") <= 4.0 * length.metrics.at("makespan") + 1e-9);
+
+    for (const std::string name : {"makespan", "flowtime", "delay", "weighted"})
+    {
+        ParamSet p = defaults();
+        p.set("objective", name);
+        p.set("w", "0.5");
+        LatticeRoadmapProblem problem(crossScenario(4), p);
+        problem.setRunSeed(7);
+        const Evaluation e = problem.evaluate(x);
+        INFO(name);
+        REQUIRE(e.feasible);
+        CHECK(e.metrics.at("retimed") == 1.0);
+        CHECK(e.cost < problem.penaltyBase());
+        CHECK(problem.evaluate(x).cost == e.cost); // deterministic in (run seed, x)
+        const LatticePlan plan = problem.plan(x);
+        REQUIRE(plan.solved);
+        if (name == "makespan")
+            CHECK(e.cost == e.metrics.at("makespan"));
+        if (name == "flowtime")
+            CHECK(e.cost == e.metrics.at("flowtime"));
+        if (name == "delay")
+        {
+            // Against the shortest lattice paths: never below 0 and at least the measured delay's
+            // share of waiting (the rest is the detours' time).
+            CHECK(e.cost == Approx(e.metrics.at("flowtime") - plan.freeFlow));
+            CHECK(e.cost >= e.metrics.at("delay") - 1e-9);
+            CHECK(e.metrics.at("lower_bound") == Approx(0.0).margin(1e-9));
+        }
+        if (name == "weighted")
+            CHECK(e.cost == Approx(e.metrics.at("sum_length") + 0.5 * e.metrics.at("flowtime")));
+        // The plan handed on (OptimizerPlanner's path) replays the retimed trajectories.
+        const auto replay = buildTrajectories(problem.planner().scenario().robots, plan.steps);
+        const ValidationReport r = validateTrajectories(problem.planner().scenario(), replay);
+        CHECK(r.valid);
+        CHECK(r.makespan <= e.metrics.at("makespan") + 1e-6);
+    }
+
+    ParamSet p = defaults();
+    CHECK_THROWS_WITH(p.set("objective", "fastest"), Catch::Contains("length|makespan|flowtime|delay|weighted"));
+    CHECK_THROWS_AS(p.set("w", "-1"), ParamError);
+    CHECK_THROWS_WITH(p.set("w", "-1"), Catch::Contains("w") && Catch::Contains("[0, 1000]"));
+    CHECK_THROWS_AS(registry().create("lattice:scenario=paper-1,objective=fastest"), ParamError);
+}

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
+#include <set>
 #include <sstream>
 
 namespace junction
@@ -201,9 +203,35 @@ namespace junction
 
     std::string writeReport(const ReportOptions &options)
     {
-        const ResultsSet results = loadResultsSet(options.results);
+        ResultsSet results = loadResultsSet(options.results);
         if (results.records == 0)
             throw ReportError("'" + options.results + "' holds no finished runs yet");
+        if (!options.measure.empty())
+        {
+            // Every final value becomes the measure of the run's best evaluation; the best-so-far
+            // traces (Fig. 5) stay costs.
+            bool found = false;
+            std::set<std::string> known;
+            for (auto &problem : results.runs)
+                for (auto &cell : problem)
+                    for (RunRecord &r : cell)
+                    {
+                        for (const auto &[key, value] : r.metrics)
+                            known.insert(key);
+                        const auto it = r.metrics.find(options.measure);
+                        found = found || it != r.metrics.end();
+                        r.bestCost =
+                            r.feasible && it != r.metrics.end() ? it->second : std::numeric_limits<double>::infinity();
+                    }
+            if (!found)
+            {
+                std::string list;
+                for (const std::string &k : known)
+                    list += (list.empty() ? "" : ", ") + k;
+                throw ReportError("--measure " + options.measure +
+                                  ": no record has this metric (known: " + (list.empty() ? "none" : list) + ")");
+            }
+        }
         const std::string folder =
             options.out.empty()
                 ? (std::filesystem::path(results.folder.empty() ? "." : results.folder) / "report").string()
@@ -229,6 +257,11 @@ namespace junction
                 md << "- " << line << "\n";
             md << "\n";
         }
+        if (!options.measure.empty())
+            md << "**Ranked by the measure `" << options.measure
+               << "`** of each run's best evaluation (smaller is better; a run without a feasible point ranks "
+                  "last): the tables, tests and figures below read it where they say cost, except the "
+                  "convergence curves, which stay the optimized cost.\n\n";
         protocol(md, results, options.alpha);
         overall(md, results, analysis, charts);
         perProblem(md, results, analysis, charts, folder, options.problemSection);

@@ -4,9 +4,11 @@
 #include "junction/planners/scenario/PlanningError.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 namespace junction::planners
 {
@@ -56,26 +58,66 @@ namespace junction::planners
             return std::min({pointSeg(p, r, s), pointSeg(q, r, s), pointSeg(r, p, q), pointSeg(s, p, q)});
         }
 
-        /** Conservative: false only when no footprint of motion a at any instant overlaps one of
-            motion b at any instant (each motion's grown samples, SweepSamples, cover its sweep). */
-        bool sweepsMeet(const FootprintMotion &a, const FootprintMotion &b, double maxStep)
+        /** An item's sweep as the grown footprints of SweepSamples (corners and centres, made once):
+            every footprint of the item at any instant lies inside one of them. */
+        struct Sweep
         {
-            const std::vector<FootprintMotion> ma{a}, mb{b};
-            const SweepSamples sa(ma, maxStep), sb(mb, maxStep);
-            const double reach = sa.grownReach(0) + sb.grownReach(0);
-            std::vector<OrientedBox> boxes;
-            for (unsigned l = 0; l <= sb.steps(); ++l)
-                boxes.push_back(sb.footprint(0, l));
-            for (unsigned k = 0; k <= sa.steps(); ++k)
+            std::vector<std::array<Vec2, 4>> corners;
+            std::vector<Vec2> centres;
+            double reach = 0.0; // half diagonal of the grown footprints
+        };
+
+        Sweep sweepOf(const FootprintMotion &motion, double maxStep)
+        {
+            const std::vector<FootprintMotion> motions{motion};
+            const SweepSamples samples(motions, maxStep);
+            Sweep out;
+            out.reach = samples.grownReach(0);
+            const bool still =
+                motion.from.x == motion.to.x && motion.from.y == motion.to.y && motion.from.theta == motion.to.theta;
+            for (unsigned k = 0; k <= (still ? 0u : samples.steps()); ++k)
             {
-                const OrientedBox box = sa.footprint(0, k);
-                for (const OrientedBox &other : boxes)
+                const OrientedBox box = samples.footprint(0, k);
+                out.corners.push_back(corners(box));
+                out.centres.push_back({box.pose.x, box.pose.y});
+            }
+            return out;
+        }
+
+        /** Separating-axis test of two convex quadrilaterals: true when their interiors overlap. */
+        bool quadsOverlap(const std::array<Vec2, 4> &p, const std::array<Vec2, 4> &q)
+        {
+            for (const auto *shape : {&p, &q})
+                for (std::size_t e = 0; e < 4; ++e)
                 {
-                    const double dx = box.pose.x - other.pose.x, dy = box.pose.y - other.pose.y;
-                    if (dx * dx + dy * dy < reach * reach && overlaps(box, other))
+                    const Vec2 a = (*shape)[e], b = (*shape)[(e + 1) % 4];
+                    const Vec2 axis{a.y - b.y, b.x - a.x};
+                    double pLo = INFINITY, pHi = -INFINITY, qLo = INFINITY, qHi = -INFINITY;
+                    for (std::size_t k = 0; k < 4; ++k)
+                    {
+                        const double u = p[k].x * axis.x + p[k].y * axis.y;
+                        const double v = q[k].x * axis.x + q[k].y * axis.y;
+                        pLo = std::min(pLo, u), pHi = std::max(pHi, u);
+                        qLo = std::min(qLo, v), qHi = std::max(qHi, v);
+                    }
+                    if (pHi <= qLo || qHi <= pLo)
+                        return false;
+                }
+            return true;
+        }
+
+        /** Conservative: false only when no footprint of one sweep at any instant overlaps one of
+            the other at any instant. */
+        bool sweepsMeet(const Sweep &a, const Sweep &b)
+        {
+            const double reach = a.reach + b.reach;
+            for (std::size_t k = 0; k < a.centres.size(); ++k)
+                for (std::size_t l = 0; l < b.centres.size(); ++l)
+                {
+                    const double dx = a.centres[k].x - b.centres[l].x, dy = a.centres[k].y - b.centres[l].y;
+                    if (dx * dx + dy * dy < reach * reach && quadsOverlap(a.corners[k], b.corners[l]))
                         return true;
                 }
-            }
             return false;
         }
 
@@ -166,6 +208,17 @@ namespace junction::planners
         std::vector<Box2> boxes;
         for (std::size_t i = 0; i < n; ++i)
             boxes.push_back(box(i));
+        // The sampled sweeps, made on first use: most pairs of items are told apart by their discs.
+        std::vector<std::vector<std::optional<Sweep>>> sweeps(n);
+        for (std::size_t i = 0; i < n; ++i)
+            sweeps[i].resize(items[i].size());
+        auto sweep = [&](std::size_t i, const Item &item) -> const Sweep &
+        {
+            auto &slot = sweeps[i][static_cast<std::size_t>(&item - items[i].data())];
+            if (!slot)
+                slot = sweepOf({item.from, item.to, robots[i].length, robots[i].width}, maxStep);
+            return *slot;
+        };
         for (std::size_t i = 0; i < n; ++i)
             for (std::size_t j = i + 1; j < n; ++j)
             {
@@ -176,9 +229,7 @@ namespace junction::planners
                 for (const Item &x : items[i])
                     for (const Item &y : items[j])
                     {
-                        if (segmentDistance(x.a, x.b, y.a, y.b) > apart ||
-                            !sweepsMeet({x.from, x.to, robots[i].length, robots[i].width},
-                                        {y.from, y.to, robots[j].length, robots[j].width}, maxStep))
+                        if (segmentDistance(x.a, x.b, y.a, y.b) > apart || !sweepsMeet(sweep(i, x), sweep(j, y)))
                             continue;
                         if (x.lo <= y.hi && y.lo <= x.hi) // overlapping in step index
                         {

@@ -25,4 +25,12 @@ namespace junction::planners
     };
 
     std::string comparisonMarkdown(const std::vector<RunRecord> &runs, const ReportInfo &info);
+
+    /** Scenarios with at least one validated run: those that get a scatter picture. */
+    std::vector<std::string> scatterScenarios(const std::vector<RunRecord> &runs);
+    /** File name of a scenario's scatter picture: "scatter-<scenario>.svg". */
+    std::string scatterFile(const std::string &scenario);
+    /** SVG: sum of path lengths (x) against makespan (y) of the scenario's validated runs, one point
+        per run, one colour per planner (the Pareto picture of length and time). */
+    std::string comparisonScatter(const std::vector<RunRecord> &runs, const std::string &scenario);
 } // namespace junction::planners

@@ -29,6 +29,9 @@ namespace junction
         std::string out;     // report folder; empty means <results folder>/report
         double alpha = 0.05;
         std::string command;                 // the command line that made the report, quoted in it
+        /** Rank by this metric of each run's best evaluation instead of its cost (e.g. makespan;
+            smaller is better; a run whose best point is infeasible ranks last); empty: the cost. */
+        std::string measure;
         ReportProblemSection problemSection; // optional
     };
 

@@ -252,65 +252,17 @@ namespace junction::planners
         std::vector<Column> columns;
         std::vector<std::string> planners;
         layout(runs, columns, planners);
-        double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
-        for (const RunRecord &r : runs)
-            if (r.scenario == scenario && r.validated && std::isfinite(r.sumLength) && std::isfinite(r.makespan))
-            {
-                xlo = std::min(xlo, r.sumLength);
-                xhi = std::max(xhi, r.sumLength);
-                ylo = std::min(ylo, r.makespan);
-                yhi = std::max(yhi, r.makespan);
-            }
-        if (!(xlo <= xhi))
-            xlo = ylo = 0.0, xhi = yhi = 1.0;
-        // Axes padded by 5% (at least 1 unit) so that no point sits on the frame.
-        const double padX = std::max(1.0, 0.05 * (xhi - xlo)), padY = std::max(1.0, 0.05 * (yhi - ylo));
-        xlo -= padX, xhi += padX, ylo -= padY, yhi += padY;
-        // World: the plot in [left, left + 100] x [bottom, bottom + 70]; the legend to its right.
-        const double left = 14.0, bottom = 10.0, w = 100.0, h = 70.0, legend = 70.0;
-        SvgCanvas canvas(left + w + legend, bottom + h + 4.0, 6.0, 12.0, 24.0);
-        canvas.title(scenario + ": sum of path lengths against makespan (validated runs)");
-        auto at = [&](double x, double y) -> Vec2 {
-            return {left + (x - xlo) / (xhi - xlo) * w, bottom + (y - ylo) / (yhi - ylo) * h};
-        };
-        SvgStyle frame;
-        frame.strokeWidth = 1.0;
-        canvas.polyline({{left, bottom + h}, {left, bottom}, {left + w, bottom}}, frame);
-        SvgStyle grid;
-        grid.stroke = "#cccccc";
-        grid.strokeWidth = 0.5;
-        for (int k = 0; k <= 4; ++k)
+        std::vector<ScatterSeries> series;
+        for (const std::string &p : planners)
         {
-            const double fx = xlo + (xhi - xlo) * k / 4.0, fy = ylo + (yhi - ylo) * k / 4.0;
-            const Vec2 px = at(fx, ylo), py = at(xlo, fy);
-            canvas.polyline({px, {px.x, bottom + h}}, grid);
-            canvas.polyline({py, {left + w, py.y}}, grid);
-            canvas.text({px.x, bottom - 3.5}, fixed(fx, 1), 11.0);
-            canvas.text({left - 1.5, py.y - 0.7}, fixed(fy, 1), 11.0, "#000000", "end");
-        }
-        canvas.text({left + w / 2.0, bottom - 8.0}, "sum of path lengths", 12.0);
-        canvas.text({left + 1.0, bottom + h + 1.5}, "makespan", 12.0, "#000000", "start");
-        for (std::size_t p = 0; p < planners.size(); ++p)
-        {
-            SvgStyle dot;
-            dot.fill = robotColour(p);
-            dot.stroke = "#000000";
-            dot.strokeWidth = 0.5;
-            dot.opacity = 0.85;
-            bool any = false;
+            ScatterSeries s{p, {}};
             for (const RunRecord &r : runs)
-                if (r.scenario == scenario && r.planner == planners[p] && r.validated && std::isfinite(r.sumLength) &&
+                if (r.scenario == scenario && r.planner == p && r.validated && std::isfinite(r.sumLength) &&
                     std::isfinite(r.makespan))
-                {
-                    canvas.circle(at(r.sumLength, r.makespan), 1.0, dot);
-                    any = true;
-                }
-            if (!any)
-                continue;
-            const Vec2 key{left + w + 5.0, bottom + h - 4.0 - 5.0 * static_cast<double>(p)};
-            canvas.circle(key, 1.0, dot);
-            canvas.text({key.x + 2.5, key.y - 0.6}, planners[p], 11.0, "#000000", "start");
+                    s.points.push_back({r.sumLength, r.makespan});
+            series.push_back(std::move(s));
         }
-        return canvas.str();
+        return scatterPicture(scenario + ": sum of path lengths against makespan (validated runs)",
+                              "sum of path lengths", "makespan", series);
     }
 } // namespace junction::planners

@@ -136,4 +136,23 @@ TEST_CASE("a comparison on paper-1 validates every path, writes an OMPL log that
     CHECK(md.find("| dRRT* | 2/2 |") != std::string::npos);
     CHECK(md.find("| PP | 2/2 |") != std::string::npos);
     CHECK(md.find("`junction compare --scenario paper-1`") != std::string::npos);
+    // Every measure of every validated run, and one length-against-makespan picture per scenario.
+    CHECK(csv.find(",note,flowtime,delay,min_clearance\n") != std::string::npos);
+    for (const RunRecord &r : result.runs)
+        if (r.validated)
+        {
+            CHECK(r.flowtime >= r.makespan);
+            CHECK(r.flowtime <= 2.0 * r.makespan + 1e-9);
+            CHECK(r.delay >= 0.0);
+            CHECK(r.delay <= r.flowtime);
+        }
+    CHECK(md.find("## Flowtime") != std::string::npos);
+    CHECK(md.find("## Delay") != std::string::npos);
+    CHECK(md.find("](scatter-paper-1.svg)") != std::string::npos);
+    CHECK(scatterScenarios(result.runs) == std::vector<std::string>{"paper-1"});
+    const std::string svg = slurp((dir / scatterFile("paper-1")).string());
+    CHECK(svg == comparisonScatter(result.runs, "paper-1"));
+    CHECK(svg.find("<svg") != std::string::npos);
+    CHECK(svg.find(">dRRT*<") != std::string::npos);
+    CHECK(svg.find(">PP<") != std::string::npos);
 }

@@ -5,6 +5,7 @@
 #include "junction/framework/study/StudyRunner.h"
 #include "junction/optimizers/Builtins.h"
 #include "junction/problems/Builtins.h"
+#include "junction/problems/lattice/LatticeRoadmapProblem.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -69,9 +70,42 @@ TEST_CASE("writeReport renders a report folder from a results folder, with a cal
     for (const char *figure : {"win-tie-loss", "pairwise", "convergence-1", "convergence-2"})
         CHECK(contains(readFile(dir.file(std::string("results/report/figures/") + figure + ".svg")), "<svg"));
 
+    // Ranked by a metric instead of the cost; an unknown metric is refused naming the known ones.
+    ReportOptions byMeasure;
+    byMeasure.results = dir.file("results");
+    byMeasure.out = dir.file("by-measure");
+    byMeasure.command = "test --measure x";
+    byMeasure.measure = "no-such-metric";
+    CHECK_THROWS_AS(writeReport(byMeasure), ReportError);
+
     ReportOptions empty;
     empty.results = dir.file("nothing");
     std::filesystem::create_directories(empty.results);
     writeFileAtomically(resultsFilePath(empty.results), "");
     CHECK_THROWS_AS(writeReport(empty), ReportError);
+}
+
+TEST_CASE("writeReport ranks by a measure of the records with --measure", "[studies][report][objective]")
+{
+    Registry<Problem> problems{"problem"};
+    Registry<Optimizer> optimizers{"optimizer"};
+    problems::registerPlanningProblems(problems);
+    registerBuiltinOptimizers(optimizers);
+    ScratchDir dir("report-measure");
+    const StudyDefinition study =
+        parseStudy("name: timed\nproblems: ['lattice:scenario=paper-1,objective=delay']\n"
+                   "optimizers: [{label: RADES, name: rades}, random-search]\nruns: 3\nbudget: 20\nseed: 5\n",
+                   "timed.yaml", {});
+    StudyRunOptions run;
+    run.output = dir.file("results");
+    REQUIRE(runStudy(study, problems, optimizers, run).completed == 6);
+    ReportOptions options;
+    options.results = dir.file("results");
+    options.out = dir.file("report");
+    options.command = "test";
+    options.measure = "makespan";
+    const std::string md = readFile(writeReport(options));
+    CHECK(contains(md, "**Ranked by the measure `makespan`**"));
+    options.measure = "no-such-metric";
+    CHECK_THROWS_WITH(writeReport(options), Catch::Contains("--measure no-such-metric") && Catch::Contains("makespan"));
 }

@@ -145,8 +145,9 @@ namespace junction
             md << "\n";
         }
 
-        void perProblem(std::ostream &md, const ResultsSet &r, const StudyAnalysis &a, ReportCharts &charts,
-                        const std::string &folder, const ReportProblemSection &section)
+        /** `recorded`: the records as written (their costs), for the problem sections that replay runs. */
+        void perProblem(std::ostream &md, const ResultsSet &r, const ResultsSet &recorded, const StudyAnalysis &a,
+                        ReportCharts &charts, const std::string &folder, const ReportProblemSection &section)
         {
             md << "## Pairwise comparisons per problem (Fig. 3)\n\n"
                << "![Pairwise +/=/- matrices](" << charts.pairwiseMatrices() << ")\n\n"
@@ -196,14 +197,15 @@ namespace junction
                    << "Median (line) and interquartile range (band) over the runs of the best cost found after "
                       "each number of evaluations (Fig. 5).\n\n";
                 if (section)
-                    md << section(folder, r, p);
+                    md << section(folder, recorded, p);
             }
         }
     } // namespace
 
     std::string writeReport(const ReportOptions &options)
     {
-        ResultsSet results = loadResultsSet(options.results);
+        const ResultsSet recorded = loadResultsSet(options.results);
+        ResultsSet results = recorded;
         if (results.records == 0)
             throw ReportError("'" + options.results + "' holds no finished runs yet");
         if (!options.measure.empty())
@@ -264,7 +266,7 @@ namespace junction
                   "convergence curves, which stay the optimized cost.\n\n";
         protocol(md, results, options.alpha);
         overall(md, results, analysis, charts);
-        perProblem(md, results, analysis, charts, folder, options.problemSection);
+        perProblem(md, results, recorded, analysis, charts, folder, options.problemSection);
 
         const std::string path = (std::filesystem::path(folder) / "report.md").string();
         writeFileAtomically(path, md.str());

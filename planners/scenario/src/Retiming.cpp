@@ -41,14 +41,16 @@ namespace junction::planners
             long lo = 0, hi = 0;
         };
 
-        double segmentDistance(Vec2 p, Vec2 q, Vec2 r, Vec2 s)
+        /** Squared distance between the segments pq and rs. */
+        double segmentDistance2(Vec2 p, Vec2 q, Vec2 r, Vec2 s)
         {
             auto pointSeg = [](Vec2 x, Vec2 a, Vec2 b)
             {
                 const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
                 double t = l2 > 0.0 ? ((x.x - a.x) * dx + (x.y - a.y) * dy) / l2 : 0.0;
                 t = std::clamp(t, 0.0, 1.0);
-                return std::hypot(x.x - a.x - t * dx, x.y - a.y - t * dy);
+                const double ex = x.x - a.x - t * dx, ey = x.y - a.y - t * dy;
+                return ex * ex + ey * ey;
             };
             const auto cross = [](Vec2 o, Vec2 a, Vec2 b)
             { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
@@ -229,7 +231,13 @@ namespace junction::planners
                 for (const Item &x : items[i])
                     for (const Item &y : items[j])
                     {
-                        if (segmentDistance(x.a, x.b, y.a, y.b) > apart || !sweepsMeet(sweep(i, x), sweep(j, y)))
+                        // Boxes of the two capsules first: most pairs are far apart.
+                        if (std::min(x.a.x, x.b.x) - apart > std::max(y.a.x, y.b.x) ||
+                            std::max(x.a.x, x.b.x) + apart < std::min(y.a.x, y.b.x) ||
+                            std::min(x.a.y, x.b.y) - apart > std::max(y.a.y, y.b.y) ||
+                            std::max(x.a.y, x.b.y) + apart < std::min(y.a.y, y.b.y) ||
+                            segmentDistance2(x.a, x.b, y.a, y.b) > apart * apart ||
+                            !sweepsMeet(sweep(i, x), sweep(j, y)))
                             continue;
                         if (x.lo <= y.hi && y.lo <= x.hi) // overlapping in step index
                         {

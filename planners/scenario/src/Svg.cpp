@@ -221,4 +221,66 @@ namespace junction::planners
             drawRobot(canvas, s.robots[i], s.robots[i].start, robotColour(i), true);
         }
     }
+
+    std::string scatterPicture(const std::string &title, const std::string &xLabel, const std::string &yLabel,
+                               const std::vector<ScatterSeries> &series)
+    {
+        double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+        for (const ScatterSeries &s : series)
+            for (const Vec2 &p : s.points)
+            {
+                xlo = std::min(xlo, p.x), xhi = std::max(xhi, p.x);
+                ylo = std::min(ylo, p.y), yhi = std::max(yhi, p.y);
+            }
+        if (!(xlo <= xhi))
+            xlo = ylo = 0.0, xhi = yhi = 1.0;
+        // Axes padded by 5% (at least 1 unit) so that no point sits on the frame.
+        const double padX = std::max(1.0, 0.05 * (xhi - xlo)), padY = std::max(1.0, 0.05 * (yhi - ylo));
+        xlo -= padX, xhi += padX, ylo -= padY, yhi += padY;
+        // World units: the plot in [left, left + w] x [bottom, bottom + h], the legend to its right.
+        const double left = 14.0, bottom = 10.0, w = 100.0, h = 70.0, legend = 75.0;
+        SvgCanvas canvas(left + w + legend, bottom + h + 4.0, 6.0, 12.0, 24.0);
+        canvas.title(title);
+        auto at = [&](double x, double y) -> Vec2 {
+            return {left + (x - xlo) / (xhi - xlo) * w, bottom + (y - ylo) / (yhi - ylo) * h};
+        };
+        auto label = [](double v)
+        {
+            std::ostringstream out;
+            out << std::fixed << std::setprecision(1) << v;
+            return out.str();
+        };
+        SvgStyle frame;
+        canvas.polyline({{left, bottom + h}, {left, bottom}, {left + w, bottom}}, frame);
+        SvgStyle grid;
+        grid.stroke = "#cccccc";
+        grid.strokeWidth = 0.5;
+        for (int k = 0; k <= 4; ++k)
+        {
+            const double fx = xlo + (xhi - xlo) * k / 4.0, fy = ylo + (yhi - ylo) * k / 4.0;
+            const Vec2 px = at(fx, ylo), py = at(xlo, fy);
+            canvas.polyline({px, {px.x, bottom + h}}, grid);
+            canvas.polyline({py, {left + w, py.y}}, grid);
+            canvas.text({px.x, bottom - 3.5}, label(fx), 11.0);
+            canvas.text({left - 1.5, py.y - 0.7}, label(fy), 11.0, "#000000", "end");
+        }
+        canvas.text({left + w / 2.0, bottom - 8.0}, xLabel, 12.0);
+        canvas.text({left + 1.0, bottom + h + 1.5}, yLabel, 12.0, "#000000", "start");
+        std::size_t row = 0;
+        for (std::size_t k = 0; k < series.size(); ++k)
+        {
+            if (series[k].points.empty())
+                continue;
+            SvgStyle dot;
+            dot.fill = robotColour(k);
+            dot.strokeWidth = 0.5;
+            dot.opacity = 0.85;
+            for (const Vec2 &p : series[k].points)
+                canvas.circle(at(p.x, p.y), 1.0, dot);
+            const Vec2 key{left + w + 5.0, bottom + h - 4.0 - 5.0 * static_cast<double>(row++)};
+            canvas.circle(key, 1.0, dot);
+            canvas.text({key.x + 2.5, key.y - 0.6}, series[k].name, 11.0, "#000000", "start");
+        }
+        return canvas.str();
+    }
 } // namespace junction::planners

@@ -72,6 +72,31 @@ namespace junction::problems
            << "Instance " << problem + 1 << " (`" << scenario.name << "`, " << scenario.robots.size()
            << " robots): map, starts (filled), goals (outlined) and reference paths (dashed) (Fig. 6).\n\n";
 
+        // Sum of path lengths against makespan of every optimizer's feasible runs (their best evaluations).
+        std::vector<planners::ScatterSeries> series;
+        std::size_t points = 0;
+        for (std::size_t o = 0; o < results.optimizers.size(); ++o)
+        {
+            planners::ScatterSeries s{results.optimizers[o], {}};
+            for (const RunRecord &r : results.runs[problem][o])
+            {
+                const auto length = r.metrics.find("sum_length"), makespan = r.metrics.find("makespan");
+                if (r.feasible && length != r.metrics.end() && makespan != r.metrics.end())
+                    s.points.push_back({length->second, makespan->second});
+            }
+            points += s.points.size();
+            series.push_back(std::move(s));
+        }
+        if (points > 0)
+        {
+            writeFileAtomically(reportFolder + "/" + stem + "-length-makespan.svg",
+                                planners::scatterPicture(scenario.name + ": sum of path lengths against makespan",
+                                                         "sum of path lengths", "makespan", series));
+            md << "![Sum of path lengths against makespan](" << stem << "-length-makespan.svg)\n\n"
+               << "Sum of path lengths against makespan of the best point of every feasible run, one colour per "
+                  "optimizer.\n\n";
+        }
+
         // Replay the first optimizer's feasible runs at their best x with their problem seed: the same
         // evaluation as in the study, so the pictures show exactly the solutions that were scored.
         const std::string &label = results.optimizers[0];

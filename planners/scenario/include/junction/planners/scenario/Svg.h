@@ -75,4 +75,16 @@ namespace junction::planners
 
     /** Escapes &, <, >, " and ' for SVG text and attributes. */
     std::string xmlEscape(const std::string &text);
+
+    /** One named set of points of a scatter picture. */
+    struct ScatterSeries
+    {
+        std::string name;
+        std::vector<Vec2> points;
+    };
+
+    /** A scatter picture: the series in robot colours with a legend, axes padded around the points,
+        five labelled grid lines per axis (the length-against-makespan pictures of compare and report). */
+    std::string scatterPicture(const std::string &title, const std::string &xLabel, const std::string &yLabel,
+                               const std::vector<ScatterSeries> &series);
 } // namespace junction::planners

@@ -141,8 +141,9 @@ TEST_CASE("a comparison on paper-1 validates every path, writes an OMPL log that
     for (const RunRecord &r : result.runs)
         if (r.validated)
         {
-            CHECK(r.flowtime >= r.makespan);
-            CHECK(r.flowtime <= 2.0 * r.makespan + 1e-9);
+            // The record holds ten significant digits (OMPL's run properties are text).
+            CHECK(r.flowtime >= r.makespan - 1e-6);
+            CHECK(r.flowtime <= 2.0 * r.makespan + 1e-6);
             CHECK(r.delay >= 0.0);
             CHECK(r.delay <= r.flowtime);
         }

@@ -146,11 +146,7 @@ namespace junction::planners
         if (!(maxStep > 0.0))
             throw PlanningError("retiming: max_step must be positive");
         const std::size_t n = robots.size();
-        if (steps.empty())
-            throw PlanningError("retiming: empty composite path");
-        for (const auto &step : steps)
-            if (step.size() != n)
-                throw PlanningError("retiming: a composite step does not have one pose per robot");
+        std::vector<RobotTrajectory> out = startTrajectories(robots, steps, "retiming");
 
         // Drives (numbered globally) and items per robot.
         std::vector<Drive> drives;
@@ -321,15 +317,6 @@ namespace junction::planners
             a = b;
         }
 
-        std::vector<RobotTrajectory> out(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            out[i].id = robots[i].id;
-            out[i].length = robots[i].length;
-            out[i].width = robots[i].width;
-            out[i].maxSpeed = robots[i].maxSpeed;
-            out[i].waypoints.push_back({0.0, steps[0][i]});
-        }
         for (std::size_t d = 0; d < drives.size(); ++d)
         {
             auto &w = out[owner[d]].waypoints;

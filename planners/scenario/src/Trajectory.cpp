@@ -42,14 +42,15 @@ namespace junction::planners
                 normalizeAngle(a.pose.theta + s * angleDifference(a.pose.theta, b.pose.theta))};
     }
 
-    std::vector<RobotTrajectory> buildTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps)
+    std::vector<RobotTrajectory> startTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps,
+                                                   const std::string &what)
     {
         const std::size_t n = robots.size();
         if (steps.empty())
-            throw PlanningError("trajectories: empty composite path");
+            throw PlanningError(what + ": empty composite path");
         for (const auto &step : steps)
             if (step.size() != n)
-                throw PlanningError("trajectories: a composite step does not have one pose per robot");
+                throw PlanningError(what + ": a composite step does not have one pose per robot");
         std::vector<RobotTrajectory> out(n);
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -60,6 +61,13 @@ namespace junction::planners
             out[i].waypoints.reserve(steps.size());
             out[i].waypoints.push_back({0.0, steps[0][i]});
         }
+        return out;
+    }
+
+    std::vector<RobotTrajectory> buildTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps)
+    {
+        const std::size_t n = robots.size();
+        std::vector<RobotTrajectory> out = startTrajectories(robots, steps, "trajectories");
         double t = 0.0;
         for (std::size_t k = 1; k < steps.size(); ++k)
         {

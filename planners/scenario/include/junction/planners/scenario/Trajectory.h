@@ -48,6 +48,12 @@ namespace junction::planners
         last waypoint). Throws PlanningError on mismatched sizes. */
     std::vector<RobotTrajectory> buildTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps);
 
+    /** One trajectory per robot with its id, footprint and speed and its first waypoint (t = 0 at
+        steps[0]), the start of buildTrajectories and retimeTrajectories; throws PlanningError
+        "<what>: ..." on an empty path or a step without one pose per robot. */
+    std::vector<RobotTrajectory> startTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps,
+                                                   const std::string &what);
+
     /** The composite path of timed trajectories: every robot's pose at every waypoint time of any
         robot (between two consecutive times every robot moves linearly, so buildTrajectories of it
         gives the same motion back whenever some robot drives at its maximum speed in every step). */

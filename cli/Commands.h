@@ -23,4 +23,5 @@ namespace junction::cli
     Command addBenchEvaluationCommand(CLI::App &app, Context &context);
     Command addCompareCommand(CLI::App &app, Context &context);
     Command addScenarioCommand(CLI::App &app, Context &context);
+    Command addViewCommand(CLI::App &app, Context &context);
 } // namespace junction::cli

@@ -4,12 +4,14 @@
 #include "Commands.h"
 #include "Progress.h"
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/PngExport.h"
 #include "junction/framework/Spec.h"
 #include "junction/planners/ReferencePlanner.h"
 #include "junction/planners/lattice/LatticePicture.h"
 #include "junction/planners/scenario/ScenarioJson.h"
 #include "junction/planners/scenario/Solution.h"
 #include "junction/planners/scenario/SolutionPictures.h"
+#include "junction/planners/scenario/Viewer.h"
 #include "junction/problems/lattice/Solve.h"
 
 #include <filesystem>
@@ -104,7 +106,11 @@ namespace junction::cli
             const std::string trajectories = planners::trajectoryPicture(
                 scenario, plan.trajectories, scenario.name + ": trajectories, sum of lengths " + cost.str());
             const std::string snapshots = planners::snapshotPicture(scenario, plan.trajectories, o.snapshots);
-            summary["files"] = {"solution.json", "lattices.svg", "trajectories.svg", "snapshots.svg"};
+            const std::string page =
+                planners::viewerPage({{scenario.name + ": " + optimizer->name() + ", seed " + std::to_string(o.seed),
+                                       solved.solution, planners::latticeEdges(roadmaps)}},
+                                     "Junction: " + scenario.name);
+            summary["files"] = {"solution.json", "plan.html", "lattices.svg", "trajectories.svg", "snapshots.svg"};
             summary["validation"] = {{"makespan", check.makespan},
                                      {"min_clearance", check.minClearance},
                                      {"min_map_clearance", check.minMapClearance}};
@@ -112,7 +118,11 @@ namespace junction::cli
             writeFileAtomically((dir / "lattices.svg").string(), lattices);
             writeFileAtomically((dir / "trajectories.svg").string(), trajectories);
             writeFileAtomically((dir / "snapshots.svg").string(), snapshots);
+            bool pngs = true;
+            for (const char *picture : {"lattices.svg", "trajectories.svg", "snapshots.svg"})
+                pngs = writePngBeside((dir / picture).string()) && pngs;
             writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+            writeFileAtomically((dir / "plan.html").string(), page);
             writeFileAtomically((dir / "solution.json").string(), solved.solutionText);
 
             std::cout << std::setprecision(10) << "scenario     " << scenario.name << " (" << scenario.robots.size()
@@ -124,8 +134,9 @@ namespace junction::cli
                       << "makespan     " << check.makespan << "\n"
                       << "clearance    " << check.minClearance << "\n"
                       << "wall time    " << std::setprecision(3) << seconds << " s\n"
-                      << "written      " << (dir / "solution.json").string() << ", summary.json, lattices.svg, "
-                      << "trajectories.svg, snapshots.svg\n";
+                      << "written      " << (dir / "solution.json").string()
+                      << ", plan.html, summary.json, lattices.svg, "
+                      << "trajectories.svg, snapshots.svg" << (pngs ? " (and a PNG of each)" : "") << "\n";
         }
     } // namespace
 

@@ -17,7 +17,8 @@ int main(int argc, char **argv)
                                            addBenchCommand(app, context),    addStudyCommand(app, context),
                                            addReportCommand(app, context),   addSolveCommand(app, context),
                                            addValidateCommand(app, context), addBenchEvaluationCommand(app, context),
-                                           addScenarioCommand(app, context), addCompareCommand(app, context)};
+                                           addScenarioCommand(app, context), addCompareCommand(app, context),
+                                           addViewCommand(app, context)};
     try
     {
         app.parse(argc, argv);

@@ -57,3 +57,60 @@ add_test(NAME "install: planner plugin built out of tree, run by junction compar
 # The layers of docs/architecture.md: no include runs up a layer; the lower layers link no OMPL.
 add_test(NAME "architecture: no include runs up a layer, scenario and lattice link no OMPL"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
+# The viewer in a real browser: solve paper-6, load plan.html in headless Chromium (skips, exit 77,
+# only where chromium cannot run), check the drawn poses at three times; screenshots in viewer/.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "viewer: plan.html in headless Chromium draws the trajectories' poses, fetches nothing"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_test.sh $<TARGET_FILE:junction> ${Python3_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/viewer ${PROJECT_BINARY_DIR}/viewer)
+  set_tests_properties("viewer: plan.html in headless Chromium draws the trajectories' poses, fetches nothing"
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
+
+# The Python module: pytest from Debian, and the optimizer conformance suite on a Python optimizer.
+if(TARGET junction_python)
+  add_test(NAME "python: pytest tests/python"
+           COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${JUNCTION_PYTHON_DIR}:${PROJECT_SOURCE_DIR}/examples/python"
+                   ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties("python: pytest tests/python" PROPERTIES TIMEOUT 300)
+  add_executable(test_python_conformance optimizers/test_conformance.cpp python/PythonConformance.cpp
+                                         $<TARGET_OBJECTS:junction_catch_main>)
+  target_link_libraries(test_python_conformance PRIVATE Catch2::Catch2 junction_warnings junction::optimizers
+                                                        junction::problems pybind11::embed)
+  target_include_directories(test_python_conformance PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(test_python_conformance PRIVATE JUNCTION_TEST_OPTIMIZERS=registerPythonOptimizers
+                             JUNCTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}" JUNCTION_PYTHON_DIR="${JUNCTION_PYTHON_DIR}")
+  add_dependencies(test_python_conformance junction_python)
+  add_test(NAME "python: the optimizer conformance suite on examples/python/pyde.py"
+           COMMAND test_python_conformance "[conformance]")
+endif()
+
+# Every example program, on a small budget (docs/examples.md).
+if(JUNCTION_BUILD_EXAMPLES)
+  set(example_out ${PROJECT_BINARY_DIR}/examples-out)
+  file(MAKE_DIRECTORY ${example_out})
+  add_test(NAME "examples: solve (C++) plans paper-3 with RADES and validates the file"
+           COMMAND example_solve paper-3 20 ${example_out}/solution.json)
+  add_test(NAME "examples: compare (C++) benchmarks dRRT*, PP and RRTConnect with ompl::tools::Benchmark"
+           COMMAND example_compare paper-3 0.5 1 ${example_out}/compare.log)
+  add_test(NAME "examples: custom-problem (C++) registers a problem and solves it"
+           COMMAND example_custom_problem 2000)
+  if(TARGET junction_python)
+    set(example_env "PYTHONPATH=${JUNCTION_PYTHON_DIR}:${PROJECT_SOURCE_DIR}/examples/python")
+    add_test(NAME "examples: python solve_and_plot.py"
+             COMMAND ${CMAKE_COMMAND} -E env ${example_env} MPLCONFIGDIR=${example_out}/mpl ${Python3_EXECUTABLE}
+                     ${PROJECT_SOURCE_DIR}/examples/python/solve_and_plot.py paper-3 20 ${example_out}/plan.png)
+    add_test(NAME "examples: python de_vs_rades.py (a Python DE beside RADES in a study)"
+             COMMAND ${CMAKE_COMMAND} -E env ${example_env} ${Python3_EXECUTABLE}
+                     ${PROJECT_SOURCE_DIR}/examples/python/de_vs_rades.py ${example_out}/de-vs-rades 100 5)
+    add_test(NAME "examples: python paper_table.py (+/=/- from the study's records)"
+             COMMAND ${CMAKE_COMMAND} -E env ${example_env} ${Python3_EXECUTABLE}
+                     ${PROJECT_SOURCE_DIR}/examples/python/paper_table.py ${example_out}/de-vs-rades)
+    set_tests_properties("examples: python de_vs_rades.py (a Python DE beside RADES in a study)"
+                         PROPERTIES FIXTURES_SETUP de_vs_rades)
+    set_tests_properties("examples: python paper_table.py (+/=/- from the study's records)"
+                         PROPERTIES FIXTURES_REQUIRED de_vs_rades)
+  endif()
+endif()

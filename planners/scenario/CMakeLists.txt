@@ -7,3 +7,12 @@ junction_add_part(scenario
 target_compile_definitions(junction_scenario PRIVATE JUNCTION_SCENARIO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
   JUNCTION_SCENARIO_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/junction/scenarios")
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/junction/scenarios OPTIONAL)
+# The viewer's page template (viewer/plan.html) is a source file, embedded at build time.
+set(viewer_header ${CMAKE_CURRENT_BINARY_DIR}/generated/ViewerTemplate.h)
+add_custom_command(OUTPUT ${viewer_header}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/viewer/plan.html -DOUTPUT=${viewer_header}
+          -DNAME=kViewerTemplate -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/plan.html ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  COMMENT "Embedding the viewer template")
+target_sources(junction_scenario PRIVATE ${viewer_header})
+target_include_directories(junction_scenario PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

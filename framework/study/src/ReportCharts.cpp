@@ -1,6 +1,8 @@
 #include "junction/framework/study/ReportCharts.h"
 
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/PngExport.h"
+#include "junction/framework/Spec.h"
 #include "junction/framework/study/Report.h"
 
 #include <algorithm>
@@ -42,6 +44,30 @@ namespace junction
             out.precision(10);
             out << v;
             return out.str();
+        }
+
+        /** A chart title for a problem spec: a scenario problem by its scenario's name
+            (`lattice:scenario=paper-9` is "paper-9", other parameters follow in parentheses). */
+        std::string problemTitle(const std::string &problem)
+        {
+            Spec spec;
+            try
+            {
+                spec = parseSpec(problem);
+            }
+            catch (const std::exception &)
+            {
+                return problem;
+            }
+            std::string scenario, rest;
+            for (const auto &[key, value] : spec.params)
+                if (key == "scenario")
+                    scenario = value;
+                else
+                    rest += (rest.empty() ? "" : ", ") + key + "=" + value;
+            if (scenario.empty())
+                return problem;
+            return rest.empty() ? scenario : scenario + " (" + rest + ")";
         }
 
         /** set xtics ('a' 0, 'b' 1, ...) for categorical axes. */
@@ -145,6 +171,7 @@ namespace junction
             writeFileAtomically(folder_ + "/charts/" + name + ".dat", data);
         writeFileAtomically(folder_ + "/charts/" + name + ".gp", script);
         runGnuplot(folder_, "charts/" + name + ".gp", "charts/" + name + ".log");
+        writePngBeside(folder_ + "/figures/" + name + ".svg");
         return "figures/" + name + ".svg";
     }
 
@@ -210,9 +237,12 @@ namespace junction
           << tics("x", results_.optimizers, studyOrder) << tics("y", results_.optimizers, studyOrder)
           << "set multiplot layout " << rows << "," << cols << "\n";
         for (std::size_t p = 0; p < np; ++p)
-            s << "set title " << quote(results_.problems[p]) << " noenhanced\n"
+            // White symbols on the dark "better" colour, black on the light ones (contrast above 7:1).
+            s << "set title " << quote(problemTitle(results_.problems[p])) << " noenhanced\n"
               << "plot 'charts/pairwise.dat' index " << p << " using 1:2:3 with image pixels notitle, '' index " << p
-              << " using 1:2:4 with labels font ',12' notitle\n";
+              << " using 1:2:(column(3) == 1 ? strcol(4) : \"\") with labels font ',12' tc rgb '#ffffff' notitle, "
+              << "'' index " << p
+              << " using 1:2:(column(3) == 1 ? \"\" : strcol(4)) with labels font ',12' tc rgb '#000000' notitle\n";
         s << "unset multiplot\n";
         return draw("pairwise", data.str(), s.str());
     }
@@ -243,7 +273,8 @@ namespace junction
             data << "\n\n";
             plotted.push_back(o);
         }
-        s << header(name, 820, 480) << "set title " << quote(results_.problems[problem]) << " noenhanced\n"
+        s << header(name, 820, 480) << "set title " << quote(problemTitle(results_.problems[problem]))
+          << " noenhanced\n"
           << "set xlabel 'evaluations'\nset ylabel 'best-so-far cost (median, IQR band)'\n"
           << "set grid\nset key outside right top noenhanced\n"
           << "set style fill transparent solid 0.15 noborder\n";

@@ -7,7 +7,14 @@ namespace junction::planners
     std::string latticePicture(const Scenario &s, const std::vector<const LatticeRoadmap *> &roadmaps,
                                const std::string &title, double pixels)
     {
-        SvgCanvas canvas(s.map.width, s.map.height, pictureScale(s.map, pixels), 12.0, 24.0);
+        std::vector<std::vector<Vec2>> vertices(roadmaps.size());
+        for (std::size_t i = 0; i < roadmaps.size(); ++i)
+            for (const auto v : boost::make_iterator_range(boost::vertices(roadmaps[i]->graph())))
+                vertices[i].push_back({roadmaps[i]->graph()[v].pose.x, roadmaps[i]->graph()[v].pose.y});
+        const SvgWindow window = usedRegion(s, vertices);
+        const double scale = pictureScale(window, pixels);
+        SvgCanvas canvas(window, scale, 34.0, 24.0,
+                         SvgCanvas::legendWidth(s.robots.size(), (window.upper.y - window.lower.y) * scale));
         canvas.title(title, 13.0);
         drawMap(canvas, s.map);
         for (std::size_t i = 0; i < roadmaps.size(); ++i)
@@ -27,6 +34,26 @@ namespace junction::planners
         for (std::size_t i = 0; i < s.robots.size(); ++i)
             canvas.polyline(s.robots[i].reference, {"none", robotColour(i), 1.2, 0.9, "4 3"});
         drawStartsAndGoals(canvas, s);
+        canvas.axes();
+        canvas.legend(robotLegend(s), "dashed: reference paths");
         return canvas.str();
+    }
+
+    nlohmann::json latticeEdges(const std::vector<const LatticeRoadmap *> &roadmaps)
+    {
+        nlohmann::json out = nlohmann::json::array();
+        for (const LatticeRoadmap *roadmap : roadmaps)
+        {
+            const LatticeGraph &g = roadmap->graph();
+            nlohmann::json edges = nlohmann::json::array();
+            for (const auto &e : boost::make_iterator_range(boost::edges(g)))
+            {
+                const Pose &a = g[boost::source(e, g)].pose;
+                const Pose &b = g[boost::target(e, g)].pose;
+                edges.push_back({a.x, a.y, b.x, b.y});
+            }
+            out.push_back(std::move(edges));
+        }
+        return out;
     }
 } // namespace junction::planners

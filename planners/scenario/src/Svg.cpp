@@ -59,10 +59,24 @@ namespace junction::planners
     {
     }
 
+    SvgCanvas::SvgCanvas(const SvgWindow &window, double scale, double margin, double titleHeight, double right)
+      : x0_(window.lower.x)
+      , y0_(window.lower.y)
+      , width_(window.upper.x - window.lower.x)
+      , height_(window.upper.y - window.lower.y)
+      , scale_(scale)
+      , margin_(margin)
+      , titleHeight_(titleHeight)
+      , right_(right)
+      , clipped_(true)
+    {
+    }
+
     std::string SvgCanvas::point(Vec2 p) const
     {
         std::ostringstream out;
-        out << fmt(margin_ + p.x * scale_) << ',' << fmt(titleHeight_ + margin_ + (height_ - p.y) * scale_);
+        out << fmt(margin_ + (p.x - x0_) * scale_) << ','
+            << fmt(titleHeight_ + margin_ + (y0_ + height_ - p.y) * scale_);
         return out.str();
     }
 
@@ -102,9 +116,9 @@ namespace junction::planners
     void SvgCanvas::circle(Vec2 centre, double radius, const SvgStyle &style)
     {
         std::ostringstream e;
-        e << "<circle cx=\"" << fmt(margin_ + centre.x * scale_) << "\" cy=\""
-          << fmt(titleHeight_ + margin_ + (height_ - centre.y) * scale_) << "\" r=\"" << fmt(radius * scale_) << "\" "
-          << styleAttributes(style) << "/>";
+        e << "<circle cx=\"" << fmt(margin_ + (centre.x - x0_) * scale_) << "\" cy=\""
+          << fmt(titleHeight_ + margin_ + (y0_ + height_ - centre.y) * scale_) << "\" r=\"" << fmt(radius * scale_)
+          << "\" " << styleAttributes(style) << "/>";
         elements_.push_back(e.str());
     }
 
@@ -125,10 +139,11 @@ namespace junction::planners
                          const std::string &anchor)
     {
         std::ostringstream e;
-        e << "<text x=\"" << fmt(margin_ + at.x * scale_) << "\" y=\""
-          << fmt(titleHeight_ + margin_ + (height_ - at.y) * scale_) << "\" font-family=\"sans-serif\" font-size=\""
-          << fmt(size) << "\" fill=\"" << xmlEscape(colour) << "\" text-anchor=\"" << xmlEscape(anchor)
-          << "\" dominant-baseline=\"middle\">" << xmlEscape(content) << "</text>";
+        e << "<text x=\"" << fmt(margin_ + (at.x - x0_) * scale_) << "\" y=\""
+          << fmt(titleHeight_ + margin_ + (y0_ + height_ - at.y) * scale_)
+          << "\" font-family=\"sans-serif\" font-size=\"" << fmt(size) << "\" fill=\"" << xmlEscape(colour)
+          << "\" text-anchor=\"" << xmlEscape(anchor) << "\" dominant-baseline=\"middle\">" << xmlEscape(content)
+          << "</text>";
         elements_.push_back(e.str());
     }
 
@@ -138,18 +153,96 @@ namespace junction::planners
         e << "<text x=\"" << fmt(margin_) << "\" y=\"" << fmt(margin_ + 0.5 * titleHeight_)
           << "\" font-family=\"sans-serif\" font-size=\"" << fmt(size) << "\" dominant-baseline=\"middle\">"
           << xmlEscape(content) << "</text>";
-        elements_.push_back(e.str());
+        overlay_.push_back(e.str());
+    }
+
+    void SvgCanvas::axes(double size)
+    {
+        const double step = [&]
+        {
+            for (double s : {0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0})
+                if (s * scale_ >= 45.0)
+                    return s;
+            return 1000.0;
+        }();
+        const double left = margin_, top = titleHeight_ + margin_;
+        const double right = left + width_ * scale_, bottom = top + height_ * scale_;
+        std::ostringstream e;
+        e << "<g font-family=\"sans-serif\" font-size=\"" << fmt(size) << "\" fill=\"#333333\" stroke=\"#333333\" "
+          << "stroke-width=\"1\"><polyline fill=\"none\" points=\"" << fmt(left) << ',' << fmt(top) << ' ' << fmt(left)
+          << ',' << fmt(bottom) << ' ' << fmt(right) << ',' << fmt(bottom) << "\"/>";
+        for (double v = std::ceil(x0_ / step - 1e-9) * step; v <= x0_ + width_ + 1e-9; v += step)
+        {
+            const double x = left + (v - x0_) * scale_;
+            e << "<line x1=\"" << fmt(x) << "\" y1=\"" << fmt(bottom) << "\" x2=\"" << fmt(x) << "\" y2=\""
+              << fmt(bottom + 4) << "\"/><text stroke=\"none\" x=\"" << fmt(x) << "\" y=\"" << fmt(bottom + 5 + size)
+              << "\" text-anchor=\"middle\">" << fmt(v) << "</text>";
+        }
+        for (double v = std::ceil(y0_ / step - 1e-9) * step; v <= y0_ + height_ + 1e-9; v += step)
+        {
+            const double y = top + (y0_ + height_ - v) * scale_;
+            e << "<line x1=\"" << fmt(left - 4) << "\" y1=\"" << fmt(y) << "\" x2=\"" << fmt(left) << "\" y2=\""
+              << fmt(y) << "\"/><text stroke=\"none\" x=\"" << fmt(left - 6) << "\" y=\"" << fmt(y + 0.35 * size)
+              << "\" text-anchor=\"end\">" << fmt(v) << "</text>";
+        }
+        e << "<text stroke=\"none\" x=\"" << fmt(right) << "\" y=\"" << fmt(bottom + 7 + 2 * size)
+          << "\" text-anchor=\"end\">metres</text></g>";
+        overlay_.push_back(e.str());
+    }
+
+    double SvgCanvas::legendWidth(std::size_t n, double h)
+    {
+        const std::size_t perColumn = std::max<std::size_t>(1, std::size_t((h - 20.0) / 14.0));
+        const std::size_t columns = (n + perColumn - 1) / perColumn;
+        return 16.0 + 64.0 * double(columns);
+    }
+
+    void SvgCanvas::legend(const std::vector<std::pair<std::string, std::string>> &entries, const std::string &note,
+                           double size)
+    {
+        const double h = height_ * scale_;
+        const std::size_t perColumn = std::max<std::size_t>(1, std::size_t((h - 20.0) / 14.0));
+        const double x0 = 2.0 * margin_ + width_ * scale_ + 4.0, y0 = titleHeight_ + margin_;
+        std::ostringstream e;
+        e << "<g font-family=\"sans-serif\" font-size=\"" << fmt(size) << "\">";
+        for (std::size_t k = 0; k < entries.size(); ++k)
+        {
+            const double x = x0 + 64.0 * double(k / perColumn), y = y0 + 14.0 * double(k % perColumn);
+            e << "<rect x=\"" << fmt(x) << "\" y=\"" << fmt(y) << "\" width=\"10\" height=\"10\" fill=\""
+              << xmlEscape(entries[k].first) << "\" stroke=\"#222222\" stroke-width=\"0.5\"/><text x=\"" << fmt(x + 14)
+              << "\" y=\"" << fmt(y + 9) << "\">" << xmlEscape(entries[k].second) << "</text>";
+        }
+        // The note one line per "; "-separated part.
+        double y = y0 + 14.0 * double(std::min(entries.size(), perColumn)) + 12.0;
+        for (std::size_t from = 0; from < note.size(); y += 1.3 * size)
+        {
+            const std::size_t end = std::min(note.find("; ", from), note.size());
+            e << "<text x=\"" << fmt(x0) << "\" y=\"" << fmt(y) << "\" font-size=\"" << fmt(0.9 * size)
+              << "\" fill=\"#444444\">" << xmlEscape(note.substr(from, end - from)) << "</text>";
+            from = end + 2;
+        }
+        e << "</g>";
+        overlay_.push_back(e.str());
     }
 
     std::string SvgCanvas::str() const
     {
-        const double w = width_ * scale_ + 2.0 * margin_;
+        const double w = width_ * scale_ + 2.0 * margin_ + right_;
         const double h = height_ * scale_ + 2.0 * margin_ + titleHeight_;
         std::ostringstream out;
         out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
             << fmt(w) << "\" height=\"" << fmt(h) << "\" viewBox=\"0 0 " << fmt(w) << ' ' << fmt(h) << "\">\n"
             << "<rect x=\"0\" y=\"0\" width=\"" << fmt(w) << "\" height=\"" << fmt(h) << "\" fill=\"#ffffff\"/>\n";
+        if (clipped_) // a nested viewport clips the drawing to the window
+            out << "<svg x=\"" << fmt(margin_) << "\" y=\"" << fmt(titleHeight_ + margin_) << "\" width=\""
+                << fmt(width_ * scale_) << "\" height=\"" << fmt(height_ * scale_) << "\" viewBox=\"" << fmt(margin_)
+                << ' ' << fmt(titleHeight_ + margin_) << ' ' << fmt(width_ * scale_) << ' ' << fmt(height_ * scale_)
+                << "\" overflow=\"hidden\">\n";
         for (const std::string &e : elements_)
+            out << e << '\n';
+        if (clipped_)
+            out << "</svg>\n";
+        for (const std::string &e : overlay_)
             out << e << '\n';
         out << "</svg>\n";
         return out.str();
@@ -211,6 +304,48 @@ namespace junction::planners
     double pictureScale(const MapSpec &map, double pixels)
     {
         return pixels / std::max(map.width, map.height);
+    }
+
+    double pictureScale(const SvgWindow &window, double pixels)
+    {
+        return pixels / std::max(window.upper.x - window.lower.x, window.upper.y - window.lower.y);
+    }
+
+    SvgWindow usedRegion(const Scenario &s, const std::vector<std::vector<Vec2>> &paths, double margin)
+    {
+        double x0 = s.map.width, y0 = s.map.height, x1 = 0.0, y1 = 0.0;
+        double reach = 0.0;
+        const auto grow = [&](Vec2 p)
+        {
+            x0 = std::min(x0, p.x - reach), x1 = std::max(x1, p.x + reach);
+            y0 = std::min(y0, p.y - reach), y1 = std::max(y1, p.y + reach);
+        };
+        double largest = 0.0;
+        for (const RobotSpec &r : s.robots)
+        {
+            reach = 0.5 * std::hypot(r.length, r.width);
+            largest = std::max(largest, reach);
+            grow({r.start.x, r.start.y});
+            grow({r.goal.x, r.goal.y});
+            for (const Vec2 &p : r.reference)
+                grow(p);
+        }
+        reach = largest;
+        for (const auto &path : paths)
+            for (const Vec2 &p : path)
+                grow(p);
+        if (x1 <= x0 || y1 <= y0)
+            return {{0.0, 0.0}, {s.map.width, s.map.height}};
+        return {{std::max(0.0, x0 - margin), std::max(0.0, y0 - margin)},
+                {std::min(s.map.width, x1 + margin), std::min(s.map.height, y1 + margin)}};
+    }
+
+    std::vector<std::pair<std::string, std::string>> robotLegend(const Scenario &s)
+    {
+        std::vector<std::pair<std::string, std::string>> out;
+        for (std::size_t i = 0; i < s.robots.size(); ++i)
+            out.emplace_back(robotColour(i), s.robots[i].id);
+        return out;
     }
 
     void drawStartsAndGoals(SvgCanvas &canvas, const Scenario &s)

@@ -1,6 +1,7 @@
 #include "junction/problems/lattice/LatticeReport.h"
 
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/PngExport.h"
 #include "junction/framework/Spec.h"
 #include "junction/planners/lattice/LatticePicture.h"
 #include "junction/planners/scenario/SolutionPictures.h"
@@ -67,6 +68,7 @@ namespace junction::problems
 
         planners::SvgCanvas map = planners::drawScenario(scenario, 520.0);
         map.save(reportFolder + "/" + stem + "-map.svg");
+        writePngBeside(reportFolder + "/" + stem + "-map.svg");
         md << "![Instance " << problem + 1 << ": map, starts (filled), goals (outlined), reference paths (dashed)]("
            << stem << "-map.svg)\n\n"
            << "Instance " << problem + 1 << " (`" << scenario.name << "`, " << scenario.robots.size()
@@ -117,7 +119,9 @@ namespace junction::problems
                                                          ": lattice roadmaps G_i",
                                                      520.0));
         writeFileAtomically(reportFolder + "/" + stem + "-snapshots.svg",
-                            planners::snapshotPicture(scenario, replays[best].plan.trajectories, 8, 4, 260.0));
+                            planners::snapshotPicture(scenario, replays[best].plan.trajectories, 8, 4, 300.0));
+        for (const char *picture : {"-trajectories.svg", "-lattice.svg", "-snapshots.svg"})
+            writePngBeside(reportFolder + "/" + stem + picture);
 
         md << "![" << label << " trajectories](" << stem << "-trajectories.svg)\n\n"
            << "Trajectories of the " << replays.size() << " feasible runs of " << label << " out of " << runs

@@ -10,12 +10,15 @@
 
 namespace junction::planners
 {
-    /** Map and every robot's trajectory as a line in its colour, with start and goal footprints. */
+    /** Every robot's trajectory as a line in its colour with a dot every round time step, start and
+        goal footprints, ids at the starts, axes in metres and a legend; cropped to the region the
+        robots use. */
     std::string trajectoryPicture(const Scenario &scenario, const std::vector<RobotTrajectory> &trajectories,
                                   const std::string &title, double pixels = 700.0);
 
     /** `count` panels (>= 2) at equally spaced times from 0 to the makespan, `columns` a row: the
-        robots' footprints at that instant over the paths driven so far. */
+        robots' footprints with their ids at that instant over the paths driven so far and the goals
+        outlined, cropped to the region the robots use, with axes. */
     std::string snapshotPicture(const Scenario &scenario, const std::vector<RobotTrajectory> &trajectories,
-                                std::size_t count = 8, std::size_t columns = 4, double panelPixels = 300.0);
+                                std::size_t count = 8, std::size_t columns = 3, double panelPixels = 420.0);
 } // namespace junction::planners

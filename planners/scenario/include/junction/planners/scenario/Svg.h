@@ -19,12 +19,22 @@ namespace junction::planners
         std::string dash; // SVG stroke-dasharray, e.g. "4 3"; empty for solid
     };
 
+    /** A world rectangle: the part of a map a picture shows. */
+    struct SvgWindow
+    {
+        Vec2 lower;
+        Vec2 upper;
+    };
+
     /** The world rectangle [0, width] x [0, height] drawn at `scale` pixels per unit, with a pixel
         margin around it and room for a title line above. */
     class SvgCanvas
     {
     public:
         SvgCanvas(double width, double height, double scale, double margin = 12.0, double titleHeight = 0.0);
+        /** A crop: only `window` is drawn (shapes are clipped to it), with `right` extra pixels on the
+            right for a legend. */
+        SvgCanvas(const SvgWindow &window, double scale, double margin, double titleHeight, double right = 0.0);
 
         void polygon(const std::vector<Vec2> &points, const SvgStyle &style);
         void polyline(const std::vector<Vec2> &points, const SvgStyle &style);
@@ -36,6 +46,15 @@ namespace junction::planners
                   const std::string &anchor = "middle");
         /** Text in the title line above the drawing. */
         void title(const std::string &content, double size = 14.0);
+        /** Axes along the bottom and left edges of the window, ticks labelled in metres (1, 2, 5, 10,
+            ... apart, at least about 45 pixels), in the margin (which should be about 30 pixels). */
+        void axes(double size = 9.0);
+        /** A key in the right-hand room (see the crop constructor): a swatch and a label per entry,
+            in as many columns as the height needs, then an optional note line. */
+        void legend(const std::vector<std::pair<std::string, std::string>> &colourAndLabel,
+                    const std::string &note = {}, double size = 10.0);
+        /** Pixels the legend of n entries needs on the right for a drawing h pixels high. */
+        static double legendWidth(std::size_t n, double h);
 
         double scale() const
         {
@@ -50,8 +69,12 @@ namespace junction::planners
         std::string point(Vec2 p) const;
         std::string styleAttributes(const SvgStyle &style) const;
 
+        double x0_ = 0.0, y0_ = 0.0; // the window's lower corner
         double width_, height_, scale_, margin_, titleHeight_;
-        std::vector<std::string> elements_;
+        double right_ = 0.0;
+        bool clipped_ = false;
+        std::vector<std::string> elements_; // in the window (clipped when cropped)
+        std::vector<std::string> overlay_;  // title, axes, legend
     };
 
     /** Colour of robot i: 12 distinct colours, then cycling. */
@@ -65,6 +88,16 @@ namespace junction::planners
 
     /** Pixels per world unit for a picture about `pixels` wide or high, whichever is larger. */
     double pictureScale(const MapSpec &map, double pixels);
+    double pictureScale(const SvgWindow &window, double pixels);
+
+    /** The region a scenario's robots use (starts, goals, references, the trajectories' waypoints,
+        each grown by the footprint's half diagonal), with `margin` world units around it, within the
+        map. */
+    SvgWindow usedRegion(const Scenario &scenario, const std::vector<std::vector<Vec2>> &paths = {},
+                         double margin = 3.0);
+
+    /** One legend entry per robot: its colour and id. */
+    std::vector<std::pair<std::string, std::string>> robotLegend(const Scenario &scenario);
 
     /** Every robot's goal outlined and start filled, in robot colours. */
     void drawStartsAndGoals(SvgCanvas &canvas, const Scenario &scenario);

@@ -13,6 +13,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Shared libraries: a plugin and the host must share one copy of the registry code.
 option(BUILD_SHARED_LIBS "Build Junction's libraries as shared libraries" ON)
 option(JUNCTION_BUILD_TESTS "Build the Catch2 tests" ON)
+option(JUNCTION_BUILD_PYTHON "Build the Python module (needs pybind11)" ON)
+option(JUNCTION_BUILD_EXAMPLES "Build the example programs of examples/" ON)
 
 set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
     CACHE STRING "" FORCE)
@@ -39,6 +41,19 @@ add_subdirectory(optimizers)
 add_subdirectory(planners)
 add_subdirectory(problems)
 add_subdirectory(cli)
+if(JUNCTION_BUILD_PYTHON)
+  # Debian's /usr/bin/python3 (its numpy, pytest, matplotlib), not another python3 on PATH. Found here
+  # so that the tests see the imported targets too.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module Development.Embed)
+  find_package(pybind11 CONFIG)
+  add_subdirectory(python)
+endif()
+if(JUNCTION_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 
 if(JUNCTION_BUILD_TESTS)
   enable_testing()

@@ -91,12 +91,21 @@ namespace junction::test
                                [](std::size_t, std::span<const double> x) { return x[0] < 0.0 ? inf : sphere(x); });
     }
 
+#ifdef JUNCTION_TEST_OPTIMIZERS
+    /** A binary that runs the suites on other optimizers defines this (tests/python). */
+    void JUNCTION_TEST_OPTIMIZERS(Registry<Optimizer> &registry);
+#endif
+
     inline const Registry<Optimizer> &optimizers()
     {
         static const Registry<Optimizer> registry = []
         {
             Registry<Optimizer> r("optimizer");
+#ifdef JUNCTION_TEST_OPTIMIZERS
+            JUNCTION_TEST_OPTIMIZERS(r);
+#else
             registerBuiltinOptimizers(r);
+#endif
             return r;
         }();
         return registry;

@@ -18,7 +18,7 @@ int main(int argc, char **argv)
                                            addReportCommand(app, context),   addSolveCommand(app, context),
                                            addValidateCommand(app, context), addBenchEvaluationCommand(app, context),
                                            addScenarioCommand(app, context), addCompareCommand(app, context),
-                                           addViewCommand(app, context)};
+                                           addViewCommand(app, context),     addGenerateCommand(app, context)};
     try
     {
         app.parse(argc, argv);

@@ -183,6 +183,15 @@ def main():
                 f.write(base64.b64decode(shot["data"]))
             print(f"t = {t:.6f}: {len(drawn)} robots, largest pose difference {worst:.3g}; screenshot {path}")
 
+        # Lattices on demand: built and shown when the box is ticked (one path per robot).
+        shown = evaluate("(() => { document.getElementById('lattices').click(); "
+                         "const g = document.querySelector('svg g.lattices'); "
+                         "return [getComputedStyle(g).display, g.querySelectorAll('path').length]; })()")
+        if shown != ["inline", len(solution["robots"])]:
+            failures.append(f"lattices after ticking the box: display, paths = {shown}")
+        else:
+            print(f"lattices: shown on demand, {shown[1]} layers")
+
         # Events that arrived meanwhile: requests, console messages, exceptions.
         browser.send("Runtime.evaluate", {"expression": "1"}, session=session)
         for e in browser.events:

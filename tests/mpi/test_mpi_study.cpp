@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <signal.h>
-#include <spawn.h>
 #include <thread>
 
 using namespace junction;
@@ -40,19 +39,8 @@ namespace
                                          out,
                                          "--jobs",
                                          std::to_string(jobs)};
-        std::vector<char *> argv;
-        for (auto &a : args)
-            argv.push_back(a.data());
-        argv.push_back(nullptr);
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-        pid_t pid = 0;
-        const int rc = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
-        posix_spawn_file_actions_destroy(&actions);
+        const pid_t pid = spawnProgram(std::move(args));
         ::unsetenv("JUNCTION_TEST_MARK");
-        REQUIRE(rc == 0);
         return pid;
     }
 

@@ -1,6 +1,7 @@
 // `junction generate grid`: the road-network generator is deterministic, places every robot on a lane
 // with its own goal slot, refuses what the grid cannot hold, and wrote the built-in grids.
 
+#include "CommandRunner.h"
 #include "junction/planners/scenario/GridScenario.h"
 #include "junction/planners/scenario/ObstacleMap.h"
 #include "junction/planners/scenario/Scenario.h"
@@ -12,17 +13,7 @@
 #include <sstream>
 
 using namespace junction::planners;
-
-namespace
-{
-    std::string fileText(const std::string &path)
-    {
-        std::ifstream in(path);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str();
-    }
-} // namespace
+using junction::test::slurp;
 
 TEST_CASE("grid generator: same options same text, another seed other routes", "[scenario][grid]")
 {
@@ -94,7 +85,7 @@ TEST_CASE("grid generator: the built-in grids are its output", "[scenario][grid]
         const std::string name =
             "grid-" + std::to_string(rows) + "x" + std::to_string(cols) + "-" + std::to_string(robots);
         INFO(name);
-        CHECK(fileText(scenarioDirectory() + "/" + name + ".yaml") == gridScenarioText(o));
+        CHECK(slurp(scenarioDirectory() + "/" + name + ".yaml") == gridScenarioText(o));
         CHECK(resolveScenario(name).robots.size() == static_cast<std::size_t>(robots));
     }
 }

@@ -50,11 +50,10 @@ namespace junction::test
         return r;
     }
 
-    /** Starts junction with `args` (no shell), stdout and stderr to /dev/null; returns its pid. */
-    inline pid_t spawnJunction(std::vector<std::string> args)
+    /** Starts `args[0]` with the rest as its arguments (no shell), stdout and stderr to /dev/null;
+        returns its pid. */
+    inline pid_t spawnProgram(std::vector<std::string> args)
     {
-        const std::string junction = std::string(JUNCTION_BINARY_DIR) + "/cli/junction";
-        args.insert(args.begin(), junction);
         std::vector<char *> argv;
         for (auto &a : args)
             argv.push_back(a.data());
@@ -64,11 +63,18 @@ namespace junction::test
         posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
         posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
         pid_t pid = 0;
-        const int rc = posix_spawn(&pid, junction.c_str(), &actions, nullptr, argv.data(), environ);
+        const int rc = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
         posix_spawn_file_actions_destroy(&actions);
         if (rc != 0)
-            throw std::runtime_error("cannot spawn " + junction);
+            throw std::runtime_error("cannot spawn " + args[0]);
         return pid;
+    }
+
+    /** Starts junction with `args` (no shell), stdout and stderr to /dev/null; returns its pid. */
+    inline pid_t spawnJunction(std::vector<std::string> args)
+    {
+        args.insert(args.begin(), std::string(JUNCTION_BINARY_DIR) + "/cli/junction");
+        return spawnProgram(std::move(args));
     }
 
     /** Waits for the process: its exit code, or minus the signal that ended it. */

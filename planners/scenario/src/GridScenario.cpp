@@ -170,10 +170,11 @@ namespace junction::planners
             std::vector<Vec2> reference;
         };
 
-        std::string number(double v)
+        /** A fixed-point number without trailing zeros ("52.9868", "3", "0"). */
+        std::string trimmed(double v, int decimals)
         {
             char buffer[64];
-            std::snprintf(buffer, sizeof buffer, "%.4f", v);
+            std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
             std::string s = buffer;
             s.erase(s.find_last_not_of('0') + 1);
             if (s.back() == '.')
@@ -181,15 +182,14 @@ namespace junction::planners
             return s == "-0" ? "0" : s;
         }
 
+        std::string number(double v)
+        {
+            return trimmed(v, 4);
+        }
+
         std::string angle(double theta)
         {
-            char buffer[64];
-            std::snprintf(buffer, sizeof buffer, "%.6f", theta);
-            std::string s = buffer;
-            s.erase(s.find_last_not_of('0') + 1);
-            if (s.back() == '.')
-                s.pop_back();
-            return s == "-0" ? "0" : s;
+            return trimmed(theta, 6);
         }
 
         std::string points(const std::vector<Vec2> &ps)

@@ -370,10 +370,12 @@ namespace junction::cli
         cmd->add_option("--jobs", o->jobs, "runs in parallel (the results do not depend on it)")
             ->capture_default_str()
             ->check(positiveInteger());
-        cmd->add_option("--out", o->out, "write the Markdown tables to this file instead of stdout");
+        cmd->add_option("--out", o->out, "write the Markdown tables to this file instead of stdout")
+            ->check(outputFile());
         cmd->add_option("--results", o->results,
                         "keep the run records (results.jsonl, study.json) in this folder; run again to resume, and "
-                        "`junction report` reads it (default: a temporary folder)");
+                        "`junction report` reads it (default: a temporary folder)")
+            ->check(outputFolder());
         return [cmd, o, &context]
         {
             if (*cmd)

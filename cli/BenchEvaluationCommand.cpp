@@ -53,6 +53,7 @@ namespace junction::cli
         {
             if (o.points != "fixed" && o.points != "random")
                 throw UsageError("bench-eval: --points must be fixed or random");
+            rejectTwice(o.problem, "scenario", "--scenario", true);
             nlohmann::json rows = nlohmann::json::array();
             std::cout << "CPU milliseconds of one evaluation (thread time); lattice, search and validation are the\n"
                       << "medians of their wall times\n";
@@ -63,7 +64,8 @@ namespace junction::cli
                       << "\n";
             for (const std::string &name : o.scenarios)
             {
-                const std::string spec = "lattice:scenario=" + name + (o.problem.empty() ? "" : "," + o.problem);
+                const std::string spec =
+                    "lattice:scenario=\"" + name + "\"" + (o.problem.empty() ? "" : "," + o.problem);
                 const auto created = context.problems.create(spec);
                 auto *problem = dynamic_cast<problems::LatticeRoadmapProblem *>(created.get());
                 if (problem == nullptr)
@@ -145,7 +147,7 @@ namespace junction::cli
         cmd->add_option("--height", o->height, "h_i of the fixed point")->capture_default_str();
         cmd->add_option("--seed", o->seed, "run seed of the problem and of the random points")->capture_default_str();
         cmd->add_option("--problem", o->problem, "further lattice problem parameters, e.g. iterations=500");
-        cmd->add_option("--json", o->json, "also write the table to this JSON file");
+        cmd->add_option("--json", o->json, "also write the table to this JSON file")->check(outputFile());
         return [cmd, o, &context]
         {
             if (*cmd)

@@ -10,8 +10,28 @@ namespace junction::cli
 {
     using Command = std::function<void()>;
 
-    /** Accepts integers >= 1, with a message a user can act on. */
-    CLI::Validator positiveInteger();
+    // Validators for every option (OptionChecks.cpp), their messages as people write ranges:
+    // "--jobs: must be >= 1, got 0". No option uses CLI11's Range/PositiveNumber.
+    CLI::Validator atLeast(long long lowest);
+    CLI::Validator positiveInteger(); // atLeast(1)
+    CLI::Validator between(double lowest, double highest);
+    CLI::Validator positiveNumber();
+    CLI::Validator nonNegativeNumber();
+    /** Output paths, checked at parsing, before any work: the folder (outputFolder) or the file's
+        folder (outputFile) is writable or can be created in a writable folder; nothing is created
+        yet. The message names the option. */
+    CLI::Validator outputFolder();
+    CLI::Validator outputFile();
+
+    /** UsageError when `key` is set both in a --problem spec (its parameters) and by `option`. */
+    void rejectTwice(const std::string &problemSpec, const std::string &key, const std::string &option,
+                     bool optionGiven);
+
+    /** After every subcommand is added: unsigned options refuse negative values. */
+    void applyConventions(CLI::App &app);
+    /** Prints a parse error as "junction solve: error: unknown option '--seeed'; did you mean
+        '--seed'?" and returns the exit code: 0 for --help and --version, else 2. */
+    int reportParseError(CLI::App &app, const CLI::ParseError &e);
 
     Command addListCommand(CLI::App &app, Context &context);
     Command addOptimizeCommand(CLI::App &app, Context &context);

@@ -125,26 +125,27 @@ namespace junction::cli
                         "planner specs, comma separated, e.g. 'RRTstar:range=5,goal_bias=0.1,PP' (an item with = "
                         "and no : continues the spec before it); see --list-planners")
             ->capture_default_str();
-        cmd->add_option("--time", o->time, "time limit per run (s)")->capture_default_str()->check(CLI::PositiveNumber);
+        cmd->add_option("--time", o->time, "time limit per run (s)")->capture_default_str()->check(positiveNumber());
         cmd->add_option("--runs", o->runs, "runs per planner and scenario")
             ->capture_default_str()
             ->check(positiveInteger());
         cmd->add_option("--out", o->out,
                         "output folder: results.jsonl (one record per run; a re-run resumes), <scenario>.log (OMPL "
-                        "benchmark log), runs.csv, report.md");
+                        "benchmark log), runs.csv, report.md")
+            ->check(outputFolder());
         cmd->add_option("--seed", o->seed, "seed of OMPL's generator (per run) and of Junction's planners")
             ->capture_default_str();
         cmd->add_flag("--simplify", o->simplify, "simplify every returned path with OMPL's PathSimplifier first");
         cmd->add_option("--max-step", o->maxStep, "resolution of the conservative motion checks")
             ->capture_default_str()
-            ->check(CLI::PositiveNumber);
+            ->check(positiveNumber());
         cmd->add_option("--goal-tolerance", o->goalTolerance,
                         "per-robot goal tolerance (paths are completed to the goals)")
             ->capture_default_str()
-            ->check(CLI::NonNegativeNumber);
+            ->check(nonNegativeNumber());
         cmd->add_option("--memory", o->memory, "memory limit per run (MB)")
             ->capture_default_str()
-            ->check(CLI::PositiveNumber);
+            ->check(positiveNumber());
         cmd->add_option("--jobs", o->jobs,
                         "runs at a time; runs are timed, so more than one shares the cores between them")
             ->capture_default_str()

@@ -13,7 +13,8 @@
 
 namespace junction::cli
 {
-    /** A user-facing failure: main prints "junction: <message>" and exits with code 1. */
+    /** A usage error found after parsing (e.g. a value given twice): main prints
+        "junction: error: <message>" and exits with code 2. */
     class UsageError : public std::runtime_error
     {
     public:

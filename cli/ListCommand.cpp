@@ -15,7 +15,10 @@ namespace junction::cli
             std::size_t width = 0;
             for (const auto &info : infos)
                 width = std::max(width, info.name.size());
-            std::cout << "scenarios (" << planners::scenarioDirectory() << "):\n";
+            std::string path;
+            for (const auto &dir : planners::scenarioSearchPath())
+                path += (path.empty() ? "" : ":") + dir;
+            std::cout << "scenarios (" << path << "):\n";
             for (const auto &info : infos)
             {
                 std::cout << "  " << std::left << std::setw(static_cast<int>(width) + 2) << info.name

@@ -87,7 +87,8 @@ namespace junction::cli
         cmd->add_option("--fes", o->fes, "evaluation budget (MaxFEs)")->capture_default_str()->check(positiveInteger());
         cmd->add_option("--seed", o->seed, "run seed of the optimizer (and of the problem's own randomness)")
             ->capture_default_str();
-        cmd->add_option("--json", o->json, "also write the result, with the best-so-far trace, to this JSON file");
+        cmd->add_option("--json", o->json, "also write the result, with the best-so-far trace, to this JSON file")
+            ->check(outputFile());
         return [cmd, o, &context]
         {
             if (*cmd)

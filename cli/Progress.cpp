@@ -1,6 +1,10 @@
 #include "Progress.h"
 
+#include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <unistd.h>
 
@@ -9,7 +13,7 @@ namespace junction::cli
     Progress::Progress(std::string label, std::size_t total)
       : label_(std::move(label))
       , total_(total)
-      , enabled_(::isatty(STDERR_FILENO) != 0)
+      , terminal_(::isatty(STDERR_FILENO) != 0)
       , start_(std::chrono::steady_clock::now())
       , lastDraw_(start_ - std::chrono::seconds(1))
     {
@@ -22,15 +26,27 @@ namespace junction::cli
 
     void Progress::update(std::size_t done, const std::string &detail)
     {
-        if (!enabled_ || finished_)
+        if (finished_)
             return;
         const auto now = std::chrono::steady_clock::now();
+        const double elapsed = std::chrono::duration<double>(now - start_).count();
+        const double fraction = total_ == 0 ? 1.0 : std::min(1.0, double(done) / double(total_));
+        const double eta = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+        if (!terminal_)
+        {
+            const auto tenth = static_cast<std::size_t>(fraction * 10.0);
+            if (tenth <= lastTenth_ && now - lastDraw_ < std::chrono::minutes(1))
+                return;
+            lastTenth_ = std::max(lastTenth_, tenth);
+            lastDraw_ = now;
+            std::fprintf(stderr, "%s: %3.0f%% (%zu/%zu), %.0fs elapsed, ETA %.0fs  %s\n", label_.c_str(),
+                         100.0 * fraction, done, total_, elapsed, eta, detail.c_str());
+            std::fflush(stderr);
+            return;
+        }
         if (done < total_ && now - lastDraw_ < std::chrono::milliseconds(100))
             return;
         lastDraw_ = now;
-        const double elapsed = std::chrono::duration<double>(now - start_).count();
-        const double fraction = total_ == 0 ? 1.0 : double(done) / double(total_);
-        const double eta = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
         constexpr int width = 30;
         const int filled = static_cast<int>(fraction * width);
         std::fprintf(stderr, "\r%s [%.*s%*s] %zu/%zu  %.0fs elapsed, ETA %.0fs  %s\033[K", label_.c_str(), filled,
@@ -40,10 +56,20 @@ namespace junction::cli
 
     void Progress::finish()
     {
-        if (enabled_ && !finished_ && lastDraw_ > start_)
+        if (terminal_ && !finished_ && lastDraw_ > start_)
             std::fprintf(stderr, "\n");
         finished_ = true;
     }
+
+    namespace
+    {
+        std::atomic<bool> interrupted{false};
+
+        void onInterrupt(int)
+        {
+            interrupted = true;
+        }
+    } // namespace
 
     StudySummary runStudyWithProgress(const std::string &label, const StudyDefinition &study, const Context &context,
                                       std::size_t jobs, const std::string &folder)
@@ -52,14 +78,29 @@ namespace junction::cli
         StudyRunOptions options;
         options.jobs = jobs;
         options.output = folder;
+        // Ctrl-C: every finished run is already on disk (one line each), so the study stops at the
+        // next report with a word on how to resume; a run cut mid-line is redone then.
+        const std::string where = folder.empty() ? study.output : folder;
+        interrupted = false;
+        auto previous = std::signal(SIGINT, onInterrupt);
         options.progress = [&](const StudyProgress &p)
         {
+            if (interrupted)
+            {
+                if (progress)
+                    progress->finish();
+                std::fprintf(stderr, "\n%zu runs saved in %s; run the same command to resume\n",
+                             p.cellsSkipped + p.cellsDone, where.c_str());
+                std::fflush(stderr);
+                std::_Exit(130);
+            }
             if (!progress)
                 progress = std::make_unique<Progress>(label, p.workTotal);
             progress->update(p.workDone, "runs " + std::to_string(p.cellsSkipped + p.cellsDone) + "/" +
                                              std::to_string(p.cellsTotal));
         };
         const StudySummary summary = runStudy(study, context.problems, context.optimizers, options);
+        std::signal(SIGINT, previous);
         if (progress)
             progress->finish();
         return summary;

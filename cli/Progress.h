@@ -1,5 +1,6 @@
 #pragma once
-// A one-line progress display on stderr for long work; silent when stderr is not a terminal.
+// Progress of long work on stderr: a redrawn line on a terminal; otherwise (a log, a pipe) one
+// line per 10% done or per minute, whichever comes first.
 
 #include "Context.h"
 #include "junction/framework/study/StudyRunner.h"
@@ -15,15 +16,16 @@ namespace junction::cli
     public:
         Progress(std::string label, std::size_t total);
         ~Progress();
-        /** Redraws at most ten times a second. */
+        /** Redraws at most ten times a second (on a terminal). */
         void update(std::size_t done, const std::string &detail = {});
         void finish();
 
     private:
         std::string label_;
         std::size_t total_;
-        bool enabled_;
+        bool terminal_;
         bool finished_ = false;
+        std::size_t lastTenth_ = 0; // off a terminal: the last 10% step printed
         std::chrono::steady_clock::time_point start_;
         std::chrono::steady_clock::time_point lastDraw_;
     };

@@ -14,10 +14,10 @@ namespace junction::cli
         cmd->add_option("results", o->results, "results folder of `junction study` (or its results.jsonl)")
             ->required()
             ->check(CLI::ExistingPath);
-        cmd->add_option("-o,--out", o->out, "report folder (default: <results folder>/report)");
+        cmd->add_option("-o,--out", o->out, "report folder (default: <results folder>/report)")->check(outputFolder());
         cmd->add_option("--alpha", o->alpha, "significance level of the pairwise tests")
             ->capture_default_str()
-            ->check(CLI::Range(1e-6, 0.5));
+            ->check(between(1e-6, 0.5));
         return [cmd, o, &context]
         {
             if (!*cmd)

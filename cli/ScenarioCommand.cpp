@@ -52,10 +52,12 @@ namespace junction::cli
         auto o = std::make_shared<Options>();
         cmd->add_option("scenario", o->scenario, "built-in name (see `junction list scenarios`) or scenario file")
             ->required();
-        cmd->add_option("--svg", o->svg, "write a picture: map, references, starts (filled), goals (outlined)");
-        cmd->add_option("--json", o->json, "write the scenario as JSON with every default filled in");
+        cmd->add_option("--svg", o->svg, "write a picture: map, references, starts (filled), goals (outlined)")
+            ->check(outputFile());
+        cmd->add_option("--json", o->json, "write the scenario as JSON with every default filled in")
+            ->check(outputFile());
         cmd->add_option("--pixels", o->pixels, "size of the picture's larger side in pixels")
-            ->check(CLI::Range(50.0, 10000.0));
+            ->check(between(50.0, 10000.0));
         return [cmd, o]
         {
             if (!*cmd)

@@ -44,6 +44,7 @@ namespace junction::cli
 
         void run(const SolveOptions &o, Context &context)
         {
+            rejectTwice(o.problem, "scenario", "--scenario", true);
             const planners::Scenario scenario = planners::resolveScenario(o.scenario, planners::referencePlanner());
             ParamSet params = context.problems.parameters("lattice");
             if (!o.problem.empty())
@@ -137,11 +138,11 @@ namespace junction::cli
         cmd->add_option("--optimizer", o->optimizer, "optimizer spec, e.g. rades:F=0.7")->capture_default_str();
         cmd->add_option("--fes", o->fes, "evaluation budget (MaxFEs)")->capture_default_str()->check(positiveInteger());
         cmd->add_option("--seed", o->seed, "run seed of the optimizer and of dRRT*")->capture_default_str();
-        cmd->add_option("--out", o->out, "output directory (created if missing)")->required();
+        cmd->add_option("--out", o->out, "output directory (created if missing)")->required()->check(outputFolder());
         cmd->add_option("--problem", o->problem, "further lattice problem parameters, e.g. iterations=4000");
         cmd->add_option("--snapshots", o->snapshots, "panels in snapshots.svg")
             ->capture_default_str()
-            ->check(CLI::Range(std::size_t(2), std::size_t(64)));
+            ->check(between(2, 64));
         return [cmd, o, &context]
         {
             if (*cmd)

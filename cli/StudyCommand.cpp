@@ -70,8 +70,9 @@ namespace junction::cli
         cmd->add_option("file", o->file, "study file (YAML)")->required()->check(CLI::ExistingFile);
         cmd->add_option("-j,--jobs", o->jobs, "runs in parallel (threads)")
             ->capture_default_str()
-            ->check(CLI::PositiveNumber);
-        cmd->add_option("-o,--output", o->output, "results folder (default: the study's `output`)");
+            ->check(positiveInteger());
+        cmd->add_option("-o,--output", o->output, "results folder (default: the study's `output`)")
+            ->check(outputFolder());
         return [cmd, o, &context]
         {
             if (*cmd)

@@ -16,7 +16,7 @@ namespace junction::cli
             const planners::Solution solution = planners::readSolution(path);
             const planners::ValidationReport report = planners::validateSolution(solution);
             if (!report.valid)
-                throw UsageError(path + ": invalid: " + report.reason);
+                throw std::runtime_error(path + ": invalid: " + report.reason);
             std::cout << std::setprecision(6) << path << ": valid: " << solution.robots.size() << " robots, cost "
                       << report.totalLength << ", makespan " << report.makespan << ", min clearance "
                       << report.minClearance << "\n";

@@ -11,6 +11,7 @@ int main(int argc, char **argv)
     CLI::App app{"Junction " JUNCTION_VERSION ": multi-robot coordinated planning at intersections", "junction"};
     app.set_version_flag("--version", JUNCTION_VERSION);
     app.require_subcommand(1);
+    app.fallthrough(); // global options (--plugin) also after the subcommand: `junction compare --plugin x.so`
     app.add_option("--plugin", context.plugins, "load optimizers/problems from this shared library (repeatable)")
         ->check(CLI::ExistingFile);
     const std::vector<Command> commands = {addListCommand(app, context),     addOptimizeCommand(app, context),
@@ -18,19 +19,25 @@ int main(int argc, char **argv)
                                            addReportCommand(app, context),   addSolveCommand(app, context),
                                            addValidateCommand(app, context), addBenchEvaluationCommand(app, context),
                                            addScenarioCommand(app, context), addCompareCommand(app, context)};
+    applyConventions(app);
     try
     {
         app.parse(argc, argv);
     }
     catch (const CLI::ParseError &e)
     {
-        return app.exit(e);
+        return reportParseError(app, e);
     }
     try
     {
         context.initialize();
         for (const auto &command : commands)
             command();
+    }
+    catch (const UsageError &e)
+    {
+        std::cerr << "junction: error: " << e.what() << "\n";
+        return 2;
     }
     catch (const std::exception &e)
     {

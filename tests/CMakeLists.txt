@@ -46,7 +46,8 @@ junction_add_tests(studies junction::study junction::optimizers junction::proble
                    nlohmann_json::nlohmann_json)
 junction_add_tests(cli nlohmann_json::nlohmann_json)
 if(TARGET test_cli)
-  add_dependencies(test_cli junction)
+  add_dependencies(test_cli junction test_plugin_good)
+  target_compile_definitions(test_cli PRIVATE ${test_plugin_defs})
 endif()
 
 # The out-of-tree plugin example, built against an installed Junction.

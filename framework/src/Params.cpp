@@ -1,5 +1,7 @@
 #include "junction/framework/Params.h"
 
+#include "junction/framework/Suggest.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -46,6 +48,8 @@ namespace junction
             return "true or false";
         case ParamType::Choice:
             return "one of " + joined(choices, "|");
+        case ParamType::NameOrPath:
+            return "a file path or one of " + joined(choices, "|");
         }
         return {};
     }
@@ -89,6 +93,12 @@ namespace junction
         declare({name, ParamType::Choice, def, 0, 0, std::move(choices), std::move(help)});
     }
 
+    void ParamSet::declareNameOrPath(const std::string &name, const std::string &def, std::vector<std::string> names,
+                                     std::string help)
+    {
+        declare({name, ParamType::NameOrPath, def, 0, 0, std::move(names), std::move(help)});
+    }
+
     std::string ParamSet::canonical(const ParamSpec &spec, const std::string &value) const
     {
         auto reject = [&] {
@@ -121,6 +131,10 @@ namespace junction
             if (std::find(spec.choices.begin(), spec.choices.end(), value) == spec.choices.end())
                 throw reject();
             return value;
+        case ParamType::NameOrPath:
+            if (value.empty())
+                throw reject();
+            return value;
         }
         throw reject();
     }
@@ -142,7 +156,7 @@ namespace junction
             for (const auto &s : specs_)
                 names.push_back(s.name);
             throw ParamError(
-                owner_ + ": unknown parameter '" + name + "'; " +
+                owner_ + ": unknown parameter '" + name + "'" + didYouMean(name, names) + "; " +
                 (names.empty() ? std::string("it takes no parameters") : "allowed: " + joined(names, ", ")));
         }
         return i;

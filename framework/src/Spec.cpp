@@ -14,6 +14,51 @@ namespace junction
             return s.substr(b, s.find_last_not_of(" \t") - b + 1);
         }
 
+        /** Splits at the commas outside quotes ('...' or "..."); an unclosed quote is an error. */
+        std::vector<std::string> splitTopLevel(const std::string &text, const std::string &what)
+        {
+            std::vector<std::string> items(1);
+            char quote = 0;
+            for (char c : text)
+            {
+                if (quote)
+                    quote = c == quote ? 0 : quote;
+                else if (c == '"' || c == '\'')
+                    quote = c;
+                else if (c == ',')
+                {
+                    items.emplace_back();
+                    continue;
+                }
+                items.back() += c;
+            }
+            if (quote)
+                throw ParamError(what + ": unclosed quote " + std::string(1, quote));
+            return items;
+        }
+
+        /** A value in quotes loses them: a path may hold ',' or '=' that way. */
+        std::string unquote(const std::string &value)
+        {
+            if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'') && value.back() == value.front())
+                return value.substr(1, value.size() - 2);
+            return value;
+        }
+
+        /** Outside quotes. */
+        bool holds(const std::string &text, char wanted)
+        {
+            char quote = 0;
+            for (char c : text)
+                if (quote)
+                    quote = c == quote ? 0 : quote;
+                else if (c == '"' || c == '\'')
+                    quote = c;
+                else if (c == wanted)
+                    return true;
+            return false;
+        }
+
         std::string location(const YAML::Node &node, const std::string &where)
         {
             const YAML::Mark mark = node.Mark();
@@ -37,20 +82,13 @@ namespace junction
             throw ParamError("specification '" + text + "': missing name before ':'");
         if (colon == std::string::npos)
             return spec;
-        std::string rest = text.substr(colon + 1);
-        std::size_t pos = 0;
-        while (pos <= rest.size())
+        for (const std::string &raw : splitTopLevel(text.substr(colon + 1), "specification '" + text + "'"))
         {
-            const auto comma = rest.find(',', pos);
-            const std::string item =
-                trim(rest.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+            const std::string item = trim(raw);
             const auto eq = item.find('=');
             if (item.empty() || eq == std::string::npos || trim(item.substr(0, eq)).empty())
                 throw ParamError("specification '" + text + "': expected key=value, got '" + item + "'");
-            spec.params.emplace_back(trim(item.substr(0, eq)), trim(item.substr(eq + 1)));
-            if (comma == std::string::npos)
-                break;
-            pos = comma + 1;
+            spec.params.emplace_back(trim(item.substr(0, eq)), unquote(trim(item.substr(eq + 1))));
         }
         return spec;
     }
@@ -94,15 +132,12 @@ namespace junction
         std::vector<std::string> specs;
         if (trim(list).empty())
             return specs;
-        std::size_t pos = 0;
-        while (true)
+        for (const std::string &raw : splitTopLevel(list, "spec list '" + list + "'"))
         {
-            const auto comma = list.find(',', pos);
-            const std::string item =
-                trim(list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+            const std::string item = trim(raw);
             if (item.empty())
                 throw ParamError("spec list '" + list + "': empty entry");
-            const bool continues = item.find('=') != std::string::npos && item.find(':') == std::string::npos;
+            const bool continues = holds(item, '=') && !holds(item.substr(0, item.find('=')), ':');
             if (!continues)
                 specs.push_back(item);
             else if (!specs.empty() && specs.back().find(':') != std::string::npos)
@@ -110,17 +145,20 @@ namespace junction
             else
                 throw ParamError("spec list '" + list + "': '" + item +
                                  "' is a parameter with no 'name:' before it, e.g. 'rades:" + item + "'");
-            if (comma == std::string::npos)
-                return specs;
-            pos = comma + 1;
         }
+        return specs;
     }
 
     std::string toString(const Spec &spec)
     {
         std::string out = spec.name;
         for (std::size_t i = 0; i < spec.params.size(); ++i)
-            out += (i == 0 ? ":" : ",") + spec.params[i].first + "=" + spec.params[i].second;
+        {
+            const std::string &v = spec.params[i].second;
+            const bool quote = v.find_first_of(",:='\" ") != std::string::npos;
+            const std::string q = v.find('"') == std::string::npos ? "\"" : "'";
+            out += (i == 0 ? ":" : ",") + spec.params[i].first + "=" + (quote ? q + v + q : v);
+        }
         return out;
     }
 

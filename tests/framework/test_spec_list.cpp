@@ -27,3 +27,20 @@ TEST_CASE("a spec list with an empty entry or a parameter of no spec is refused"
     CHECK_THROWS_WITH(splitSpecList("k=v,a"), Catch::Contains("'k=v' is a parameter with no 'name:' before it"));
     CHECK_THROWS_AS(splitSpecList("a,k=v"), ParamError); // 'a' takes no parameters: "a:k=v" was meant
 }
+
+TEST_CASE("spec values may be quoted: a path with ',' or ':' stays one value", "[spec]")
+{
+    const Spec s = parseSpec("lattice:scenario=\"my dir/a,b.yaml\",iterations=500");
+    CHECK(s.name == "lattice");
+    CHECK(s.params == ParamValues{{"scenario", "my dir/a,b.yaml"}, {"iterations", "500"}});
+    CHECK(parseSpec("lattice:scenario='x:y.yaml'").params == ParamValues{{"scenario", "x:y.yaml"}});
+    CHECK(parseSpec("lattice:scenario=/abs/path/file.yaml").params == ParamValues{{"scenario", "/abs/path/file.yaml"}});
+    // toString quotes what needs it, so that the text parses back to the same spec.
+    CHECK(toString(s) == "lattice:scenario=\"my dir/a,b.yaml\",iterations=500");
+    CHECK(parseSpec(toString(s)).params == s.params);
+    CHECK(splitSpecList("lattice:scenario=\"a,b.yaml\",iterations=5,rades") ==
+          Specs{"lattice:scenario=\"a,b.yaml\",iterations=5", "rades"});
+    // A continuation whose value holds ':' (a path) still continues the spec before it.
+    CHECK(splitSpecList("lattice:iterations=5,scenario=C:/x.yaml") == Specs{"lattice:iterations=5,scenario=C:/x.yaml"});
+    CHECK_THROWS_WITH(parseSpec("lattice:scenario=\"open"), Catch::Contains("unclosed quote"));
+}

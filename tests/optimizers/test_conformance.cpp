@@ -152,6 +152,9 @@ namespace
         case ParamType::Choice:
             bad = {"no-such-choice", ""};
             break;
+        case ParamType::NameOrPath:
+            bad = {""};
+            break;
         }
         return bad;
     }

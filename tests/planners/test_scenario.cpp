@@ -177,15 +177,56 @@ TEST_CASE("scenario: clockwise obstacles are reordered, closed rings accepted", 
     CHECK(area2 == Approx(2.0 * 24.0 * 24.0));
 }
 
-TEST_CASE("scenario: angles are normalized, not rejected", "[scenario]")
+TEST_CASE("scenario: angles within a turn are normalized, not rejected", "[scenario]")
 {
-    std::string text = replace(base, "start: [2, 27, 0]", "start: [2, 27, -3.141593]");
-    text = replace(text, "goal: [58, 27, 0]", "goal: [58, 27, 12.566370614359172]");
+    std::string text = replace(base, "start: [2, 27, 0]", "start: [2, 27, 6.283185307]");
+    text = replace(text, "goal: [58, 27, 0]", "goal: [58, 27, -6.283185307]");
+    text = replace(text, "start: [33, 2, 1.5707963]", "start: [33, 2, -4.712388980]");
     const Scenario s = parseScenario(text, "test.yaml", referencePlanner());
-    CHECK(s.robots[0].start.theta > -std::numbers::pi);
-    CHECK(s.robots[0].start.theta <= std::numbers::pi);
-    CHECK(std::abs(std::abs(s.robots[0].start.theta) - std::numbers::pi) < 1e-5);
-    CHECK(std::abs(s.robots[0].goal.theta) < 1e-12);
+    CHECK(std::abs(s.robots[0].start.theta) < 1e-6);
+    CHECK(std::abs(s.robots[0].goal.theta) < 1e-6);
+    CHECK(s.robots[1].start.theta > -std::numbers::pi);
+    CHECK(s.robots[1].start.theta <= std::numbers::pi);
+    CHECK(std::abs(s.robots[1].start.theta - std::numbers::pi / 2.0) < 1e-6);
+}
+
+TEST_CASE("scenario: strict keys, with 'did you mean' and file:line:field", "[scenario]")
+{
+    CHECK_THAT(errorOf(replace(base, "  - id: r1\n", "  - id: r1\n    lenght: 5\n")),
+               Contains("test.yaml:9:5: field 'robots[0].lenght': unknown key 'lenght'; did you mean 'length'?"));
+    CHECK_THAT(errorOf(replace(base, "map:\n", "mapp: 1\nmap:\n")),
+               Contains("field 'mapp': unknown key 'mapp'; did you mean 'map'?"));
+    CHECK_THAT(errorOf(replace(base, "  size: 60\n", "  size: 60\n  obstacle: []\n")),
+               Contains("field 'map.obstacle'") && Contains("did you mean 'obstacles'?"));
+    CHECK_THAT(errorOf(base + "robot_defaults: {length: 3, maxspeed: 2}\n"),
+               Contains("field 'robot_defaults.maxspeed'") && Contains("did you mean 'max_speed'?"));
+    CHECK_THAT(errorOf(base + "colour: red\n"),
+               Contains("unknown key 'colour'; expected one of name, description, units"));
+    CHECK_THAT(errorOf(base + "units: {angle: grad}\n"), Contains("field 'units.angle': expected rad or deg"));
+}
+
+TEST_CASE("scenario: headings in degrees by habit are refused, units: {angle: deg} accepts them", "[scenario]")
+{
+    // 180 "degrees" read as radians would silently become -2.21 rad.
+    const std::string degrees = replace(base, "start: [33, 2, 1.5707963]", "start: [33, 2, 90]");
+    CHECK_THAT(errorOf(degrees), Contains("test.yaml:13:20: field 'robots[1].start[2]': heading 90 is more than one "
+                                          "turn in radians; for 90 degrees write 1.5708 or set units: {angle: deg}"));
+    std::string inDegrees = replace(base, "start: [33, 2, 1.5707963]", "start: [33, 2, 90]");
+    inDegrees = replace(inDegrees, "goal: [33, 58, 1.5707963]", "goal: [33, 58, 90]");
+    const Scenario s = parseScenario("units: {angle: deg}\n" + inDegrees, "test.yaml", referencePlanner());
+    CHECK(s.robots[1].start.theta == Approx(std::numbers::pi / 2.0));
+    CHECK(s.robots[0].start.theta == 0.0);
+
+    // A heading within a turn that contradicts the given reference (180 degrees off it).
+    const std::string backwards = replace(base, "start: [2, 27, 0]", "start: [2, 27, 3.14159]");
+    CHECK_THAT(errorOf(backwards), Contains("field 'robots[0].start': robot 'r1' start heading 3.14159 is 180 "
+                                            "degrees off the direction of its reference where it starts (0 rad)") &&
+                                       Contains("or set units: {angle: deg}"));
+    const std::string goalOff = replace(base, "goal: [58, 27, 0]", "goal: [58, 27, 2]");
+    CHECK_THAT(errorOf(goalOff), Contains("field 'robots[0].goal'") && Contains("where it ends"));
+    // Within 90 degrees of the reference is fine.
+    CHECK_NOTHROW(
+        parseScenario(replace(base, "start: [2, 27, 0]", "start: [2, 27, 1.5]"), "test.yaml", referencePlanner()));
 }
 
 TEST_CASE("scenario: size [W, H], per-robot overrides, planner section", "[scenario]")
@@ -216,20 +257,33 @@ TEST_CASE("scenario: JSON is accepted and the JSON writer round-trips", "[scenar
     CHECK(b.robots[1].referenceComputed);
 }
 
-TEST_CASE("scenario: files, built-in names and the JUNCTION_SCENARIO_PATH override", "[scenario]")
+TEST_CASE("scenario: files, built-in names and the JUNCTION_SCENARIO_PATH list", "[scenario]")
 {
     const std::filesystem::path dir = std::filesystem::path(JUNCTION_BINARY_DIR) / "test-scenario-dir";
+    const std::filesystem::path other = std::filesystem::path(JUNCTION_BINARY_DIR) / "test-scenario-dir-2";
     std::filesystem::create_directories(dir);
+    std::filesystem::create_directories(other);
     junction::writeFileAtomically((dir / "mine.yaml").string(), base);
+    junction::writeFileAtomically((other / "theirs.yaml").string(), replace(base, "name: small", "name: theirs"));
+    junction::writeFileAtomically((other / "mine.yaml").string(), replace(base, "name: small", "name: hidden"));
     CHECK(loadScenario((dir / "mine.yaml").string()).name == "small");
     CHECK(resolveScenario((dir / "mine.yaml").string()).robots.size() == 2);
     CHECK_THROWS_WITH(loadScenario((dir / "absent.yaml").string()), Contains("absent.yaml") && Contains("cannot read"));
     CHECK_THROWS_WITH(resolveScenario("no-such-scenario"), Contains("paper-1"));
+    CHECK_THROWS_WITH(resolveScenario("paper-11"), Contains("did you mean 'paper-1'?"));
 
-    ::setenv("JUNCTION_SCENARIO_PATH", dir.string().c_str(), 1);
-    CHECK(scenarioDirectory() == dir.string());
-    CHECK(builtinScenarioNames() == std::vector<std::string>{"mine"});
+    // A ':'-separated list adds to the built-ins; an earlier folder's name hides a later one's.
+    ::setenv("JUNCTION_SCENARIO_PATH", (dir.string() + "::" + other.string()).c_str(), 1);
+    CHECK(scenarioSearchPath() == std::vector<std::string>{dir.string(), other.string(), scenarioDirectory()});
+    const auto names = builtinScenarioNames();
+    REQUIRE(names.size() >= 3);
+    CHECK(names[0] == "mine");
+    CHECK(names[1] == "theirs");
+    CHECK(std::find(names.begin(), names.end(), "paper-1") != names.end());
+    CHECK(std::count(names.begin(), names.end(), "mine") == 1);
     CHECK(resolveScenario("mine").name == "small");
+    CHECK(resolveScenario("theirs").name == "theirs");
+    CHECK(resolveScenario("paper-1").robots.size() == 2);
     ::unsetenv("JUNCTION_SCENARIO_PATH");
     CHECK(builtinScenarioNames().front() == "paper-1");
 }

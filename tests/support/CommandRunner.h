@@ -50,8 +50,9 @@ namespace junction::test
         return r;
     }
 
-    /** Starts junction with `args` (no shell), stdout and stderr to /dev/null; returns its pid. */
-    inline pid_t spawnJunction(std::vector<std::string> args)
+    /** Starts junction with `args` (no shell), stdout to /dev/null, stderr to `errPath` (by default
+        /dev/null); returns its pid. */
+    inline pid_t spawnJunction(std::vector<std::string> args, const std::string &errPath = "/dev/null")
     {
         const std::string junction = std::string(JUNCTION_BINARY_DIR) + "/cli/junction";
         args.insert(args.begin(), junction);
@@ -62,7 +63,7 @@ namespace junction::test
         posix_spawn_file_actions_t actions;
         posix_spawn_file_actions_init(&actions);
         posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         pid_t pid = 0;
         const int rc = posix_spawn(&pid, junction.c_str(), &actions, nullptr, argv.data(), environ);
         posix_spawn_file_actions_destroy(&actions);

@@ -66,7 +66,25 @@ namespace junction
         }
 
         /** where: the entry's location; a suite member has the location of its suite line. */
-        StudyProblem problemEntry(const YAML::Node &node, const std::string &where, const std::string &field)
+        /** A parameter value naming a file beside the study file (lattice:scenario=my-junction.yaml)
+            is made that file's path, so a study runs from any working directory. */
+        void resolveRelativeFiles(Spec &spec, const std::string &source)
+        {
+            namespace fs = std::filesystem;
+            const fs::path folder = fs::path(source).parent_path();
+            for (auto &[key, value] : spec.params)
+            {
+                std::error_code ec;
+                if (value.empty() || fs::path(value).is_absolute())
+                    continue;
+                const fs::path candidate = folder / value;
+                if (fs::is_regular_file(candidate, ec))
+                    value = candidate.lexically_normal().string();
+            }
+        }
+
+        StudyProblem problemEntry(const YAML::Node &node, const std::string &where, const std::string &field,
+                                  const std::string &source)
         {
             StudyProblem p;
             p.where = where;
@@ -78,6 +96,7 @@ namespace junction
             {
                 throw StudyError(e.what());
             }
+            resolveRelativeFiles(p.spec, source);
             p.key = toString(p.spec);
             return p;
         }
@@ -176,11 +195,11 @@ namespace junction
                 if (specs.empty())
                     fail(source, node, "suite", "suite '" + suite + "' has no problems");
                 for (const auto &spec : specs)
-                    study.problems.push_back(problemEntry(YAML::Node(spec), at(source, node), "suite"));
+                    study.problems.push_back(problemEntry(YAML::Node(spec), at(source, node), "suite", source));
             }
         if (root["problems"])
             for (const auto &node : sequenceOrOne(source, root["problems"], "problems"))
-                study.problems.push_back(problemEntry(node, at(source, node), "problems"));
+                study.problems.push_back(problemEntry(node, at(source, node), "problems", source));
         if (study.problems.empty())
             throw StudyError(source + ": field 'problems': the study needs at least one problem (or a 'suite')");
         std::set<std::string> keys;

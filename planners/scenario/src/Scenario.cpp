@@ -5,6 +5,7 @@
 
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Rng.h"
+#include "junction/framework/Suggest.h"
 #include "junction/planners/scenario/ObstacleMap.h"
 
 #include <algorithm>
@@ -133,12 +134,48 @@ namespace junction::planners
 
             Pose pose(const YAML::Node &node, const std::string &field) const
             {
-                const auto v = numbers(node, field, 3, "a pose [x, y, theta] (theta in radians)");
-                return {v[0], v[1], normalizeAngle(v[2])};
+                const auto v = numbers(node, field, 3,
+                                       std::string("a pose [x, y, theta] (theta in ") +
+                                           (degrees_ ? "degrees, units: {angle: deg})" : "radians)"));
+                // Degrees written as radians: a heading beyond one turn is no one's intent in radians.
+                if (!degrees_ && std::abs(v[2]) > 2.0 * std::numbers::pi + 1e-9)
+                    fail(node[2].Mark(), field + "[2]",
+                         "heading " + node[2].Scalar() + " is more than one turn in radians; for " + node[2].Scalar() +
+                             " degrees write " + formatNumber(v[2] * std::numbers::pi / 180.0) +
+                             " or set units: {angle: deg}");
+                return {v[0], v[1], normalizeAngle(degrees_ ? v[2] * std::numbers::pi / 180.0 : v[2])};
+            }
+
+            void setDegrees(bool degrees)
+            {
+                degrees_ = degrees;
+            }
+            bool degrees() const
+            {
+                return degrees_;
+            }
+
+            /** Every key of `map` must be one of `known`; a typo gets "did you mean". */
+            void checkKeys(const YAML::Node &map, const std::string &field, const std::vector<std::string> &known) const
+            {
+                for (const auto &kv : map)
+                {
+                    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+                    if (std::find(known.begin(), known.end(), key) != known.end())
+                        continue;
+                    std::string list;
+                    for (const auto &k : known)
+                        list += (list.empty() ? "" : ", ") + k;
+                    const std::string where = field.empty() ? key : field + "." + key;
+                    const std::string hint = didYouMean(key, known);
+                    fail(kv.first.Mark(), where,
+                         "unknown key '" + key + "'" + (hint.empty() ? "; expected one of " + list : hint));
+                }
             }
 
         private:
             std::string source_;
+            bool degrees_ = false;
         };
 
         double cross(Vec2 o, Vec2 a, Vec2 b)
@@ -230,6 +267,7 @@ namespace junction::planners
             if (!node.IsDefined() || node.IsNull())
                 return d;
             p.expectMap(node, "robot_defaults");
+            p.checkKeys(node, "robot_defaults", {"length", "width", "max_speed"});
             if (node["length"])
                 d.length = p.positive(node["length"], "robot_defaults.length");
             if (node["width"])
@@ -280,6 +318,43 @@ namespace junction::planners
             }
         }
 
+        /** A start (goal) heading must roughly follow the reference where it leaves (reaches) the
+            pose: more than 90 degrees off is a contradiction, most often degrees written as radians. */
+        void checkHeadings(const Parser &p, const Scenario &s, const std::vector<YAML::Node> &robotNodes)
+        {
+            for (std::size_t i = 0; i < s.robots.size(); ++i)
+            {
+                const RobotSpec &r = s.robots[i];
+                if (r.reference.size() < 2)
+                    continue;
+                for (const bool isStart : {true, false})
+                {
+                    const Pose &pose = isStart ? r.start : r.goal;
+                    const Vec2 a = isStart ? r.reference[0] : r.reference[r.reference.size() - 2];
+                    const Vec2 b = isStart ? r.reference[1] : r.reference.back();
+                    const double direction = std::atan2(b.y - a.y, b.x - a.x);
+                    const double off = std::abs(angleDifference(pose.theta, direction));
+                    if (off <= std::numbers::pi / 2.0 + 1e-9)
+                        continue;
+                    const char *which = isStart ? "start" : "goal";
+                    const YAML::Node node = robotNodes[i][which];
+                    const std::string written = node.IsSequence() && node.size() == 3 ? node[2].Scalar() : "?";
+                    const double degreesOff = off * 180.0 / std::numbers::pi;
+                    std::string hint =
+                        p.degrees()
+                            ? ""
+                            : "; headings are in radians: for " + written + " degrees write " +
+                                  formatNumber(std::stod(written == "?" ? "0" : written) * std::numbers::pi / 180.0) +
+                                  ", or set units: {angle: deg}";
+                    p.fail(node.Mark(), "robots[" + std::to_string(i) + "]." + which,
+                           "robot '" + r.id + "' " + which + " heading " + written + " is " +
+                               formatNumber(std::round(degreesOff)) + " degrees off the direction of its reference " +
+                               (isStart ? "where it starts (" : "where it ends (") + formatNumber(direction) + " rad)" +
+                               hint);
+                }
+            }
+        }
+
         std::string plannerValue(const Parser &p, const YAML::Node &node, const std::string &field)
         {
             if (!node.IsScalar())
@@ -295,7 +370,7 @@ namespace junction::planners
 
     Scenario parseScenario(const std::string &text, const std::string &source, const ReferenceSource &references)
     {
-        const Parser p(source);
+        Parser p(source);
         YAML::Node root;
         try
         {
@@ -307,6 +382,19 @@ namespace junction::planners
         }
         if (!root.IsMap())
             p.fail(root.Mark(), "", "expected at the top level a mapping with keys name, map, robots, ...");
+        p.checkKeys(root, "", {"name", "description", "units", "map", "robot_defaults", "robots", "planner"});
+        if (const YAML::Node units = root["units"]; units && !units.IsNull())
+        {
+            p.expectMap(units, "units");
+            p.checkKeys(units, "units", {"angle"});
+            if (units["angle"])
+            {
+                const std::string angle = p.text(units["angle"], "units.angle");
+                if (angle != "rad" && angle != "deg")
+                    p.fail(units["angle"].Mark(), "units.angle", "expected rad or deg, got '" + angle + "'");
+                p.setDegrees(angle == "deg");
+            }
+        }
 
         Scenario s;
         s.source = source;
@@ -318,6 +406,7 @@ namespace junction::planners
 
         const YAML::Node map = p.required(root, "map", "map");
         p.expectMap(map, "map");
+        p.checkKeys(map, "map", {"size", "obstacles"});
         const YAML::Node size = p.required(map, "size", "map.size");
         if (size.IsSequence())
         {
@@ -363,6 +452,9 @@ namespace junction::planners
                 r.reference = parseReference(p, ref, field + ".reference", r);
             if (const YAML::Node computed = node["reference_computed"]; computed && !r.reference.empty())
                 r.referenceComputed = p.boolean(computed, field + ".reference_computed");
+            // After the required fields, so that "id: missing" is reported before a stray key.
+            p.checkKeys(node, field,
+                        {"id", "length", "width", "max_speed", "start", "goal", "reference", "reference_computed"});
             s.robots.push_back(std::move(r));
             robotNodes.push_back(node);
         }
@@ -394,6 +486,7 @@ namespace junction::planners
                        "no reference given and " + why);
             r.referenceComputed = true;
         }
+        checkHeadings(p, s, robotNodes);
         return s;
     }
 
@@ -413,11 +506,34 @@ namespace junction::planners
 
     std::string scenarioDirectory()
     {
-        if (const char *env = std::getenv("JUNCTION_SCENARIO_PATH"); env && *env)
-            return env;
-        if (std::filesystem::is_directory(JUNCTION_SCENARIO_SOURCE_DIR))
+        namespace fs = std::filesystem;
+        // An installed binary (prefix/bin/junction) finds prefix/share/junction/scenarios beside it,
+        // wherever the prefix was moved; a build-tree binary has none there and reads the sources.
+        std::error_code ec;
+        const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+        if (!ec)
+        {
+            const fs::path installed = exe.parent_path().parent_path() / "share" / "junction" / "scenarios";
+            if (fs::is_directory(installed, ec))
+                return installed.string();
+        }
+        if (fs::is_directory(JUNCTION_SCENARIO_SOURCE_DIR, ec))
             return JUNCTION_SCENARIO_SOURCE_DIR;
         return JUNCTION_SCENARIO_INSTALL_DIR;
+    }
+
+    std::vector<std::string> scenarioSearchPath()
+    {
+        std::vector<std::string> dirs;
+        if (const char *env = std::getenv("JUNCTION_SCENARIO_PATH"); env)
+        {
+            std::stringstream list(env);
+            for (std::string dir; std::getline(list, dir, ':');)
+                if (!dir.empty())
+                    dirs.push_back(dir);
+        }
+        dirs.push_back(scenarioDirectory());
+        return dirs;
     }
 
     namespace
@@ -459,15 +575,15 @@ namespace junction::planners
             return a.size() - i < b.size() - j;
         }
 
-        /** Built-in files by name (stem), in suite order. */
-        std::vector<std::pair<std::string, std::string>> builtinFiles()
+        /** The scenario files of one folder by name (stem), in suite order. */
+        std::vector<std::pair<std::string, std::string>> folderFiles(const std::filesystem::path &dir)
         {
             namespace fs = std::filesystem;
-            const fs::path dir = scenarioDirectory();
             std::vector<std::pair<std::string, std::string>> files;
-            if (!fs::is_directory(dir))
+            std::error_code ec;
+            if (!fs::is_directory(dir, ec))
                 return files;
-            for (const auto &entry : fs::directory_iterator(dir))
+            for (const auto &entry : fs::directory_iterator(dir, ec))
                 if (entry.is_regular_file() && isScenarioFile(entry.path()))
                     files.emplace_back(entry.path().stem().string(), entry.path().string());
             std::sort(files.begin(), files.end(),
@@ -486,6 +602,19 @@ namespace junction::planners
             { return static_cast<std::size_t>(std::find(order.begin(), order.end(), name) - order.begin()); };
             std::stable_sort(files.begin(), files.end(),
                              [&](const auto &a, const auto &b) { return rank(a.first) < rank(b.first); });
+            return files;
+        }
+
+        /** Every named scenario on the search path: the folders of $JUNCTION_SCENARIO_PATH in order,
+            then the built-ins; a name found earlier hides the same name further on. */
+        std::vector<std::pair<std::string, std::string>> builtinFiles()
+        {
+            std::vector<std::pair<std::string, std::string>> files;
+            std::set<std::string> seen;
+            for (const std::string &dir : scenarioSearchPath())
+                for (auto &file : folderFiles(dir))
+                    if (seen.insert(file.first).second)
+                        files.push_back(std::move(file));
             return files;
         }
     } // namespace
@@ -543,10 +672,20 @@ namespace junction::planners
         for (const auto &[name, path] : files)
             if (name == nameOrPath)
                 return loadScenario(path, references);
+        std::vector<std::string> names;
         std::string known;
         for (const auto &[name, path] : files)
+        {
+            names.push_back(name);
             known += (known.empty() ? "" : ", ") + name;
-        throw ScenarioError("'" + nameOrPath + "' is neither a scenario file nor a built-in scenario (built-ins in " +
-                            scenarioDirectory() + ": " + (known.empty() ? "none" : known) + ")");
+        }
+        std::string folders;
+        for (const auto &dir : scenarioSearchPath())
+            folders += (folders.empty() ? "" : ":") + dir;
+        const std::string hint = didYouMean(nameOrPath, names);
+        throw ScenarioError("'" + nameOrPath + "' is neither a scenario file nor a named scenario" +
+                            (hint.empty() ? " (named scenarios in " + folders + ": " +
+                                                (known.empty() ? std::string("none") : known) + ")"
+                                          : hint));
     }
 } // namespace junction::planners

@@ -1,6 +1,7 @@
 #include "junction/problems/lattice/LatticeRoadmapProblem.h"
 
 #include "junction/framework/Rng.h"
+#include "junction/framework/Spec.h"
 #include "junction/planners/ReferencePlanner.h"
 #include "junction/planners/scenario/PlanningError.h"
 
@@ -123,7 +124,8 @@ namespace junction::problems
         if (names.empty())
             names.push_back("paper-1"); // resolveScenario then reports where it looked
         const std::string def = std::find(names.begin(), names.end(), "paper-1") != names.end() ? "paper-1" : names[0];
-        p.declareChoice("scenario", def, names, "built-in scenario (junction list scenarios)");
+        p.declareNameOrPath("scenario", def, names,
+                            "scenario file (.yaml, .json) or a name from `junction list scenarios`");
         const ParamSet knobs = DrrtStar::parameters();
         for (ParamSpec spec : knobs.specs())
         {
@@ -157,12 +159,12 @@ namespace junction::problems
             throw ParamError(owner + ": h_min must be below h_max");
         const LatticePipelineSettings settings = LatticePipelineSettings::fromParams(params);
         ParamValues values = params.values();
+        // The value given when it names this scenario (a file path stays re-creatable), else its name.
         for (auto &[key, value] : values)
-            if (key == "scenario")
+            if (key == "scenario" && value != scenario.source)
                 value = scenario.name;
-        name_ = owner;
-        for (const auto &[key, value] : values)
-            name_ += (key == values.front().first ? ":" : ",") + key + "=" + value;
+        name_ = toString(Spec{owner, values}); // quotes a path that holds ',' or ':'
+
         planner_ = std::make_unique<LatticePipeline>(std::move(scenario), settings);
 
         const std::size_t n = planner_->scenario().robots.size();

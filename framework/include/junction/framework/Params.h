@@ -22,7 +22,10 @@ namespace junction
         Real,
         Integer,
         Boolean,
-        Choice
+        Choice,
+        /** A known name (listed in `choices`, for help and suggestions) or a path to a file: any
+            non-empty text is accepted here, the component resolves it (e.g. lattice's scenario). */
+        NameOrPath
     };
 
     struct ParamSpec
@@ -65,6 +68,8 @@ namespace junction
         void declareBoolean(const std::string &name, bool def, std::string help);
         void declareChoice(const std::string &name, const std::string &def, std::vector<std::string> choices,
                            std::string help);
+        void declareNameOrPath(const std::string &name, const std::string &def, std::vector<std::string> names,
+                               std::string help);
 
         /** Declares a parameter exactly as specified (to combine the schemas of two components). */
         void declare(ParamSpec spec);

@@ -69,20 +69,24 @@ namespace junction::planners
         `references`; without a source they keep an empty reference (enough to draw and validate,
         not to build lattices). */
     Scenario loadScenario(const std::string &path, const ReferenceSource &references = {});
-    /** A built-in name (`paper-3`) or a path to a file. */
+    /** A path to a file, or a name (`paper-3`) looked up on scenarioSearchPath(). */
     Scenario resolveScenario(const std::string &nameOrPath, const ReferenceSource &references = {});
     /** Every robot's start (goal) pose, in scenario order. */
     std::vector<Pose> startPoses(const Scenario &scenario);
     std::vector<Pose> goalPoses(const Scenario &scenario);
-    /** Built-in scenario names in suite order. */
+    /** Named scenarios in search-path order (each folder in suite order). */
     std::vector<std::string> builtinScenarioNames();
 
     /** Parses scenario text (YAML or JSON); `source` names it in messages and in Scenario::source. */
     Scenario parseScenario(const std::string &text, const std::string &source, const ReferenceSource &references = {});
 
-    /** Directory of the built-in suite: $JUNCTION_SCENARIO_PATH when set, else the source tree's
-        planners/scenario/scenarios when it exists, else the installed share/junction/scenarios. */
+    /** Directory of the built-in suite: share/junction/scenarios beside an installed binary
+        (<prefix>/bin/../share/...), else the source tree's planners/scenario/scenarios when it
+        exists, else the configured install folder. */
     std::string scenarioDirectory();
+    /** Where names are looked up: the folders of $JUNCTION_SCENARIO_PATH (':'-separated, empty
+        entries skipped) in order, then scenarioDirectory(). An earlier folder's name hides a later one. */
+    std::vector<std::string> scenarioSearchPath();
 
     struct BuiltinScenarioInfo
     {

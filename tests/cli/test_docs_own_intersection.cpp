@@ -1,0 +1,87 @@
+// docs/scenarios.md "Your own intersection": the files and commands of that section, run as
+// written in an empty folder, each must succeed.
+
+#include "CommandRunner.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using junction::test::runJunction;
+
+namespace
+{
+    struct DocSection
+    {
+        std::vector<std::pair<std::string, std::string>> files; // ```yaml file=NAME blocks
+        std::vector<std::string> commands;                      // lines of ```sh blocks
+    };
+
+    DocSection readSection(const std::string &path, const std::string &heading)
+    {
+        std::ifstream in(path);
+        DocSection out;
+        bool inside = false;
+        std::string fence, file, text;
+        for (std::string line; std::getline(in, line);)
+        {
+            if (line.rfind("## ", 0) == 0)
+                inside = line == "## " + heading;
+            if (!inside)
+                continue;
+            if (fence.empty() && line.rfind("```", 0) == 0)
+            {
+                fence = line.substr(3);
+                const auto at = fence.find("file=");
+                file = at == std::string::npos ? "" : fence.substr(at + 5);
+                text.clear();
+                continue;
+            }
+            if (!fence.empty() && line == "```")
+            {
+                if (!file.empty())
+                    out.files.emplace_back(file, text);
+                fence.clear();
+                continue;
+            }
+            if (fence.rfind("sh", 0) == 0 && line.rfind("junction ", 0) == 0)
+                out.commands.push_back(line.substr(9));
+            else if (!fence.empty())
+                text += line + "\n";
+        }
+        return out;
+    }
+} // namespace
+
+TEST_CASE("docs: the commands of 'Your own intersection' run as written", "[cli][docs]")
+{
+    const DocSection section =
+        readSection(std::string(JUNCTION_SOURCE_DIR) + "/docs/scenarios.md", "Your own intersection");
+    REQUIRE(section.files.size() == 2);
+    REQUIRE(section.commands.size() >= 8);
+    const std::filesystem::path dir = std::filesystem::path(JUNCTION_BINARY_DIR) / "test-output/docs-own-intersection";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    for (const auto &[name, text] : section.files)
+        std::ofstream(dir / name) << text;
+    const auto previous = std::filesystem::current_path();
+    std::filesystem::current_path(dir);
+    for (const std::string &command : section.commands)
+    {
+        INFO("junction " << command);
+        const auto r = runJunction(command);
+        INFO(r.out << r.err);
+        CHECK(r.exitCode == 0);
+    }
+    std::filesystem::current_path(previous);
+    CHECK(std::filesystem::exists(dir / "my-solve/solution.json"));
+    CHECK(junction::test::fileLines((dir / "my-results/results.jsonl").string()).size() == 6);
+    CHECK(std::filesystem::exists(dir / "my-compare/report.md"));
+
+    // From another working directory the study still finds the scenario beside the study file.
+    const auto elsewhere = runJunction("study " + (dir / "my-study.yaml").string() + " -o " + (dir / "again").string());
+    INFO(elsewhere.err);
+    CHECK(elsewhere.exitCode == 0);
+    CHECK(junction::test::fileLines((dir / "again/results.jsonl").string()).size() == 6);
+}

@@ -27,6 +27,7 @@ add_library(junction_warnings INTERFACE)
 target_compile_options(junction_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 find_package(yaml-cpp REQUIRED)
+find_package(pugixml REQUIRED)  # CommonRoad import (planners/scenario)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)

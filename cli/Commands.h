@@ -43,4 +43,5 @@ namespace junction::cli
     Command addBenchEvaluationCommand(CLI::App &app, Context &context);
     Command addCompareCommand(CLI::App &app, Context &context);
     Command addScenarioCommand(CLI::App &app, Context &context);
+    Command addImportCommand(CLI::App &app, Context &context);
 } // namespace junction::cli

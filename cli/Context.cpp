@@ -5,10 +5,15 @@
 #include "junction/problems/lattice/LatticeRoadmapProblem.h"
 #include "junction/problems/lattice/OptimizerPlanner.h"
 
+#include <ompl/util/Console.h>
+
 namespace junction::cli
 {
     void Context::initialize()
     {
+        // OMPL's Info lines (the reference planner of a scenario file, every planner's setup) are noise
+        // in a command's output; warnings and errors still show.
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         registerBuiltinOptimizers(optimizers);
         registerBuiltinProblems(problems);
         problems::registerPlanningProblems(problems);

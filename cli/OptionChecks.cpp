@@ -147,34 +147,34 @@ namespace junction::cli
             formatNumber(lowest) + " to " + formatNumber(highest));
     }
 
+    namespace
+    {
+        /** Numbers above `lowest` (or equal to it when `inclusive`). */
+        CLI::Validator numberFrom(double lowest, bool inclusive)
+        {
+            const std::string bound = (inclusive ? ">= " : "> ") + formatNumber(lowest);
+            return CLI::Validator(
+                [lowest, inclusive, bound](std::string &value) -> std::string
+                {
+                    double v = 0.0;
+                    if (!parseNumber(value, v))
+                        return "expected a number, got '" + value + "'";
+                    if (inclusive ? v < lowest : v <= lowest)
+                        return "must be " + bound + ", got " + value;
+                    return {};
+                },
+                bound);
+        }
+    } // namespace
+
     CLI::Validator positiveNumber()
     {
-        return CLI::Validator(
-            [](std::string &value) -> std::string
-            {
-                double v = 0.0;
-                if (!parseNumber(value, v))
-                    return "expected a number, got '" + value + "'";
-                if (v <= 0.0)
-                    return "must be > 0, got " + value;
-                return {};
-            },
-            "> 0");
+        return numberFrom(0.0, false);
     }
 
     CLI::Validator nonNegativeNumber()
     {
-        return CLI::Validator(
-            [](std::string &value) -> std::string
-            {
-                double v = 0.0;
-                if (!parseNumber(value, v))
-                    return "expected a number, got '" + value + "'";
-                if (v < 0.0)
-                    return "must be >= 0, got " + value;
-                return {};
-            },
-            ">= 0");
+        return numberFrom(0.0, true);
     }
 
     CLI::Validator outputFolder()

@@ -14,11 +14,11 @@ int main(int argc, char **argv)
     app.fallthrough(); // global options (--plugin) also after the subcommand: `junction compare --plugin x.so`
     app.add_option("--plugin", context.plugins, "load optimizers/problems from this shared library (repeatable)")
         ->check(CLI::ExistingFile);
-    const std::vector<Command> commands = {addListCommand(app, context),     addOptimizeCommand(app, context),
-                                           addBenchCommand(app, context),    addStudyCommand(app, context),
-                                           addReportCommand(app, context),   addSolveCommand(app, context),
-                                           addValidateCommand(app, context), addBenchEvaluationCommand(app, context),
-                                           addScenarioCommand(app, context), addCompareCommand(app, context)};
+    const std::vector<Command> commands = {
+        addListCommand(app, context),     addOptimizeCommand(app, context),        addBenchCommand(app, context),
+        addStudyCommand(app, context),    addReportCommand(app, context),          addSolveCommand(app, context),
+        addValidateCommand(app, context), addBenchEvaluationCommand(app, context), addScenarioCommand(app, context),
+        addCompareCommand(app, context),  addImportCommand(app, context)};
     applyConventions(app);
     try
     {

@@ -14,26 +14,40 @@ namespace junction
             return s.substr(b, s.find_last_not_of(" \t") - b + 1);
         }
 
-        /** Splits at the commas outside quotes ('...' or "..."); an unclosed quote is an error. */
-        std::vector<std::string> splitTopLevel(const std::string &text, const std::string &what)
+        /** The first `wanted` at or after `from` that is outside quotes ('...' or "..."), or npos;
+            `unclosed` is set when the text ends inside a quote. */
+        std::size_t findOutsideQuotes(const std::string &text, char wanted, std::size_t from, bool &unclosed)
         {
-            std::vector<std::string> items(1);
             char quote = 0;
-            for (char c : text)
+            for (std::size_t i = from; i < text.size(); ++i)
             {
+                const char c = text[i];
                 if (quote)
                     quote = c == quote ? 0 : quote;
                 else if (c == '"' || c == '\'')
                     quote = c;
-                else if (c == ',')
-                {
-                    items.emplace_back();
-                    continue;
-                }
-                items.back() += c;
+                else if (c == wanted)
+                    return i;
             }
-            if (quote)
-                throw ParamError(what + ": unclosed quote " + std::string(1, quote));
+            unclosed = quote != 0;
+            return std::string::npos;
+        }
+
+        /** Splits at the commas outside quotes; an unclosed quote is an error. */
+        std::vector<std::string> splitTopLevel(const std::string &text, const std::string &what)
+        {
+            std::vector<std::string> items;
+            bool unclosed = false;
+            for (std::size_t pos = 0;;)
+            {
+                const std::size_t comma = findOutsideQuotes(text, ',', pos, unclosed);
+                items.push_back(text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+                if (comma == std::string::npos)
+                    break;
+                pos = comma + 1;
+            }
+            if (unclosed)
+                throw ParamError(what + ": unclosed quote");
             return items;
         }
 
@@ -45,18 +59,10 @@ namespace junction
             return value;
         }
 
-        /** Outside quotes. */
         bool holds(const std::string &text, char wanted)
         {
-            char quote = 0;
-            for (char c : text)
-                if (quote)
-                    quote = c == quote ? 0 : quote;
-                else if (c == '"' || c == '\'')
-                    quote = c;
-                else if (c == wanted)
-                    return true;
-            return false;
+            bool unclosed = false;
+            return findOutsideQuotes(text, wanted, 0, unclosed) != std::string::npos;
         }
 
         std::string location(const YAML::Node &node, const std::string &where)

@@ -3,7 +3,7 @@
 # `junction validate` needs nothing else.
 junction_add_part(scenario
   PUBLIC_LIBS junction::framework nlohmann_json::nlohmann_json
-  PRIVATE_LIBS yaml-cpp Boost::headers)
+  PRIVATE_LIBS yaml-cpp Boost::headers pugixml::pugixml)
 target_compile_definitions(junction_scenario PRIVATE JUNCTION_SCENARIO_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
   JUNCTION_SCENARIO_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/junction/scenarios")
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/junction/scenarios OPTIONAL)

@@ -6,6 +6,7 @@
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Rng.h"
 #include "junction/framework/Suggest.h"
+#include "junction/planners/scenario/CommonRoad.h"
 #include "junction/planners/scenario/ObstacleMap.h"
 
 #include <algorithm>
@@ -666,6 +667,10 @@ namespace junction::planners
 
     Scenario resolveScenario(const std::string &nameOrPath, const ReferenceSource &references)
     {
+        const std::string file = nameOrPath.substr(0, nameOrPath.find('?'));
+        if (file.size() > 4 && file.compare(file.size() - 4, 4, ".xml") == 0)
+            return importCommonRoadSpec(nameOrPath); // CommonRoad, converted on the fly
+
         if (std::filesystem::is_regular_file(nameOrPath))
             return loadScenario(nameOrPath, references);
         const auto files = builtinFiles();

@@ -44,4 +44,5 @@ namespace junction::cli
     Command addCompareCommand(CLI::App &app, Context &context);
     Command addScenarioCommand(CLI::App &app, Context &context);
     Command addImportCommand(CLI::App &app, Context &context);
+    Command addGenerateCommand(CLI::App &app, Context &context);
 } // namespace junction::cli

@@ -72,7 +72,7 @@ namespace junction::cli
     } // namespace
 
     StudySummary runStudyWithProgress(const std::string &label, const StudyDefinition &study, const Context &context,
-                                      std::size_t jobs, const std::string &folder)
+                                      std::size_t jobs, const std::string &folder, const CellRunnerFunction &runner)
     {
         std::unique_ptr<Progress> progress; // made at the first report, when the work left is known
         StudyRunOptions options;
@@ -83,6 +83,7 @@ namespace junction::cli
         const std::string where = folder.empty() ? study.output : folder;
         interrupted = false;
         auto previous = std::signal(SIGINT, onInterrupt);
+        options.runner = runner;
         options.progress = [&](const StudyProgress &p)
         {
             if (interrupted)
@@ -94,6 +95,8 @@ namespace junction::cli
                 std::fflush(stderr);
                 std::_Exit(130);
             }
+            if (label.empty())
+                return;
             if (!progress)
                 progress = std::make_unique<Progress>(label, p.workTotal);
             progress->update(p.workDone, "runs " + std::to_string(p.cellsSkipped + p.cellsDone) + "/" +

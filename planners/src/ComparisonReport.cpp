@@ -1,5 +1,7 @@
 #include "junction/planners/ComparisonReport.h"
 
+#include "junction/planners/scenario/Svg.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -129,14 +131,16 @@ namespace junction::planners
     {
         std::ostringstream out;
         out << "scenario,robots,planner,run,status,solved,validated,time,first_solution_time,sum_path_length,makespan,"
-               "waits,note\n";
+               "waits,note,flowtime,delay,min_clearance\n";
         for (const RunRecord &r : runs)
         {
             out << csvField(r.scenario) << "," << r.robots << "," << csvField(r.planner) << "," << r.run << ","
                 << csvField(r.status) << "," << (r.solved ? 1 : 0) << "," << (r.validated ? 1 : 0) << ","
                 << csvNumber(r.time) << "," << csvNumber(r.firstSolution) << ","
                 << (r.validated ? csvNumber(r.sumLength) : "") << "," << (r.validated ? csvNumber(r.makespan) : "")
-                << "," << (r.validated ? std::to_string(r.waits) : "") << "," << csvField(r.note) << "\n";
+                << "," << (r.validated ? std::to_string(r.waits) : "") << "," << csvField(r.note) << ","
+                << (r.validated ? csvNumber(r.flowtime) : "") << "," << (r.validated ? csvNumber(r.delay) : "") << ","
+                << (r.validated ? csvNumber(r.minClearance) : "") << "\n";
         }
         return out.str();
     }
@@ -193,6 +197,24 @@ namespace junction::planners
               [](const std::vector<const RunRecord *> &s)
               { return fixed(median(validatedValues(s, &RunRecord::makespan)), 1); });
 
+        out << "## Flowtime (sum of arrival times, median of validated runs)\n\n";
+        table(out, runs, columns, planners,
+              [](const std::vector<const RunRecord *> &s)
+              { return fixed(median(validatedValues(s, &RunRecord::flowtime)), 1); });
+
+        out << "## Delay (sum of arrival - path length / speed, median of validated runs)\n\n";
+        table(out, runs, columns, planners,
+              [](const std::vector<const RunRecord *> &s)
+              { return fixed(median(validatedValues(s, &RunRecord::delay)), 1); });
+
+        const std::vector<std::string> scatter = scatterScenarios(runs);
+        if (!scatter.empty())
+        {
+            out << "## Sum of path lengths against makespan (one point per validated run)\n\n";
+            for (const std::string &s : scatter)
+                out << "![" << s << ": sum of path lengths against makespan](" << scatterFile(s) << ")\n\n";
+        }
+
         std::map<std::string, std::size_t> reasons;
         for (const RunRecord &r : runs)
             if (!r.validated && !r.note.empty())
@@ -205,5 +227,42 @@ namespace junction::planners
             out << "\n";
         }
         return out.str();
+    }
+
+    std::vector<std::string> scatterScenarios(const std::vector<RunRecord> &runs)
+    {
+        std::vector<Column> columns;
+        std::vector<std::string> planners;
+        layout(runs, columns, planners);
+        std::vector<std::string> out;
+        for (const Column &c : columns)
+            if (std::any_of(runs.begin(), runs.end(),
+                            [&](const RunRecord &r) { return r.scenario == c.scenario && r.validated; }))
+                out.push_back(c.scenario);
+        return out;
+    }
+
+    std::string scatterFile(const std::string &scenario)
+    {
+        return "scatter-" + scenario + ".svg";
+    }
+
+    std::string comparisonScatter(const std::vector<RunRecord> &runs, const std::string &scenario)
+    {
+        std::vector<Column> columns;
+        std::vector<std::string> planners;
+        layout(runs, columns, planners);
+        std::vector<ScatterSeries> series;
+        for (const std::string &p : planners)
+        {
+            ScatterSeries s{p, {}};
+            for (const RunRecord &r : runs)
+                if (r.scenario == scenario && r.planner == p && r.validated && std::isfinite(r.sumLength) &&
+                    std::isfinite(r.makespan))
+                    s.points.push_back({r.sumLength, r.makespan});
+            series.push_back(std::move(s));
+        }
+        return scatterPicture(scenario + ": sum of path lengths against makespan (validated runs)",
+                              "sum of path lengths", "makespan", series);
     }
 } // namespace junction::planners

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
+#include <set>
 #include <sstream>
 
 namespace junction
@@ -143,8 +145,9 @@ namespace junction
             md << "\n";
         }
 
-        void perProblem(std::ostream &md, const ResultsSet &r, const StudyAnalysis &a, ReportCharts &charts,
-                        const std::string &folder, const ReportProblemSection &section)
+        /** `recorded`: the records as written (their costs), for the problem sections that replay runs. */
+        void perProblem(std::ostream &md, const ResultsSet &r, const ResultsSet &recorded, const StudyAnalysis &a,
+                        ReportCharts &charts, const std::string &folder, const ReportProblemSection &section)
         {
             md << "## Pairwise comparisons per problem (Fig. 3)\n\n"
                << "![Pairwise +/=/- matrices](" << charts.pairwiseMatrices() << ")\n\n"
@@ -194,16 +197,43 @@ namespace junction
                    << "Median (line) and interquartile range (band) over the runs of the best cost found after "
                       "each number of evaluations (Fig. 5).\n\n";
                 if (section)
-                    md << section(folder, r, p);
+                    md << section(folder, recorded, p);
             }
         }
     } // namespace
 
     std::string writeReport(const ReportOptions &options)
     {
-        const ResultsSet results = loadResultsSet(options.results);
+        const ResultsSet recorded = loadResultsSet(options.results);
+        ResultsSet results = recorded;
         if (results.records == 0)
             throw ReportError("'" + options.results + "' holds no finished runs yet");
+        if (!options.measure.empty())
+        {
+            // Every final value becomes the measure of the run's best evaluation; the best-so-far
+            // traces (Fig. 5) stay costs.
+            bool found = false;
+            std::set<std::string> known;
+            for (auto &problem : results.runs)
+                for (auto &cell : problem)
+                    for (RunRecord &r : cell)
+                    {
+                        for (const auto &[key, value] : r.metrics)
+                            known.insert(key);
+                        const auto it = r.metrics.find(options.measure);
+                        found = found || it != r.metrics.end();
+                        r.bestCost =
+                            r.feasible && it != r.metrics.end() ? it->second : std::numeric_limits<double>::infinity();
+                    }
+            if (!found)
+            {
+                std::string list;
+                for (const std::string &k : known)
+                    list += (list.empty() ? "" : ", ") + k;
+                throw ReportError("--measure " + options.measure +
+                                  ": no record has this metric (known: " + (list.empty() ? "none" : list) + ")");
+            }
+        }
         const std::string folder =
             options.out.empty()
                 ? (std::filesystem::path(results.folder.empty() ? "." : results.folder) / "report").string()
@@ -229,9 +259,14 @@ namespace junction
                 md << "- " << line << "\n";
             md << "\n";
         }
+        if (!options.measure.empty())
+            md << "**Ranked by the measure `" << options.measure
+               << "`** of each run's best evaluation (smaller is better; a run without a feasible point ranks "
+                  "last): the tables, tests and figures below read it where they say cost, except the "
+                  "convergence curves, which stay the optimized cost.\n\n";
         protocol(md, results, options.alpha);
         overall(md, results, analysis, charts);
-        perProblem(md, results, analysis, charts, folder, options.problemSection);
+        perProblem(md, results, recorded, analysis, charts, folder, options.problemSection);
 
         const std::string path = (std::filesystem::path(folder) / "report.md").string();
         writeFileAtomically(path, md.str());

@@ -42,14 +42,15 @@ namespace junction::planners
                 normalizeAngle(a.pose.theta + s * angleDifference(a.pose.theta, b.pose.theta))};
     }
 
-    std::vector<RobotTrajectory> buildTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps)
+    std::vector<RobotTrajectory> startTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps,
+                                                   const std::string &what)
     {
         const std::size_t n = robots.size();
         if (steps.empty())
-            throw PlanningError("trajectories: empty composite path");
+            throw PlanningError(what + ": empty composite path");
         for (const auto &step : steps)
             if (step.size() != n)
-                throw PlanningError("trajectories: a composite step does not have one pose per robot");
+                throw PlanningError(what + ": a composite step does not have one pose per robot");
         std::vector<RobotTrajectory> out(n);
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -60,6 +61,13 @@ namespace junction::planners
             out[i].waypoints.reserve(steps.size());
             out[i].waypoints.push_back({0.0, steps[0][i]});
         }
+        return out;
+    }
+
+    std::vector<RobotTrajectory> buildTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps)
+    {
+        const std::size_t n = robots.size();
+        std::vector<RobotTrajectory> out = startTrajectories(robots, steps, "trajectories");
         double t = 0.0;
         for (std::size_t k = 1; k < steps.size(); ++k)
         {
@@ -80,6 +88,25 @@ namespace junction::planners
                 w.pop_back();
         }
         return out;
+    }
+
+    CompositePoses compositePoses(const std::vector<RobotTrajectory> &trajectories)
+    {
+        std::vector<double> times;
+        for (const RobotTrajectory &t : trajectories)
+            for (const Waypoint &w : t.waypoints)
+                times.push_back(w.t);
+        std::sort(times.begin(), times.end());
+        times.erase(std::unique(times.begin(), times.end()), times.end());
+        CompositePoses steps;
+        for (double t : times)
+        {
+            std::vector<Pose> poses;
+            for (const RobotTrajectory &tr : trajectories)
+                poses.push_back(tr.poseAt(t));
+            steps.push_back(std::move(poses));
+        }
+        return steps;
     }
 
     std::size_t waitCount(const RobotTrajectory &trajectory)

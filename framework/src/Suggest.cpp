@@ -42,7 +42,8 @@ namespace junction
         {
             const std::size_t d = editDistance(word, c);
             const std::size_t limit = std::max<std::size_t>(1, std::max(word.size(), c.size()) / 3);
-            if (d <= limit && (best.empty() || d < bestDistance))
+            // A word all of whose letters differ ("G" for "F") is no typo.
+            if (d <= limit && d < std::max(word.size(), c.size()) && (best.empty() || d < bestDistance))
             {
                 best = c;
                 bestDistance = d;

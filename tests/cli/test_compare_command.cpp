@@ -35,7 +35,7 @@ TEST_CASE("junction compare rejects unknown planners and missing options with a 
     CHECK(unknown.exitCode == 1);
     CHECK(unknown.err.find("unknown planner 'RRTstr'") != std::string::npos);
     const auto noOut = runJunction("compare --scenario paper-1");
-    CHECK(noOut.exitCode == 1);
+    CHECK(noOut.exitCode == 2); // a usage error
     CHECK(noOut.err.find("--out is required") != std::string::npos);
     const auto list = runJunction("compare --list-planners");
     CHECK(list.exitCode == 0);

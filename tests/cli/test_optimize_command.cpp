@@ -46,7 +46,7 @@ TEST_CASE("bad input exits non-zero with a one-line message", "[cli]")
         {"optimize --problem sphere:dim=0", "sphere: parameter dim='0' is invalid; expected an integer in [1, 10000]"},
         {"optimize --problem sphere --optimizer random-search:x=1", "random-search: unknown parameter 'x'"},
         {"optimize --problem sphere --optimizer nothing", "unknown optimizer 'nothing'"},
-        {"optimize --problem sphere --fes 0", "--fes: must be a positive integer, got '0'"},
+        {"optimize --problem sphere --fes 0", "--fes: must be >= 1, got 0"},
         {"list robots", "robots"},
         {"--plugin /no/such.so list optimizers", "/no/such.so"},
     };

@@ -51,7 +51,9 @@ TEST_CASE("lattice problem: registry, name, the paper's bounds", "[problem]")
         CHECK(problem->bounds().upper[2 * i + 1] == 5.0);
     }
     CHECK(problem->threadSafety() == ThreadSafety::Constant);
-    CHECK_THROWS_AS(registry().create("lattice:scenario=no-such-scenario"), ParamError);
+    // scenario= takes a name or a path: an unknown one is reported when the scenario is resolved.
+    CHECK_THROWS_WITH(registry().create("lattice:scenario=no-such-scenario"),
+                      Catch::Contains("'no-such-scenario' is neither a scenario file nor a named scenario"));
     CHECK_THROWS_AS(registry().create("lattice:scenario=paper-1,b_min=6,b_max=2"), ParamError);
     CHECK_THROWS_AS(problem->evaluate(std::vector<double>{3.0, 1.5}), std::invalid_argument);
 }

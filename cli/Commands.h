@@ -44,5 +44,6 @@ namespace junction::cli
     Command addCompareCommand(CLI::App &app, Context &context);
     Command addScenarioCommand(CLI::App &app, Context &context);
     Command addImportCommand(CLI::App &app, Context &context);
+    Command addViewCommand(CLI::App &app, Context &context);
     Command addGenerateCommand(CLI::App &app, Context &context);
 } // namespace junction::cli

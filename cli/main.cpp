@@ -18,7 +18,8 @@ int main(int argc, char **argv)
         addListCommand(app, context),     addOptimizeCommand(app, context),        addBenchCommand(app, context),
         addStudyCommand(app, context),    addReportCommand(app, context),          addSolveCommand(app, context),
         addValidateCommand(app, context), addBenchEvaluationCommand(app, context), addScenarioCommand(app, context),
-        addCompareCommand(app, context),  addImportCommand(app, context),          addGenerateCommand(app, context)};
+        addCompareCommand(app, context),  addImportCommand(app, context),          addViewCommand(app, context),
+        addGenerateCommand(app, context)};
     applyConventions(app);
     try
     {

@@ -35,7 +35,8 @@ namespace junction::cli
         grid->add_option("--seed", o->grid.seed, "seed of the exits and crossing roads the robots take")
             ->capture_default_str();
         grid->add_option("--name", o->grid.name, "scenario name (default grid-<rows>x<cols>-<robots>[-s<seed>])");
-        grid->add_option("-o,--output", o->output, "scenario file to write (default: standard output)");
+        grid->add_option("-o,--output", o->output, "scenario file to write (default: standard output)")
+            ->check(outputFile());
         return [grid, o]
         {
             if (!*grid)

@@ -90,7 +90,8 @@ namespace junction::cli
             "view", "Write an animated HTML viewer of solutions (files or folders of solution.json), side by side");
         auto o = std::make_shared<ViewOptions>();
         cmd->add_option("solutions", o->inputs, "solution.json files or folders holding them")->required();
-        cmd->add_option("-o,--out", o->out, "the page to write (default: plan.html beside the first input)");
+        cmd->add_option("-o,--out", o->out, "the page to write (default: plan.html beside the first input)")
+            ->check(outputFile());
         cmd->add_option("--scenario", o->scenario, "show only the solutions of this scenario");
         return [cmd, o]
         {

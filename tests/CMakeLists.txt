@@ -52,7 +52,8 @@ if(TARGET junction_study_mpi AND MPIEXEC_EXECUTABLE)
 endif()
 junction_add_tests(cli nlohmann_json::nlohmann_json)
 if(TARGET test_cli)
-  add_dependencies(test_cli junction)
+  add_dependencies(test_cli junction test_plugin_good)
+  target_compile_definitions(test_cli PRIVATE ${test_plugin_defs})
 endif()
 
 # The out-of-tree plugin example, built against an installed Junction.

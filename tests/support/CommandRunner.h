@@ -50,9 +50,9 @@ namespace junction::test
         return r;
     }
 
-    /** Starts `args[0]` with the rest as its arguments (no shell), stdout and stderr to /dev/null;
-        returns its pid. */
-    inline pid_t spawnProgram(std::vector<std::string> args)
+    /** Starts `args[0]` with the rest as its arguments (no shell), stdout to /dev/null, stderr to
+        `errPath` (by default /dev/null); returns its pid. */
+    inline pid_t spawnProgram(std::vector<std::string> args, const std::string &errPath = "/dev/null")
     {
         std::vector<char *> argv;
         for (auto &a : args)
@@ -61,7 +61,7 @@ namespace junction::test
         posix_spawn_file_actions_t actions;
         posix_spawn_file_actions_init(&actions);
         posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+        posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         pid_t pid = 0;
         const int rc = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
         posix_spawn_file_actions_destroy(&actions);
@@ -70,11 +70,11 @@ namespace junction::test
         return pid;
     }
 
-    /** Starts junction with `args` (no shell), stdout and stderr to /dev/null; returns its pid. */
-    inline pid_t spawnJunction(std::vector<std::string> args)
+    /** Starts junction with `args` (no shell), as spawnProgram. */
+    inline pid_t spawnJunction(std::vector<std::string> args, const std::string &errPath = "/dev/null")
     {
         args.insert(args.begin(), std::string(JUNCTION_BINARY_DIR) + "/cli/junction");
-        return spawnProgram(std::move(args));
+        return spawnProgram(std::move(args), errPath);
     }
 
     /** Waits for the process: its exit code, or minus the signal that ended it. */

@@ -46,28 +46,64 @@ namespace junction::planners
             return std::hypot(b.x - a.x, b.y - a.y);
         }
 
+        /** Thrown when one robot's planning has used up its footprint samples. */
+        struct WorkExhausted
+        {
+        };
+
+        /** Footprint samples (map checks) left for one robot: a deterministic bound on the work, which
+            counts what is done, never time. */
+        struct SweepBudget
+        {
+            std::uint64_t left;
+            bool exhausted = false;
+
+            void spend(std::uint64_t samples)
+            {
+                if (samples > left)
+                {
+                    exhausted = true;
+                    throw WorkExhausted{};
+                }
+                left -= samples;
+            }
+        };
+
+        /** The rectangle RRT-Connect samples in. */
+        struct Region
+        {
+            double xlo, ylo, xhi, yhi;
+
+            double area() const
+            {
+                return (xhi - xlo) * (yhi - ylo);
+            }
+        };
+
         /** The footprint semantics of a reference: along each segment the heading is the segment's
             direction; at a vertex the robot turns on the spot (shorter arc) to the next direction;
             it starts with `startHeading` and ends with `goalHeading`. */
         class PolylineChecker
         {
         public:
-            PolylineChecker(const ObstacleMap &map, double length, double width)
+            /** Every sweep draws its samples from `work`, shared by all the attempts for one robot. */
+            PolylineChecker(const ObstacleMap &map, double length, double width, SweepBudget &work)
               : map_(map)
               , length_(length)
               , width_(width)
+              , work_(work)
             {
             }
 
             bool turnValid(Vec2 p, double from, double to) const
             {
-                return motionValidOnMap(map_, {{p.x, p.y, from}, {p.x, p.y, to}, length_, width_}, sweepStep);
+                return sweep({{p.x, p.y, from}, {p.x, p.y, to}, length_, width_});
             }
 
             bool segmentValid(Vec2 a, Vec2 b) const
             {
                 const double h = direction(a, b);
-                return motionValidOnMap(map_, {{a.x, a.y, h}, {b.x, b.y, h}, length_, width_}, sweepStep);
+                return sweep({{a.x, a.y, h}, {b.x, b.y, h}, length_, width_});
             }
 
             /** Turn at points[0] from `incoming`, then every segment and turn, then the turn to `outgoing`. */
@@ -85,9 +121,16 @@ namespace junction::planners
             }
 
         private:
+            bool sweep(const FootprintMotion &motion) const
+            {
+                work_.spend(sampleSteps({motion}, sweepStep) + 1);
+                return motionValidOnMap(map_, motion, sweepStep);
+            }
+
             const ObstacleMap &map_;
             double length_;
             double width_;
+            SweepBudget &work_;
         };
 
         /** Uniform sampling of the plane from a locally seeded RNG: OMPL's default samplers draw
@@ -157,9 +200,18 @@ namespace junction::planners
             {
             }
 
+            // A used-up budget makes every motion invalid (the termination condition then stops the
+            // planner), so that WorkExhausted never unwinds through OMPL.
             bool checkMotion(const ob::State *s1, const ob::State *s2) const override
             {
-                const bool ok = si_->isValid(s2) && checker_.segmentValid(pointOf(s1), pointOf(s2));
+                bool ok = false;
+                try
+                {
+                    ok = si_->isValid(s2) && checker_.segmentValid(pointOf(s1), pointOf(s2));
+                }
+                catch (const WorkExhausted &)
+                {
+                }
                 ok ? ++valid_ : ++invalid_;
                 return ok;
             }
@@ -169,6 +221,23 @@ namespace junction::planners
             {
                 if (checkMotion(s1, s2))
                     return true;
+                try
+                {
+                    return lastValidFraction(s1, s2, lastValid);
+                }
+                catch (const WorkExhausted &)
+                {
+                    lastValid.second = 0.0;
+                    if (lastValid.first != nullptr)
+                        si_->copyState(lastValid.first, s1);
+                    return false;
+                }
+            }
+
+        private:
+            bool lastValidFraction(const ob::State *s1, const ob::State *s2,
+                                   std::pair<ob::State *, double> &lastValid) const
+            {
                 // Bisect for the last valid fraction, as coarse as the sweep resolution.
                 double lo = 0.0, hi = 1.0;
                 const double length = dist(pointOf(s1), pointOf(s2));
@@ -186,7 +255,6 @@ namespace junction::planners
                 return false;
             }
 
-        private:
             const PolylineChecker &checker_;
         };
 
@@ -223,8 +291,13 @@ namespace junction::planners
         /** Rounds each interior corner with the largest circular arc (radius maxRadius, halved down to
             smallestRadius) that fits in half of both adjacent segments and sweeps free; a corner where
             none does stays sharp. Arcs are sampled every <= spacing. */
+        /** Thrown when a reference would hold more than maxPoints points. */
+        struct TooManyPoints
+        {
+        };
+
         std::vector<Vec2> roundCorners(const PolylineChecker &checker, const std::vector<Vec2> &corners,
-                                       double maxRadius, double spacing)
+                                       double maxRadius, double spacing, std::size_t maxPoints)
         {
             std::vector<Vec2> out{corners.front()};
             for (std::size_t i = 1; i + 1 < corners.size(); ++i)
@@ -242,7 +315,10 @@ namespace junction::planners
                     const double side = turn > 0.0 ? 1.0 : -1.0; // centre left of a left turn
                     const Vec2 c{t0.x - side * r * std::sin(a0), t0.y + side * r * std::cos(a0)};
                     const double begin = std::atan2(t0.y - c.y, t0.x - c.x);
-                    const auto n = std::max(1, static_cast<int>(std::ceil(r * std::abs(turn) / spacing)));
+                    const double steps = std::ceil(r * std::abs(turn) / spacing);
+                    if (steps + static_cast<double>(out.size()) > static_cast<double>(maxPoints))
+                        throw TooManyPoints{};
+                    const auto n = std::max(1, static_cast<int>(steps));
                     std::vector<Vec2> candidate;
                     for (int k = 0; k <= n; ++k)
                     {
@@ -264,9 +340,10 @@ namespace junction::planners
         }
 
         std::vector<Vec2> planWithMargin(const ObstacleMap &map, const RobotSpec &robot, std::uint64_t seed,
-                                         const ReferencePlannerSettings &settings, double margin)
+                                         const ReferencePlannerSettings &settings, double margin, const Region &region,
+                                         SweepBudget &work)
         {
-            const PolylineChecker checker(map, robot.length + 2.0 * margin, robot.width + 2.0 * margin);
+            const PolylineChecker checker(map, robot.length + 2.0 * margin, robot.width + 2.0 * margin, work);
             const Vec2 start{robot.start.x, robot.start.y}, goal{robot.goal.x, robot.goal.y};
             if (!checker.turnValid(start, robot.start.theta, robot.start.theta) ||
                 !checker.turnValid(goal, robot.goal.theta, robot.goal.theta))
@@ -274,10 +351,10 @@ namespace junction::planners
 
             auto space = std::make_shared<ob::RealVectorStateSpace>(2);
             ob::RealVectorBounds bounds(2);
-            bounds.setLow(0, 0.0);
-            bounds.setLow(1, 0.0);
-            bounds.setHigh(0, map.map().width);
-            bounds.setHigh(1, map.map().height);
+            bounds.setLow(0, region.xlo);
+            bounds.setLow(1, region.ylo);
+            bounds.setHigh(0, region.xhi);
+            bounds.setHigh(1, region.yhi);
             space->setBounds(bounds);
             auto samplerCount = std::make_shared<std::uint64_t>(0);
             space->setStateSamplerAllocator(
@@ -289,7 +366,11 @@ namespace junction::planners
             // A vertex needs a free square of the footprint's width: necessary for any heading.
             const double side = robot.width + 2.0 * margin;
             si->setStateValidityChecker(
-                [&map, side](const ob::State *s) {
+                [&map, &work, side](const ob::State *s)
+                {
+                    if (work.left == 0)
+                        return false;
+                    --work.left;
                     return map.isValid({{pointOf(s).x, pointOf(s).y, 0.0}, side, side});
                 });
             si->setMotionValidator(std::make_shared<AlignedSweepValidator>(si, checker));
@@ -319,7 +400,10 @@ namespace junction::planners
             SeededRRTConnect planner(si, toOmplSeed(deriveSeed(seed, {2})));
             planner.setProblemDefinition(pdef);
             ob::IterationTerminationCondition iterations(settings.iterations);
-            planner.solve(iterations);
+            planner.solve(ob::plannerOrTerminationCondition(
+                iterations, ob::PlannerTerminationCondition([&work] { return work.exhausted || work.left == 0; })));
+            if (work.exhausted || work.left == 0)
+                throw WorkExhausted{};
             if (!pdef->hasExactSolution())
                 return {};
 
@@ -343,72 +427,109 @@ namespace junction::planners
                     corners.push_back(p);
             if (dist(corners.back(), goal) > 1e-9)
                 corners.push_back(goal);
-            std::vector<Vec2> points = roundCorners(checker, corners, settings.cornerRadius, settings.spacing);
+            std::vector<Vec2> points =
+                roundCorners(checker, corners, settings.cornerRadius, settings.spacing, settings.maxPoints);
             if (!checker.valid(points, robot.start.theta, robot.goal.theta))
                 return {};
             return points;
         }
 
-        double plannerNumber(const Scenario &s, const std::string &key, double fallback, bool positive)
+        /** A reference_* setting, checked against its range (the loader has checked it already when
+            the scenario came from a file; this covers scenarios built in code). */
+        double plannerNumber(const Scenario &s, const std::string &key, double fallback)
         {
             const auto it = s.planner.find(key);
             if (it == s.planner.end())
                 return fallback;
-            std::size_t used = 0;
-            double value = 0.0;
-            try
-            {
-                value = std::stod(it->second, &used);
-            }
-            catch (const std::exception &)
-            {
-                used = 0;
-            }
-            if (used != it->second.size() || !std::isfinite(value) || value < 0.0 || (positive && value == 0.0))
-                throw ScenarioError(s.source + ": field 'planner." + key + "': expected a " +
-                                    (positive ? "positive" : "non-negative") + " number, got '" + it->second + "'");
-            return value;
+            const PlannerSettingRange *range = referenceSettingRange(key);
+            if (const std::string wrong = checkPlannerSetting(*range, it->second); !wrong.empty())
+                throw ScenarioError(s.source + ": field 'planner." + key + "': " + wrong);
+            return std::stod(it->second);
         }
     } // namespace
 
     ReferencePlannerSettings referencePlannerSettings(const Scenario &scenario)
     {
         ReferencePlannerSettings s;
-        s.cornerRadius = plannerNumber(scenario, "reference_corner_radius", s.cornerRadius, true);
-        s.iterations = static_cast<unsigned>(plannerNumber(scenario, "reference_iterations", s.iterations, true));
-        s.margin = plannerNumber(scenario, "reference_margin", s.margin, false);
-        s.spacing = plannerNumber(scenario, "reference_spacing", s.spacing, true);
-        s.seed = static_cast<std::uint64_t>(plannerNumber(scenario, "reference_seed", 1.0, false));
-        s.attempts = static_cast<unsigned>(plannerNumber(scenario, "reference_attempts", s.attempts, true));
+        // The ranges (referenceSettingRanges) make every cast below exact.
+        s.cornerRadius = plannerNumber(scenario, "reference_corner_radius", s.cornerRadius);
+        s.iterations = static_cast<unsigned>(plannerNumber(scenario, "reference_iterations", s.iterations));
+        s.margin = plannerNumber(scenario, "reference_margin", s.margin);
+        s.spacing = plannerNumber(scenario, "reference_spacing", s.spacing);
+        s.seed = static_cast<std::uint64_t>(plannerNumber(scenario, "reference_seed", 1.0));
+        s.attempts = static_cast<unsigned>(plannerNumber(scenario, "reference_attempts", s.attempts));
         return s;
     }
 
     std::vector<Vec2> planReference(const ObstacleMap &map, const RobotSpec &robot, std::uint64_t seed,
-                                    const ReferencePlannerSettings &settings)
+                                    const ReferencePlannerSettings &settings, std::string *why)
     {
-        // The shortest of several independently seeded attempts: one RRT-Connect path can wander.
+        const Region whole{0.0, 0.0, map.map().width, map.map().height};
+        // On a map far larger than the robot's start and goal, plan first in the region around them
+        // (the whole map only when that fails), so that the work follows the robot's trip, not the map.
+        const double pad = std::max(
+            {20.0, 4.0 * robot.length, 0.5 * std::hypot(robot.goal.x - robot.start.x, robot.goal.y - robot.start.y)});
+        const Region near{std::max(0.0, std::min(robot.start.x, robot.goal.x) - pad),
+                          std::max(0.0, std::min(robot.start.y, robot.goal.y) - pad),
+                          std::min(whole.xhi, std::max(robot.start.x, robot.goal.x) + pad),
+                          std::min(whole.yhi, std::max(robot.start.y, robot.goal.y) + pad)};
+        std::vector<Region> regions{whole};
+        if (whole.area() > 16.0 * near.area())
+            regions.insert(regions.begin(), near);
+
+        SweepBudget work{settings.maxSweepSamples};
         std::vector<Vec2> points;
-        double best = std::numeric_limits<double>::infinity();
-        for (double margin : {settings.margin, 0.0})
+        try
         {
-            for (unsigned attempt = 0; attempt < settings.attempts; ++attempt)
+            for (const Region &region : regions)
             {
-                std::vector<Vec2> candidate =
-                    planWithMargin(map, robot, deriveSeed(seed, {3, attempt}), settings, margin);
-                double length = 0.0;
-                for (std::size_t i = 1; i < candidate.size(); ++i)
-                    length += dist(candidate[i - 1], candidate[i]);
-                if (!candidate.empty() && length < best)
+                // The shortest of several independently seeded attempts: one RRT-Connect path can wander.
+                double best = std::numeric_limits<double>::infinity();
+                for (double margin : {settings.margin, 0.0})
                 {
-                    best = length;
-                    points = std::move(candidate);
+                    for (unsigned attempt = 0; attempt < settings.attempts; ++attempt)
+                    {
+                        std::vector<Vec2> candidate =
+                            planWithMargin(map, robot, deriveSeed(seed, {3, attempt}), settings, margin, region, work);
+                        double length = 0.0;
+                        for (std::size_t i = 1; i < candidate.size(); ++i)
+                            length += dist(candidate[i - 1], candidate[i]);
+                        if (!candidate.empty() && length < best)
+                        {
+                            best = length;
+                            points = std::move(candidate);
+                        }
+                    }
+                    if (!points.empty() || settings.margin == 0.0)
+                        break;
                 }
+                if (!points.empty())
+                    break;
             }
-            if (!points.empty() || settings.margin == 0.0)
-                break;
+        }
+        catch (const WorkExhausted &)
+        {
+            if (why != nullptr)
+                *why = "the reference planner gave up for robot '" + robot.id + "' after " +
+                       std::to_string(settings.maxSweepSamples) +
+                       " footprint checks (its work bound; give a reference, or a smaller map)";
+            return {};
+        }
+        catch (const TooManyPoints &)
+        {
+            if (why != nullptr)
+                *why = "the reference of robot '" + robot.id + "' would have more than " +
+                       std::to_string(settings.maxPoints) + " points (raise planner.reference_spacing)";
+            return {};
         }
         if (points.empty())
+        {
+            if (why != nullptr)
+                *why = "the reference planner found no path for robot '" + robot.id + "' within " +
+                       std::to_string(settings.iterations) +
+                       " iterations (give one, or raise planner.reference_iterations)";
             return points;
+        }
         std::vector<Vec2> unique{points.front()};
         for (const Vec2 &p : points)
             if (dist(unique.back(), p) > 1e-9)
@@ -424,12 +545,7 @@ namespace junction::planners
             const ReferencePlannerSettings settings = referencePlannerSettings(scenario);
             const RobotSpec &robot = scenario.robots[i];
             const std::uint64_t seed = deriveSeed(settings.seed, {hashName(scenario.name), hashName(robot.id)});
-            std::vector<Vec2> points = planReference(map, robot, seed, settings);
-            if (points.empty())
-                why = "the reference planner found no path for robot '" + robot.id + "' within " +
-                      std::to_string(settings.iterations) +
-                      " iterations (give one, or raise planner.reference_iterations)";
-            return points;
+            return planReference(map, robot, seed, settings, &why);
         };
     }
 } // namespace junction::planners

@@ -54,7 +54,9 @@ namespace junction::planners
         double largest = 0.0;
         for (const FootprintMotion &m : motions)
             largest = std::max(largest, bound(m));
-        return std::max(1u, static_cast<unsigned>(std::ceil(largest / maxStep)));
+        // Clamped before the cast (a cast of an out-of-range double is undefined).
+        const double steps = std::min(std::ceil(largest / maxStep), 4e9);
+        return steps >= 1.0 ? static_cast<unsigned>(steps) : 1u;
     }
 
     SweepSamples::SweepSamples(const std::vector<FootprintMotion> &motions, double maxStep)

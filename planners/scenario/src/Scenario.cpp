@@ -25,6 +25,9 @@ namespace junction::planners
         constexpr double samePointTolerance = 1e-9;
         /** A reference must start and end within this distance of the start and goal positions. */
         constexpr double endpointTolerance = 1e-3;
+        /** Largest map side: every count derived from a distance (sweep samples, lattice layers)
+            then fits its integer type. */
+        constexpr double maxMapSize = 1e6;
 
         std::string formatNumber(double v)
         {
@@ -293,6 +296,47 @@ namespace junction::planners
         }
     } // namespace
 
+    const std::vector<PlannerSettingRange> &referenceSettingRanges()
+    {
+        // Wide enough for any real map, narrow enough that counts fit their types and a reference
+        // stays a few hundred thousand points (see docs/reliability.md).
+        static const std::vector<PlannerSettingRange> ranges{
+            {"reference_corner_radius", 1e-3, 1e4, false},
+            {"reference_iterations", 1, 1e7, true},
+            {"reference_margin", 0.0, 1e3, false},
+            {"reference_spacing", 1e-2, 1e4, false},
+            {"reference_seed", 0, 9007199254740992.0, true}, // 2^53: every whole number up to it is exact
+            {"reference_attempts", 1, 1000, true}};
+        return ranges;
+    }
+
+    const PlannerSettingRange *referenceSettingRange(const std::string &key)
+    {
+        for (const PlannerSettingRange &r : referenceSettingRanges())
+            if (key == r.key)
+                return &r;
+        return nullptr;
+    }
+
+    std::string checkPlannerSetting(const PlannerSettingRange &range, const std::string &text)
+    {
+        std::size_t used = 0;
+        double value = 0.0;
+        try
+        {
+            value = std::stod(text, &used);
+        }
+        catch (const std::exception &)
+        {
+            used = 0;
+        }
+        if (used == text.size() && std::isfinite(value) && value >= range.low && value <= range.high &&
+            (!range.integer || value == std::floor(value)))
+            return "";
+        return std::string("expected a ") + (range.integer ? "whole number" : "number") + " in [" +
+               formatNumber(range.low) + ", " + formatNumber(range.high) + "], got '" + text + "'";
+    }
+
     Scenario parseScenario(const std::string &text, const std::string &source, const ReferenceSource &references)
     {
         const Parser p(source);
@@ -329,6 +373,10 @@ namespace junction::planners
         }
         else
             s.map.width = s.map.height = p.positive(size, "map.size");
+        if (s.map.width > maxMapSize || s.map.height > maxMapSize)
+            p.fail(size.Mark(), "map.size",
+                   "expected at most " + formatNumber(maxMapSize) + " (1000 km), got " +
+                       formatNumber(std::max(s.map.width, s.map.height)));
         if (const YAML::Node obstacles = map["obstacles"]; obstacles && !obstacles.IsNull())
         {
             p.expectSequence(obstacles, "map.obstacles", "a list of convex polygons");
@@ -374,6 +422,9 @@ namespace junction::planners
             {
                 const std::string key = p.text(kv.first, "planner");
                 s.planner[key] = plannerValue(p, kv.second, "planner." + key);
+                if (const PlannerSettingRange *range = referenceSettingRange(key))
+                    if (const std::string wrong = checkPlannerSetting(*range, s.planner[key]); !wrong.empty())
+                        p.fail(kv.second.Mark(), "planner." + key, wrong);
             }
         }
 

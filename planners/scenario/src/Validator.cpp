@@ -66,22 +66,28 @@ namespace junction::planners
             double reach;
         };
 
-        /** Conservative advancement over [t0, t1]: probe(t) returns the exact gap at t, or a negative
-            value on a violation; the next instant is gap / rate later. Returns the violation time or
-            NaN. A zero rate means nothing moves: one probe decides. */
+        /** Conservative advancement over the local times [0, span] of one interval (local, so that a
+            step is never lost to the rounding of a large absolute time): probe(s) returns the exact gap
+            at s, or a negative value on a violation; the next instant is gap / rate later. Returns the
+            violation's local time, NaN when there is none, or -1 when maxSteps probes could not
+            certify the interval (a motion that grazes a shape for long). A zero rate means nothing
+            moves: one probe decides. */
         template <class Probe>
-        double advance(double t0, double t1, double rate, double minStep, std::size_t &samples, Probe probe)
+        double advance(double span, double rate, double minStep, std::size_t maxSteps, std::size_t &samples,
+                       Probe probe)
         {
-            for (double t = t0;;)
+            double s = 0.0;
+            for (std::size_t steps = 0; steps < maxSteps; ++steps)
             {
                 ++samples;
-                const double gap = probe(t);
+                const double gap = probe(s);
                 if (gap < 0.0)
-                    return t;
-                if (t >= t1 || rate <= 0.0)
+                    return s;
+                if (s >= span || rate <= 0.0)
                     return std::nan("");
-                t = std::min(t1, t + std::max(gap / rate, minStep));
+                s = std::min(span, s + std::max(gap / rate, minStep));
             }
+            return -1.0;
         }
 
         double closestApproach(const Leg &a, const Leg &b)
@@ -203,7 +209,15 @@ namespace junction::planners
                                      std::abs(angleDifference(leg.from.theta, leg.to.theta)) * robots[i].reach;
                 leg.rate = span > 0.0 ? sweep / span : 0.0;
             }
-            auto poseAtTime = [&](std::size_t i, double t) { return legs[i].pose(span > 0.0 ? (t - t0) / span : 0.0); };
+            auto poseAtTime = [&](std::size_t i, double s) { return legs[i].pose(span > 0.0 ? s / span : 0.0); };
+            // A violation at local time s, or the cap reached (s < 0): the first one ends validation.
+            auto verdict = [&](double s, const std::string &what)
+            {
+                if (s < 0.0)
+                    return fail(what + " for longer than " + std::to_string(settings.maxStepsPerCheck) +
+                                " validation steps between t=" + at(t0) + " and t=" + at(t1) + ": cannot be certified");
+                return fail(what + " at t=" + at(t0 + s));
+            };
 
             for (std::size_t i = 0; i < n; ++i)
             {
@@ -214,18 +228,19 @@ namespace junction::planners
                                  std::max(leg.from.x, leg.to.x) + r, std::max(leg.from.y, leg.to.y) + r};
                 if (swept.xlo < 0.0 || swept.ylo < 0.0 || swept.xhi > width || swept.yhi > height)
                 {
-                    const double bad = advance(t0, t1, leg.rate, settings.minTimeStep, report.samples,
-                                               [&](double t)
-                                               {
-                                                   double gap = INFINITY;
-                                                   for (const Vec2 &c : corners(spec.footprint(poseAtTime(i, t))))
-                                                       gap = std::min({gap, c.x, c.y, width - c.x, height - c.y});
-                                                   report.minMapClearance =
-                                                       std::min(report.minMapClearance, std::max(gap, 0.0));
-                                                   return gap < -contactTolerance ? -1.0 : std::max(gap, 0.0);
-                                               });
+                    const double bad =
+                        advance(span, leg.rate, settings.minTimeStep, settings.maxStepsPerCheck, report.samples,
+                                [&](double t)
+                                {
+                                    double gap = INFINITY;
+                                    for (const Vec2 &c : corners(spec.footprint(poseAtTime(i, t))))
+                                        gap = std::min({gap, c.x, c.y, width - c.x, height - c.y});
+                                    report.minMapClearance = std::min(report.minMapClearance, std::max(gap, 0.0));
+                                    return gap < -contactTolerance ? -1.0 : std::max(gap, 0.0);
+                                });
                     if (!std::isnan(bad))
-                        return fail("robot " + spec.id + " leaves the map at t=" + at(bad));
+                        return verdict(bad, bad < 0.0 ? "robot " + spec.id + " grazes the map border"
+                                                      : "robot " + spec.id + " leaves the map");
                 }
                 for (std::size_t o = 0; o < obstacleBoxes.size(); ++o)
                 {
@@ -233,13 +248,13 @@ namespace junction::planners
                         continue;
                     const Polygon &poly = scenario.map.obstacles[o];
                     const double bad =
-                        advance(t0, t1, leg.rate, settings.minTimeStep, report.samples,
+                        advance(span, leg.rate, settings.minTimeStep, settings.maxStepsPerCheck, report.samples,
                                 [&](double t) {
                                     return gapOrContact(spec.footprint(poseAtTime(i, t)), poly, report.minMapClearance);
                                 });
                     if (!std::isnan(bad))
-                        return fail("robot " + spec.id + " overlaps obstacle " + std::to_string(o) +
-                                    " at t=" + at(bad));
+                        return verdict(bad, "robot " + spec.id + (bad < 0.0 ? " grazes" : " overlaps") + " obstacle " +
+                                                std::to_string(o));
                 }
             }
             for (std::size_t i = 0; i < n; ++i)
@@ -250,13 +265,14 @@ namespace junction::planners
                     const RobotSpec &a = *robots[i].spec;
                     const RobotSpec &b = *robots[j].spec;
                     const double bad =
-                        advance(t0, t1, legs[i].rate + legs[j].rate, settings.minTimeStep, report.samples,
+                        advance(span, legs[i].rate + legs[j].rate, settings.minTimeStep, settings.maxStepsPerCheck,
+                                report.samples,
                                 [&](double t) {
                                     return gapOrContact(a.footprint(poseAtTime(i, t)), b.footprint(poseAtTime(j, t)),
                                                         report.minClearance);
                                 });
                     if (!std::isnan(bad))
-                        return fail("robots " + a.id + " and " + b.id + " overlap at t=" + at(bad));
+                        return verdict(bad, "robots " + a.id + " and " + b.id + (bad < 0.0 ? " graze" : " overlap"));
                 }
         }
         return report;

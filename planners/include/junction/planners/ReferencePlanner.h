@@ -25,6 +25,11 @@ namespace junction::planners
         double spacing = 0.5;
         /** Independently seeded planning attempts; the shortest result is kept. */
         unsigned attempts = 8;
+        /** Footprint samples (map checks) one robot's planning may make over all its attempts: a
+            deterministic bound on its time, whatever the map's size. */
+        std::uint64_t maxSweepSamples = 250000000;
+        /** Most points of one reference. */
+        std::size_t maxPoints = 1000000;
         /** Master seed; each robot's planner stream is deriveSeed(seed, {scenario name, robot id}). */
         std::uint64_t seed = 1;
     };
@@ -39,10 +44,12 @@ namespace junction::planners
         clear of the map: RRT-Connect in the plane with that swept-footprint motion check, a greedy
         deterministic shortcut, then corners rounded by arcs sampled every `spacing`; the shortest of
         `attempts` seeded runs. Every sweep is
-        checked conservatively (FootprintSweep.h). Returns the polyline start -> goal, or an empty
-        vector when none was found within the iteration budget. Same inputs, same output. */
+        checked conservatively (FootprintSweep.h). On a map more than 16 times the area of the region
+        around start and goal, that region is tried first. Returns the polyline start -> goal, or an
+        empty vector (with *why set) when none was found within the iteration budget, the work bound
+        maxSweepSamples or maxPoints. Same inputs, same output. */
     std::vector<Vec2> planReference(const ObstacleMap &map, const RobotSpec &robot, std::uint64_t seed,
-                                    const ReferencePlannerSettings &settings);
+                                    const ReferencePlannerSettings &settings, std::string *why = nullptr);
 
     /** The loader's source of missing references (Scenario.h): planReference with the scenario's
         settings, robot i's stream deriveSeed(reference_seed, {hash(scenario name), hash(robot id)}). */

@@ -49,6 +49,27 @@ namespace junction::planners
         std::map<std::string, std::string> planner;
     };
 
+    /** The range of one numeric setting of the planner section (docs/file-formats.md). */
+    struct PlannerSettingRange
+    {
+        const char *key;
+        double low;
+        double high;
+        bool integer; // a whole number (it becomes a count or a seed)
+    };
+
+    /** The numeric reference_* settings with their ranges: the loader refuses a value outside them
+        (file:line:field), so that the reference planner casts and allocates only what the ranges
+        allow. */
+    const std::vector<PlannerSettingRange> &referenceSettingRanges();
+
+    /** The range of `key`, or null when the key has none. */
+    const PlannerSettingRange *referenceSettingRange(const std::string &key);
+
+    /** Empty when `text` is a number within `range`, else what was expected ("expected a whole
+        number in [1, 10000000], got '1e20'"). */
+    std::string checkPlannerSetting(const PlannerSettingRange &range, const std::string &text);
+
     /** Error in a scenario file; the message names file, line and field. */
     class ScenarioError : public std::runtime_error
     {

@@ -19,6 +19,11 @@ namespace junction::planners
         /** Smallest time step of the sweep: within it a pair of robots moving at their speed
             bounds could close a gap of at most this many time units times their speeds. */
         double minTimeStep = 1e-6;
+        /** Most probes of one check (one robot against one obstacle, the border or another robot over
+            one interval of the merged timeline). A motion that stays within minTimeStep's reach of
+            contact for longer is reported invalid ("cannot be certified"), so that validation time
+            is bounded by the size of the problem, never by the values in it. */
+        std::size_t maxStepsPerCheck = 2000000;
         /** Pairs of robots within this distance of each other are measured for min clearance. */
         double clearanceHorizon = 1.0;
     };
@@ -44,7 +49,7 @@ namespace junction::planners
         Continuous time is covered by conservative advancement: at each examined instant the exact
         gap d between two shapes is measured, and the next instant is d / (sum of the largest speeds
         of their points) later, so no contact can hide in between; steps never go below
-        minTimeStep. */
+        minTimeStep and the probes of one check never exceed maxStepsPerCheck. */
     ValidationReport validateTrajectories(const Scenario &scenario, const std::vector<RobotTrajectory> &trajectories,
                                           const ValidationSettings &settings = {});
 } // namespace junction::planners

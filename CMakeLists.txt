@@ -13,6 +13,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Shared libraries: a plugin and the host must share one copy of the registry code.
 option(BUILD_SHARED_LIBS "Build Junction's libraries as shared libraries" ON)
 option(JUNCTION_BUILD_TESTS "Build the Catch2 tests" ON)
+# libFuzzer targets fuzz_<reader> (tests/fuzz/, docs/reliability.md): clang only; every library is
+# built with the fuzzer's coverage instrumentation, so use it with CMAKE_BUILD_TYPE=Sanitize.
+option(JUNCTION_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(JUNCTION_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "JUNCTION_FUZZ needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
     CACHE STRING "" FORCE)

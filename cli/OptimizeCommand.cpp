@@ -1,7 +1,9 @@
 #include "Commands.h"
 #include "Progress.h"
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/CrashReport.h"
 
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -45,6 +47,11 @@ namespace junction::cli
                     progress.update(p.evaluations(), detail.str());
                 });
             Rng rng(o.seed);
+            std::string plugins;
+            for (const std::string &path : context.plugins)
+                plugins += (plugins.empty() ? " (plugins loaded: " : ", ") + path;
+            const CrashScope crash("running optimizer '" + optimizer->name() + "' on problem '" + problem->name() +
+                                   "'" + (plugins.empty() ? "" : plugins + ")"));
             const OptimizationResult result = optimizer->minimize(observed, rng);
             progress.finish();
             const double seconds = observed.elapsedSeconds();
@@ -55,8 +62,12 @@ namespace junction::cli
                       << optimizer->params().toString() << "\n"
                       << "seed         " << o.seed << "\n"
                       << "evaluations  " << result.evaluations << " / " << o.fes << "\n"
-                      << "best f       " << result.cost << (result.feasible ? "" : "  (infeasible)") << "\n"
-                      << "best x       " << formatVector(result.x) << "\n"
+                      << "best f       ";
+            if (result.evaluations == 0)
+                std::cout << "no evaluation\n";
+            else
+                std::cout << result.cost << (result.feasible ? "" : "  (infeasible)") << "\n";
+            std::cout << "best x       " << formatVector(result.x) << "\n"
                       << "wall time    " << std::setprecision(3) << seconds << " s\n";
 
             if (o.json.empty())
@@ -68,7 +79,8 @@ namespace junction::cli
             out["seed"] = o.seed;
             out["budget"] = o.fes;
             out["evaluations"] = result.evaluations;
-            out["best_cost"] = result.cost;
+            out["best_cost"] = result.evaluations > 0 && std::isfinite(result.cost) ? nlohmann::json(result.cost)
+                                                                                    : nlohmann::json(nullptr);
             out["feasible"] = result.feasible;
             out["best_x"] = result.x;
             out["metrics"] = observed.hasBest() ? observed.best().metrics : std::map<std::string, double>{};

@@ -1,12 +1,14 @@
 // junction: the command-line tool. Subcommands live in *Command.cpp files.
 
 #include "Commands.h"
+#include "junction/framework/CrashReport.h"
 
 #include <iostream>
 
 int main(int argc, char **argv)
 {
     using namespace junction::cli;
+    junction::installCrashHandler(); // a dying plugin is named (docs/reliability.md)
     Context context;
     CLI::App app{"Junction " JUNCTION_VERSION ": multi-robot coordinated planning at intersections", "junction"};
     app.set_version_flag("--version", JUNCTION_VERSION);

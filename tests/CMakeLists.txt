@@ -18,9 +18,9 @@ function(junction_add_tests part)
 endfunction()
 
 # Plugins for the loader tests (see plugins/TestPlugins.cpp).
-set(test_plugin_names good abi throws duplicate noentry)
+set(test_plugin_names good abi throws duplicate noentry zero segv abort segvload)
 set(test_plugin_defs "")
-foreach(kind RANGE 4)
+foreach(kind RANGE 8)
   list(GET test_plugin_names ${kind} plugin)
   add_library(test_plugin_${plugin} MODULE plugins/TestPlugins.cpp)
   target_compile_definitions(test_plugin_${plugin} PRIVATE TEST_PLUGIN_KIND=${kind})
@@ -47,6 +47,11 @@ junction_add_tests(studies junction::study junction::optimizers junction::proble
 junction_add_tests(cli nlohmann_json::nlohmann_json)
 if(TARGET test_cli)
   add_dependencies(test_cli junction)
+  # The reliability tests run junction with the misbehaving plugins.
+  target_compile_definitions(test_cli PRIVATE ${test_plugin_defs})
+  foreach(plugin ${test_plugin_names})
+    add_dependencies(test_cli test_plugin_${plugin})
+  endforeach()
 endif()
 
 # The out-of-tree plugin example, built against an installed Junction.
@@ -57,3 +62,6 @@ add_test(NAME "install: planner plugin built out of tree, run by junction compar
 # The layers of docs/architecture.md: no include runs up a layer; the lower layers link no OMPL.
 add_test(NAME "architecture: no include runs up a layer, scenario and lattice link no OMPL"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
+# Fuzz targets and the replay of their committed inputs (tests/fuzz/, docs/reliability.md).
+add_subdirectory(fuzz)

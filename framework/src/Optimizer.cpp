@@ -1,5 +1,7 @@
 #include "junction/framework/Optimizer.h"
 
+#include <limits>
+
 namespace junction
 {
     OptimizationResult Optimizer::minimize(ObservedProblem &problem, Rng &rng) const
@@ -14,7 +16,8 @@ namespace junction
         }
         OptimizationResult result;
         result.x = problem.bestX();
-        result.cost = problem.hasBest() ? problem.bestCost() : 0.0;
+        // No evaluation, no cost: +inf, which every output writes as null ("no evaluation").
+        result.cost = problem.hasBest() ? problem.bestCost() : std::numeric_limits<double>::infinity();
         result.feasible = problem.hasBest() && problem.best().feasible;
         result.evaluations = problem.evaluations();
         return result;

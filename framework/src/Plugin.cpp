@@ -1,5 +1,7 @@
 #include "junction/framework/Plugin.h"
 
+#include "junction/framework/CrashReport.h"
+
 #include <dlfcn.h>
 #include <filesystem>
 
@@ -19,6 +21,7 @@ namespace junction
     void loadPlugin(const std::string &path, const PluginRegistries &registries)
     {
         const std::string where = "plugin '" + path + "'";
+        const CrashScope crash("loading " + where); // its constructors and registration run here
         if (!std::filesystem::exists(path))
             throw PluginError(where + ": no such file");
         // RTLD_LOCAL keeps two plugins' symbols apart; RTLD_NOW reports missing symbols here, not mid-run.

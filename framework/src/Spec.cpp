@@ -26,6 +26,15 @@ namespace junction
                 throw ParamError(location(node, where) + ": parameter '" + key + "' must be a scalar value");
             return node.Scalar();
         }
+
+        /** A key of a spec map: a name, never a sequence or a map (yaml-cpp's as<std::string> would
+            throw its bare "bad conversion"). */
+        std::string keyText(const YAML::Node &key, const std::string &where)
+        {
+            if (!key.IsScalar())
+                throw ParamError(location(key, where) + ": a parameter name must be a plain name, not a list or a map");
+            return key.Scalar();
+        }
     } // namespace
 
     Spec parseSpec(const std::string &text)
@@ -67,7 +76,7 @@ namespace junction
             spec.name = scalarText(node["name"], where, "name");
             for (const auto &kv : node)
             {
-                const std::string key = kv.first.as<std::string>();
+                const std::string key = keyText(kv.first, where);
                 if (key != "name")
                     spec.params.emplace_back(key, scalarText(kv.second, where, key));
             }
@@ -76,14 +85,14 @@ namespace junction
         if (node.size() != 1)
             throw ParamError(location(node, where) + ": a map needs a 'name' key or exactly one entry name: {params}");
         const auto kv = *node.begin();
-        spec.name = kv.first.as<std::string>();
+        spec.name = keyText(kv.first, where);
         if (kv.second.IsNull())
             return spec;
         if (!kv.second.IsMap())
             throw ParamError(location(kv.second, where) + ": parameters of '" + spec.name + "' must be a map");
         for (const auto &p : kv.second)
         {
-            const std::string key = p.first.as<std::string>();
+            const std::string key = keyText(p.first, where);
             spec.params.emplace_back(key, scalarText(p.second, where, key));
         }
         return spec;

@@ -1,6 +1,10 @@
 // Plugins for the loader tests, one per TEST_PLUGIN_KIND: a working one, one built for another ABI,
-// one whose registration throws, and one that takes a built-in name.
+// one whose registration throws, one that takes a built-in name, one without the entry point; and for
+// the reliability tests an optimizer that evaluates nothing, optimizers that segfault or abort, and
+// a plugin that segfaults while it registers.
 
+#include <csignal>
+#include <cstdlib>
 #include <junction/framework/Plugin.h>
 
 namespace
@@ -38,6 +42,33 @@ namespace
     private:
         int repeats_;
     };
+
+    /** Returns without evaluating (kind 5), or dies in its search: SIGSEGV (6) or abort (7). */
+    template <int Kind> class Misbehaving : public junction::Optimizer
+    {
+    public:
+        static junction::ParamSet parameters()
+        {
+            return junction::ParamSet();
+        }
+        explicit Misbehaving(const junction::ParamSet &params)
+          : Optimizer(params)
+        {
+        }
+        bool isStochastic() const override
+        {
+            return false;
+        }
+
+    protected:
+        void search(junction::ObservedProblem &, junction::Rng &) const override
+        {
+            if constexpr (Kind == 6)
+                std::raise(SIGSEGV);
+            else if constexpr (Kind == 7)
+                std::abort();
+        }
+    };
 } // namespace
 
 #if TEST_PLUGIN_KIND == 0
@@ -63,6 +94,27 @@ JUNCTION_PLUGIN(registries)
 {
     registries.optimizers.add<CentreProbe>("test.fine", "a new name");
     registries.optimizers.add<CentreProbe>("random-search", "a name the host already has");
+}
+#elif TEST_PLUGIN_KIND == 5
+JUNCTION_PLUGIN(registries)
+{
+    registries.optimizers.add<Misbehaving<5>>("test.zero", "returns without evaluating");
+}
+#elif TEST_PLUGIN_KIND == 6
+JUNCTION_PLUGIN(registries)
+{
+    registries.optimizers.add<Misbehaving<6>>("bad.segv", "segfaults in its search");
+}
+#elif TEST_PLUGIN_KIND == 7
+JUNCTION_PLUGIN(registries)
+{
+    registries.optimizers.add<Misbehaving<7>>("bad.abort", "aborts in its search");
+}
+#elif TEST_PLUGIN_KIND == 8
+JUNCTION_PLUGIN(registries)
+{
+    (void)registries;
+    std::raise(SIGSEGV); // dies while the host loads it
 }
 #elif TEST_PLUGIN_KIND == 4
 // A shared library without the entry point.

@@ -35,11 +35,48 @@ namespace junction
             return j.is_null() ? kInf : j.get<double>();
         }
 
+        /** nlohmann's message without its "[json.exception.KIND.N] " prefix. */
+        std::string jsonMessage(const json::exception &e)
+        {
+            const std::string what = e.what();
+            const auto end = what.find("] ");
+            return what.rfind("[json.exception.", 0) == 0 && end != std::string::npos ? what.substr(end + 2) : what;
+        }
+
+        json parseJson(const std::string &text, const std::string &where, const char *what)
+        {
+            try
+            {
+                return json::parse(text);
+            }
+            catch (const json::exception &e) // parse_error, and out_of_range for a number beyond a double
+            {
+                throw ResultsError(where + ": " + what + ": " + jsonMessage(e));
+            }
+        }
+
+        /** A count or a seed must be a whole number in T's range: nlohmann would cast a larger or a
+            fractional number, which is undefined. */
+        template <class T> void checkWhole(const json &v, const char *key, const std::string &where)
+        {
+            const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= std::numeric_limits<T>::max()
+                                                     : v.is_number_integer() && v.get<std::int64_t>() >= 0;
+            if (!fits)
+                throw ResultsError(where + ": field '" + key + "': expected a whole number in [0, " +
+                                   std::to_string(std::numeric_limits<T>::max()) + "], got " + v.dump());
+        }
+
         template <class T> T field(const json &j, const char *key, const std::string &where)
         {
             const auto it = j.find(key);
             if (it == j.end())
                 throw ResultsError(where + ": record has no field '" + key + "'");
+            if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
+                checkWhole<T>(*it, key, where);
+            if constexpr (std::is_same_v<T, std::vector<std::size_t>>)
+                if (it->is_array())
+                    for (const json &v : *it)
+                        checkWhole<std::size_t>(v, key, where);
             try
             {
                 return it->get<T>();
@@ -134,15 +171,9 @@ namespace junction
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw ResultsError("cannot read '" + path + "': " + std::strerror(errno));
-        json j;
-        try
-        {
-            j = json::parse(in);
-        }
-        catch (const json::parse_error &e)
-        {
-            throw ResultsError(path + ": not valid JSON: " + e.what());
-        }
+        std::ostringstream text;
+        text << in.rdbuf();
+        const json j = parseJson(text.str(), path, "not valid JSON");
         StudyManifest m;
         m.name = field<std::string>(j, "name", path);
         m.description = field<std::string>(j, "description", path);
@@ -166,15 +197,7 @@ namespace junction
 
     RunRecord recordFromJson(const std::string &line, const std::string &where)
     {
-        json j;
-        try
-        {
-            j = json::parse(line);
-        }
-        catch (const json::parse_error &e)
-        {
-            throw ResultsError(where + ": not a JSON record: " + e.what());
-        }
+        const json j = parseJson(line, where, "not a JSON record");
         if (!j.is_object())
             throw ResultsError(where + ": a record must be a JSON object");
         RunRecord r;

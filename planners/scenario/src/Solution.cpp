@@ -149,9 +149,11 @@ namespace junction::planners
         {
             j = json::parse(text);
         }
-        catch (const json::parse_error &e)
+        catch (const json::exception &e) // parse_error, and out_of_range for a number beyond a double
         {
-            throw SolutionError(path + ": not valid JSON: " + e.what());
+            const std::string what = e.what();
+            const auto end = what.find("] "); // drop nlohmann's "[json.exception.KIND.N] "
+            throw SolutionError(path + ": not valid JSON: " + (end == std::string::npos ? what : what.substr(end + 2)));
         }
         return solutionFromJson(j, path);
     }

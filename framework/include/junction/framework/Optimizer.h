@@ -6,6 +6,7 @@
 #include "junction/framework/Params.h"
 #include "junction/framework/Rng.h"
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,7 +16,7 @@ namespace junction
     struct OptimizationResult
     {
         std::vector<double> x;
-        double cost = 0.0;
+        double cost = std::numeric_limits<double>::infinity(); // +inf when nothing was evaluated
         bool feasible = false;
         std::size_t evaluations = 0;
     };

@@ -1,0 +1,3 @@
+problems: [sphere]
+optimizers:
+  - {name: rades, [F]: 1}

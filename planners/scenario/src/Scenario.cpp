@@ -8,6 +8,7 @@
 #include "junction/planners/scenario/ObstacleMap.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -34,6 +35,44 @@ namespace junction::planners
             std::ostringstream out;
             out << v;
             return out.str();
+        }
+
+        /** Well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF). */
+        bool validUtf8(const std::string &text)
+        {
+            std::size_t i = 0;
+            while (i < text.size())
+            {
+                const auto c = static_cast<unsigned char>(text[i]);
+                std::size_t n = 0;
+                std::uint32_t cp = 0;
+                if (c < 0x80)
+                {
+                    ++i;
+                    continue;
+                }
+                if (c >= 0xC2 && c <= 0xDF)
+                    n = 1, cp = c & 0x1F;
+                else if (c >= 0xE0 && c <= 0xEF)
+                    n = 2, cp = c & 0x0F;
+                else if (c >= 0xF0 && c <= 0xF4)
+                    n = 3, cp = c & 0x07;
+                else
+                    return false;
+                if (i + n >= text.size())
+                    return false;
+                for (std::size_t k = 1; k <= n; ++k)
+                {
+                    const auto d = static_cast<unsigned char>(text[i + k]);
+                    if ((d & 0xC0) != 0x80)
+                        return false;
+                    cp = (cp << 6) | (d & 0x3F);
+                }
+                if ((n == 2 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) || (n == 3 && (cp < 0x10000 || cp > 0x10FFFF)))
+                    return false;
+                i += n + 1;
+            }
+            return true;
         }
 
         std::string formatPoint(Vec2 p)
@@ -88,6 +127,8 @@ namespace junction::planners
             {
                 if (!node.IsScalar())
                     fail(node.Mark(), field, "expected a string");
+                if (!validUtf8(node.Scalar()))
+                    fail(node.Mark(), field, "expected UTF-8 text"); // it is written back as JSON
                 return node.Scalar();
             }
 
@@ -287,6 +328,8 @@ namespace junction::planners
         {
             if (!node.IsScalar())
                 p.fail(node.Mark(), field, "expected a scalar value (number, string or boolean)");
+            if (!validUtf8(node.Scalar()))
+                p.fail(node.Mark(), field, "expected UTF-8 text");
             return node.Scalar();
         }
 

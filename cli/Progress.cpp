@@ -46,13 +46,15 @@ namespace junction::cli
     }
 
     StudySummary runStudyWithProgress(const std::string &label, const StudyDefinition &study, const Context &context,
-                                      std::size_t jobs, const std::string &folder, const CellRunnerFunction &runner)
+                                      std::size_t jobs, const std::string &folder, const CellRunnerFunction &runner,
+                                      bool isolate)
     {
         std::unique_ptr<Progress> progress; // made at the first report, when the work left is known
         StudyRunOptions options;
         options.jobs = jobs;
         options.output = folder;
         options.runner = runner;
+        options.isolate = isolate;
         options.progress = [&](const StudyProgress &p)
         {
             if (label.empty())

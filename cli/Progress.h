@@ -30,8 +30,8 @@ namespace junction::cli
 
     /** runStudy on `jobs` threads into `folder`, with a progress line named `label` (counting
         evaluations, showing runs done; none for an empty label), its cells run by `runner` (default
-        runCells). */
+        runCells); `isolate` runs each in a child process (StudyRunOptions). */
     StudySummary runStudyWithProgress(const std::string &label, const StudyDefinition &study, const Context &context,
                                       std::size_t jobs, const std::string &folder,
-                                      const CellRunnerFunction &runner = {});
+                                      const CellRunnerFunction &runner = {}, bool isolate = false);
 } // namespace junction::cli

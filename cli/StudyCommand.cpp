@@ -22,6 +22,8 @@ namespace junction::cli
             std::string file;
             std::size_t jobs = 1;
             std::string output;
+            bool repair = false;
+            bool isolate = false;
         };
 
         /** `suite: paper` is every built-in scenario named paper-<n>, in suite order, as a lattice problem. */
@@ -67,6 +69,20 @@ namespace junction::cli
 #endif
             const StudyDefinition study = loadStudy(o.file, builtinSuite);
             const std::string folder = o.output.empty() ? study.output : o.output;
+            if (o.repair)
+            {
+                // Runs nothing: moves the lines that do not fit the study aside (CellRunner.h).
+                const StudySummary summary =
+                    runStudyWithProgress("", study, context, 1, folder,
+                                         [](const std::string &dir, const CellJob &job, const CellRunOptions &)
+                                         { return rejectUnfitRecords(dir, job); });
+                for (const std::string &reason : summary.rejectedReasons)
+                    std::cout << "rejected " << reason << "\n";
+                std::cout << summary.rejected << " line" << (summary.rejected == 1 ? "" : "s") << " moved to "
+                          << rejectedFilePath(folder) << ", " << summary.skipped << " records kept"
+                          << (summary.repaired ? " (a cut last line was dropped)" : "") << "\n";
+                return;
+            }
             if (!lead)
             {
                 runStudyWithProgress("", study, context, o.jobs, folder, runner);
@@ -79,7 +95,8 @@ namespace junction::cli
                 std::cout << " on each of " << ranks << " MPI ranks";
             std::cout << std::endl;
 
-            const StudySummary summary = runStudyWithProgress("study", study, context, o.jobs, folder, runner);
+            const StudySummary summary =
+                runStudyWithProgress("study", study, context, o.jobs, folder, runner, o.isolate);
             std::cout << std::fixed << std::setprecision(1) << summary.completed << " runs done in " << summary.seconds
                       << " s";
             if (summary.skipped > 0)
@@ -100,6 +117,12 @@ namespace junction::cli
             ->capture_default_str()
             ->check(CLI::PositiveNumber);
         cmd->add_option("-o,--output", o->output, "results folder (default: the study's `output`)");
+        cmd->add_flag("--repair", o->repair,
+                      "run nothing: move the lines of results.jsonl that do not fit the study (unreadable, of no "
+                      "cell, made otherwise, duplicated) to results.rejected.jsonl, and say how many");
+        cmd->add_flag("--isolate", o->isolate,
+                      "run each run in a child process: a run that dies by a signal (a crashing plugin) is recorded "
+                      "in failures.jsonl and the study goes on");
         return [cmd, o, &context]
         {
             if (*cmd)

@@ -101,15 +101,23 @@ TEST_CASE("analysis: summaries, pairwise verdicts, win/tie/loss and ranking", "[
     CHECK(a.incomplete.empty()); // without a manifest the expected run count is unknown
 }
 
-TEST_CASE("analysis: duplicate cells and contradicting specs are errors", "[studies][analysis]")
+TEST_CASE("analysis: duplicate cells, contradicting specs and unreadable lines are left out and listed",
+          "[studies][analysis]")
 {
     ScratchDir dir("analysis-bad");
     const std::string line = toJsonLine(record("p", "A", 0, {1.0}));
     writeFileAtomically(dir.file("results.jsonl"), line + "\n" + line + "\n");
-    CHECK_THROWS_WITH(loadResultsSet(dir.path().string()), Catch::Contains("appears twice"));
+    ResultsSet set = loadResultsSet(dir.path().string());
+    CHECK(set.records == 1);
+    REQUIRE(set.leftOut.size() == 1);
+    CHECK_THAT(set.leftOut[0], Catch::Contains("appears twice"));
     RunRecord other = record("p", "A", 1, {2.0});
     other.spec = "A:x=1";
-    writeFileAtomically(dir.file("results.jsonl"), line + "\n" + toJsonLine(other) + "\n");
-    CHECK_THROWS_WITH(loadResultsSet(dir.file("results.jsonl")), Catch::Contains("has spec 'A:x=1'"));
+    writeFileAtomically(dir.file("results.jsonl"), line + "\n{broken\n" + toJsonLine(other) + "\n");
+    set = loadResultsSet(dir.file("results.jsonl"));
+    CHECK(set.records == 1);
+    REQUIRE(set.leftOut.size() == 2);
+    CHECK_THAT(set.leftOut[0], Catch::Contains("results.jsonl:2: not a JSON record"));
+    CHECK_THAT(set.leftOut[1], Catch::Contains("has spec 'A:x=1'"));
     CHECK_THROWS_WITH(loadResultsSet(dir.file("nothing.jsonl")), Catch::Contains("no results file"));
 }

@@ -1,6 +1,7 @@
 #include "junction/framework/study/CellRunner.h"
 
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/CrashReport.h"
 #include "junction/framework/study/JsonLines.h"
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <map>
 #include <mutex>
 #include <sys/file.h>
+#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 #include <vector>
@@ -61,8 +63,12 @@ namespace junction
             return job.work ? job.work(cell) : 1;
         }
 
-        /** Indices of the cells without a record; every record must be of a cell of the job. */
-        std::vector<std::size_t> pendingCells(const CellJob &job, const std::string &path)
+        /** Checks each record line in file order against the job: `keep(line, cell)` for a record of a
+            cell, `refuse(line, reason)` for a line that is unreadable, of no cell, made otherwise than
+            the cell is defined now, or a second record of its cell. */
+        template <class Keep, class Refuse>
+        void checkRecords(const CellJob &job, const std::string &path, const std::vector<JsonLine> &lines, Keep keep,
+                          Refuse refuse)
         {
             std::map<std::string, std::size_t> index;
             for (std::size_t i = 0; i < job.cells; ++i)
@@ -70,31 +76,171 @@ namespace junction
                     throw RunnerError("cells " + describe(job, index[job.key(i)]) + " and " + describe(job, i) +
                                       " have the same key '" + job.key(i) + "'");
             std::vector<bool> done(job.cells, false);
-            const std::string advice = "; run it with another 'output' folder, or remove the folder to start over";
-            for (const JsonLine &line : readJsonLines(path).lines)
+            for (const JsonLine &line : lines)
             {
                 const std::string where = path + ":" + std::to_string(line.number);
-                const std::string key = job.recordKey(line.text, where);
-                const auto it = index.find(key);
-                if (it == index.end())
-                    throw RunnerError(where + ": record " + key + " is not a cell of " + job.source + advice);
-                if (job.checkRecord)
-                    job.checkRecord(it->second, line.text, where);
-                if (done[it->second])
-                    throw RunnerError(where + ": record " + key + " appears twice");
-                done[it->second] = true;
+                std::string reason;
+                try
+                {
+                    const std::string key = job.recordKey(line.text, where);
+                    const auto it = index.find(key);
+                    if (it == index.end())
+                        reason = where + ": record " + key + " is not a cell of " + job.source;
+                    else
+                    {
+                        if (job.checkRecord)
+                            job.checkRecord(it->second, line.text, where);
+                        if (done[it->second])
+                            reason = where + ": record " + key + " appears twice";
+                        else
+                        {
+                            done[it->second] = true;
+                            keep(line, it->second);
+                            continue;
+                        }
+                    }
+                }
+                catch (const std::exception &e)
+                {
+                    reason = e.what();
+                }
+                refuse(line, reason);
             }
+        }
+
+        /** Indices of the cells without a record; every record must be of a cell of the job. */
+        std::vector<std::size_t> pendingCells(const CellJob &job, const std::string &path)
+        {
+            std::vector<bool> done(job.cells, false);
+            const std::string advice = "; run it with another 'output' folder, or remove the folder to start over, "
+                                       "or move the lines that do not fit aside with 'junction study --repair'";
+            checkRecords(
+                job, path, readJsonLines(path).lines, [&](const JsonLine &, std::size_t cell) { done[cell] = true; },
+                [&](const JsonLine &, const std::string &reason) { throw RunnerError(reason + advice); });
             std::vector<std::size_t> pending;
             for (std::size_t i = 0; i < job.cells; ++i)
                 if (!done[i])
                     pending.push_back(i);
             return pending;
         }
+        /** The cell's failure when its process died (a signal or an exit without a record). */
+        struct CellDied
+        {
+            std::string message;
+        };
+
+        /** Runs the cell in a child process (fork) and returns its record line; an exception in the
+            child is rethrown here as a runtime_error, a death is CellDied. */
+        std::string runIsolated(const CellJob &job, std::size_t cell, CellWorker &worker)
+        {
+            int fds[2];
+            if (::pipe2(fds, O_CLOEXEC) != 0)
+                throw RunnerError(std::string("cannot make a pipe: ") + std::strerror(errno));
+            const pid_t pid = ::fork();
+            if (pid < 0)
+                throw RunnerError(std::string("cannot fork: ") + std::strerror(errno));
+            if (pid == 0)
+            {
+                ::close(fds[0]);
+                std::string out;
+                try
+                {
+                    out = "R" + job.run(cell, worker);
+                }
+                catch (const std::exception &e)
+                {
+                    out = std::string("E") + e.what();
+                }
+                catch (...)
+                {
+                    out = "Ean unknown exception";
+                }
+                for (std::size_t done = 0; done < out.size();)
+                {
+                    const ssize_t n = ::write(fds[1], out.data() + done, out.size() - done);
+                    if (n <= 0)
+                        ::_exit(3);
+                    done += static_cast<std::size_t>(n);
+                }
+                ::_exit(0); // no destructors or atexit handlers of the parent's objects
+            }
+            ::close(fds[1]);
+            std::string in;
+            char buffer[65536];
+            for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) != 0;)
+            {
+                if (n < 0 && errno == EINTR)
+                    continue;
+                if (n < 0)
+                    break;
+                in.append(buffer, static_cast<std::size_t>(n));
+            }
+            ::close(fds[0]);
+            int status = 0;
+            while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
+            {
+            }
+            if (WIFSIGNALED(status))
+                throw CellDied{"signal " + std::to_string(WTERMSIG(status)) + " (" + signalName(WTERMSIG(status)) +
+                               ") in " + describe(job, cell)};
+            if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || in.empty())
+                throw CellDied{"exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                               " without a record in " + describe(job, cell)};
+            if (in[0] == 'E')
+                throw std::runtime_error(in.substr(1));
+            return in.substr(1);
+        }
     } // namespace
+
+    std::string failuresFilePath(const std::string &folder)
+    {
+        return (std::filesystem::path(folder) / "failures.jsonl").string();
+    }
 
     std::string resultsFilePath(const std::string &folder)
     {
         return (std::filesystem::path(folder) / "results.jsonl").string();
+    }
+
+    std::string rejectedFilePath(const std::string &folder)
+    {
+        return (std::filesystem::path(folder) / "results.rejected.jsonl").string();
+    }
+
+    CellRunSummary rejectUnfitRecords(const std::string &folder, const CellJob &job)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        std::filesystem::create_directories(folder);
+        const FolderLock lock(folder);
+        CellRunSummary summary;
+        summary.resultsPath = resultsFilePath(folder);
+        const JsonLinesFile file = readJsonLines(summary.resultsPath);
+        std::string kept, rejected;
+        checkRecords(
+            job, summary.resultsPath, file.lines, [&](const JsonLine &line, std::size_t) { kept += line.text + "\n"; },
+            [&](const JsonLine &line, const std::string &reason)
+            {
+                rejected += line.text + "\n";
+                summary.rejectedReasons.push_back(reason);
+            });
+        summary.rejected = summary.rejectedReasons.size();
+        summary.repaired = file.truncatedTail; // a cut last line is dropped, as on resume
+        summary.cells = job.cells;
+        if (summary.rejected > 0)
+        {
+            // The rejected lines are safe on disk before the results lose them.
+            for (std::size_t from = 0; from < rejected.size();)
+            {
+                const std::size_t end = rejected.find('\n', from);
+                appendLineDurably(rejectedFilePath(folder), rejected.substr(from, end - from));
+                from = end + 1;
+            }
+        }
+        if (summary.rejected > 0 || summary.repaired)
+            writeFileAtomically(summary.resultsPath, kept);
+        summary.skipped = file.lines.size() - summary.rejected;
+        summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return summary;
     }
 
     double threadCpuSeconds()
@@ -139,14 +285,32 @@ namespace junction
                 try
                 {
                     self.startCell();
-                    const std::string line =
-                        index < options.jobs ? job.run(cell, self) : options.remote(index - options.jobs, cell);
+                    const CrashScope crash("running " + describe(job, cell)); // named if it dies
+                    const std::string line = index >= options.jobs ? options.remote(index - options.jobs, cell)
+                                             : options.isolate     ? runIsolated(job, cell, self)
+                                                                   : job.run(cell, self);
                     const std::size_t expected = workOf(job, cell);
                     if (self.added() < expected) // a cell that stopped early counts as fully done
                         work += expected - self.added();
                     std::lock_guard<std::mutex> guard(mutex);
                     appendLineDurably(summary.resultsPath, line);
                     ++cellsDone;
+                }
+                catch (const CellDied &died)
+                {
+                    // Isolated: the cell is a recorded failure and the others go on.
+                    work += workOf(job, cell) - std::min(workOf(job, cell), self.added());
+                    std::lock_guard<std::mutex> guard(mutex);
+                    auto quoted = [](const std::string &text)
+                    {
+                        std::string out = "\"";
+                        for (char c : text)
+                            out += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
+                        return out + "\"";
+                    };
+                    appendLineDurably(failuresFilePath(folder), "{\"cell\":" + quoted(job.key(cell)) +
+                                                                    ",\"failure\":" + quoted(died.message) + "}");
+                    summary.failures.push_back(died.message);
                 }
                 catch (...)
                 {
@@ -204,6 +368,16 @@ namespace junction
                 throw RunnerError(failedCell + " failed: " + e.what() + " (" + std::to_string(cellsDone) +
                                   " runs of this invocation are saved in " + summary.resultsPath + ")");
             }
+        if (!summary.failures.empty())
+        {
+            std::string list;
+            for (const std::string &f : summary.failures)
+                list += "\n  " + f;
+            throw RunnerError(std::to_string(summary.failures.size()) + " of " + std::to_string(pending.size()) +
+                              " runs died (recorded in " + failuresFilePath(folder) + "; the " +
+                              std::to_string(cellsDone) + " others are saved in " + summary.resultsPath +
+                              " and a new start redoes only the dead ones):" + list);
+        }
         return summary;
     }
 } // namespace junction

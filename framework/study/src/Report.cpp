@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 namespace junction
@@ -221,6 +222,17 @@ namespace junction
            << results.records
            << " run records of `results.jsonl`; only the wall times depend on the machine "
               "that ran the study.\n\n";
+        if (!results.leftOut.empty())
+        {
+            md << "**Records left out:** " << results.leftOut.size()
+               << " lines of the results do not fit the study and are not counted "
+                  "(`junction study --repair` moves them to results.rejected.jsonl).\n\n";
+            for (const auto &line : results.leftOut)
+                md << "- " << line << "\n";
+            md << "\n";
+            for (const auto &line : results.leftOut)
+                std::cerr << "report: left out " << line << "\n";
+        }
         if (!analysis.incomplete.empty())
         {
             md << "**Incomplete study:** " << analysis.incomplete.size()

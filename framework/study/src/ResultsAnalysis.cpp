@@ -1,5 +1,6 @@
 #include "junction/framework/study/ResultsAnalysis.h"
 
+#include "junction/framework/study/JsonLines.h"
 #include "junction/framework/study/StudyRunner.h"
 
 #include <algorithm>
@@ -133,19 +134,48 @@ namespace junction
             }
         }
 
+        // A record that does not fit is left out with the reason (ResultsSet::leftOut), never fatal:
+        // one damaged line must not hide the rest of a study.
+        std::vector<RunRecord> records;
+        for (const JsonLine &line : readJsonLines(resultsPath).lines)
+            try
+            {
+                records.push_back(recordFromJson(line.text, resultsPath + ":" + std::to_string(line.number)));
+            }
+            catch (const ResultsError &e)
+            {
+                set.leftOut.push_back(e.what());
+            }
+        std::map<std::string, std::map<std::size_t, std::size_t>> dimensions; // problem -> best_x size -> count
+        for (const RunRecord &r : records)
+            if (!r.bestX.empty())
+                ++dimensions[r.problem][r.bestX.size()];
         std::set<std::tuple<std::string, std::string, std::size_t>> seen;
-        for (RunRecord &r : readResults(resultsPath).records)
+        for (RunRecord &r : records)
         {
             const std::string what = resultsPath + ": record (problem '" + r.problem + "', optimizer '" + r.optimizer +
                                      "', run " + std::to_string(r.run) + ")";
-            if (!seen.insert({r.problem, r.optimizer, r.run}).second)
-                throw ResultsError(what + " appears twice");
             const std::size_t p = indexOf(set.problems, r.problem);
             const std::size_t o = indexOf(set.optimizers, r.optimizer);
+            std::size_t dimension = 0, most = 0;
+            for (const auto &[size, count] : dimensions[r.problem])
+                if (count > most)
+                    dimension = size, most = count;
+            std::string wrong;
+            if (o < set.specs.size() && set.specs[o] != r.spec)
+                wrong = " has spec '" + r.spec + "' where the study has '" + set.specs[o] + "'";
+            else if (!r.bestX.empty() && r.bestX.size() != dimension)
+                wrong = " has a best_x of " + std::to_string(r.bestX.size()) +
+                        " values where the problem's other runs have " + std::to_string(dimension);
+            else if (!seen.insert({r.problem, r.optimizer, r.run}).second)
+                wrong = " appears twice";
+            if (!wrong.empty())
+            {
+                set.leftOut.push_back(what + wrong);
+                continue;
+            }
             if (o == set.specs.size())
                 set.specs.push_back(r.spec);
-            else if (set.specs[o] != r.spec)
-                throw ResultsError(what + " has spec '" + r.spec + "' where the study has '" + set.specs[o] + "'");
             set.runs.resize(set.problems.size());
             for (auto &row : set.runs)
                 row.resize(set.optimizers.size());

@@ -149,6 +149,7 @@ namespace junction
 
         CellRunOptions run;
         run.jobs = workers;
+        run.isolate = options.isolate;
         run.progress = options.progress;
         CellRunSummary done;
         try

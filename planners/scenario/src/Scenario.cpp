@@ -8,9 +8,9 @@
 #include "junction/planners/scenario/ObstacleMap.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -68,7 +68,8 @@ namespace junction::planners
                         return false;
                     cp = (cp << 6) | (d & 0x3F);
                 }
-                if ((n == 2 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) || (n == 3 && (cp < 0x10000 || cp > 0x10FFFF)))
+                if ((n == 2 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) ||
+                    (n == 3 && (cp < 0x10000 || cp > 0x10FFFF)))
                     return false;
                 i += n + 1;
             }

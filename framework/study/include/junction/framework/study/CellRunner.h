@@ -10,6 +10,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace junction
 {
@@ -92,6 +93,11 @@ namespace junction
     struct CellRunOptions
     {
         std::size_t jobs = 1; // worker threads
+        /** Runs each cell in a child process (fork): a cell whose process dies by a signal is recorded
+            in <folder>/failures.jsonl ("signal 11 (Segmentation fault) in ..."), the other cells go
+            on, and runCells throws at the end listing the dead ones. The cell code must not rely on
+            other threads' locks (the child holds only its own thread). */
+        bool isolate = false;
         /** Called on the calling thread about ten times a second, and once at the end. */
         std::function<void(const CellProgress &)> progress;
         /** Workers beyond `jobs` whose cells run elsewhere (on other MPI ranks, MpiCells.h):
@@ -108,12 +114,30 @@ namespace junction
         std::size_t skipped = 0;
         std::size_t completed = 0;
         bool repaired = false; // a truncated last line was dropped before resuming
+        /** Lines moved to results.rejected.jsonl by rejectUnfitRecords, with why each was. */
+        std::size_t rejected = 0;
+        std::vector<std::string> rejectedReasons;
+        /** Cells whose isolated process died, one message each. */
+        std::vector<std::string> failures;
         double seconds = 0.0;
     };
 
     /** How a client's cells are run: runCells, or a distributed runner (MpiCells.h) with its signature. */
     using CellRunnerFunction =
         std::function<CellRunSummary(const std::string &folder, const CellJob &job, const CellRunOptions &options)>;
+
+    /** <folder>/failures.jsonl: one line per isolated cell whose process died. */
+    std::string failuresFilePath(const std::string &folder);
+
+    /** <folder>/results.rejected.jsonl: where rejectUnfitRecords moves the lines that do not fit. */
+    std::string rejectedFilePath(const std::string &folder);
+
+    /** The way forward from a damaged results file (`junction study --repair`): moves every line
+        runCells would refuse (unreadable, of no cell, made otherwise than its cell is defined now, a
+        second record of a cell) to the end of <folder>/results.rejected.jsonl, then rewrites
+        results.jsonl atomically with the other lines in their order (a cut last line is dropped).
+        Runs no cell. `rejected` counts the moved lines; `skipped` the kept ones. */
+    CellRunSummary rejectUnfitRecords(const std::string &folder, const CellJob &job);
 
     /** <folder>/results.jsonl. */
     std::string resultsFilePath(const std::string &folder);

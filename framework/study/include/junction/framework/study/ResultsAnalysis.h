@@ -25,10 +25,13 @@ namespace junction
         std::vector<std::vector<std::vector<RunRecord>>> runs;
         std::size_t budget = 0; // the largest budget in the records
         std::size_t records = 0;
+        /** Lines left out, each with its place and why: unreadable, a second record of a cell, a
+            spec that contradicts the study, a best_x whose size differs from the problem's other runs. */
+        std::vector<std::string> leftOut;
     };
 
-    /** Reads <folder>/results.jsonl (and study.json), or a results file given directly. Throws
-        ResultsError on a duplicate cell or a record whose optimizer spec contradicts the manifest. */
+    /** Reads <folder>/results.jsonl (and study.json), or a results file given directly. A record that
+        does not fit is left out and listed in `leftOut`, never fatal. */
     ResultsSet loadResultsSet(const std::string &folderOrFile);
 
     struct CellSummary

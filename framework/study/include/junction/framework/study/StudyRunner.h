@@ -26,6 +26,8 @@ namespace junction
         /** Runs the study's cells; empty means runCells on this process (MpiCells.h gives one over
             MPI ranks). */
         CellRunnerFunction runner;
+        /** Each run in a child process (CellRunOptions::isolate): `junction study --isolate`. */
+        bool isolate = false;
     };
 
     /** What a study run did: the cell runner's summary. */

@@ -145,7 +145,8 @@ namespace junction
                 std::string out;
                 try
                 {
-                    out = "R" + job.run(cell, worker);
+                    out = job.run(cell, worker);
+                    out.insert(out.begin(), 'R'); // (not "R" + ...: GCC 12 warns of a false -Wrestrict)
                 }
                 catch (const std::exception &e)
                 {

@@ -20,7 +20,7 @@ int main(int argc, char **argv)
                                            addReportCommand(app, context),   addSolveCommand(app, context),
                                            addValidateCommand(app, context), addBenchEvaluationCommand(app, context),
                                            addScenarioCommand(app, context), addCompareCommand(app, context),
-                                           addGenerateCommand(app, context)};
+                                           addViewCommand(app, context),     addGenerateCommand(app, context)};
     try
     {
         app.parse(argc, argv);

@@ -1,6 +1,7 @@
 #include "junction/problems/lattice/LatticeReport.h"
 
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/PngExport.h"
 #include "junction/framework/Spec.h"
 #include "junction/planners/lattice/LatticePicture.h"
 #include "junction/planners/scenario/SolutionPictures.h"
@@ -67,10 +68,36 @@ namespace junction::problems
 
         planners::SvgCanvas map = planners::drawScenario(scenario, 520.0);
         map.save(reportFolder + "/" + stem + "-map.svg");
+        writePngBeside(reportFolder + "/" + stem + "-map.svg");
         md << "![Instance " << problem + 1 << ": map, starts (filled), goals (outlined), reference paths (dashed)]("
            << stem << "-map.svg)\n\n"
            << "Instance " << problem + 1 << " (`" << scenario.name << "`, " << scenario.robots.size()
            << " robots): map, starts (filled), goals (outlined) and reference paths (dashed) (Fig. 6).\n\n";
+
+        // Sum of path lengths against makespan of every optimizer's feasible runs (their best evaluations).
+        std::vector<planners::ScatterSeries> series;
+        std::size_t points = 0;
+        for (std::size_t o = 0; o < results.optimizers.size(); ++o)
+        {
+            planners::ScatterSeries s{results.optimizers[o], {}};
+            for (const RunRecord &r : results.runs[problem][o])
+            {
+                const auto length = r.metrics.find("sum_length"), makespan = r.metrics.find("makespan");
+                if (r.feasible && length != r.metrics.end() && makespan != r.metrics.end())
+                    s.points.push_back({length->second, makespan->second});
+            }
+            points += s.points.size();
+            series.push_back(std::move(s));
+        }
+        if (points > 0)
+        {
+            writeFileAtomically(reportFolder + "/" + stem + "-length-makespan.svg",
+                                planners::scatterPicture(scenario.name + ": sum of path lengths against makespan",
+                                                         "sum of path lengths", "makespan", series));
+            md << "![Sum of path lengths against makespan](" << stem << "-length-makespan.svg)\n\n"
+               << "Sum of path lengths against makespan of the best point of every feasible run, one colour per "
+                  "optimizer.\n\n";
+        }
 
         // Replay the first optimizer's feasible runs at their best x with their problem seed: the same
         // evaluation as in the study, so the pictures show exactly the solutions that were scored.
@@ -117,7 +144,9 @@ namespace junction::problems
                                                          ": lattice roadmaps G_i",
                                                      520.0));
         writeFileAtomically(reportFolder + "/" + stem + "-snapshots.svg",
-                            planners::snapshotPicture(scenario, replays[best].plan.trajectories, 8, 4, 260.0));
+                            planners::snapshotPicture(scenario, replays[best].plan.trajectories, 8, 4, 300.0));
+        for (const char *picture : {"-trajectories.svg", "-lattice.svg", "-snapshots.svg"})
+            writePngBeside(reportFolder + "/" + stem + picture);
 
         md << "![" << label << " trajectories](" << stem << "-trajectories.svg)\n\n"
            << "Trajectories of the " << replays.size() << " feasible runs of " << label << " out of " << runs

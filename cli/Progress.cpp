@@ -72,7 +72,8 @@ namespace junction::cli
     } // namespace
 
     StudySummary runStudyWithProgress(const std::string &label, const StudyDefinition &study, const Context &context,
-                                      std::size_t jobs, const std::string &folder, const CellRunnerFunction &runner)
+                                      std::size_t jobs, const std::string &folder, const CellRunnerFunction &runner,
+                                      bool isolate)
     {
         std::unique_ptr<Progress> progress; // made at the first report, when the work left is known
         StudyRunOptions options;
@@ -84,6 +85,7 @@ namespace junction::cli
         interrupted = false;
         auto previous = std::signal(SIGINT, onInterrupt);
         options.runner = runner;
+        options.isolate = isolate;
         options.progress = [&](const StudyProgress &p)
         {
             if (interrupted)

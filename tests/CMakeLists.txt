@@ -18,9 +18,9 @@ function(junction_add_tests part)
 endfunction()
 
 # Plugins for the loader tests (see plugins/TestPlugins.cpp).
-set(test_plugin_names good abi throws duplicate noentry)
+set(test_plugin_names good abi throws duplicate noentry zero segv abort segvload)
 set(test_plugin_defs "")
-foreach(kind RANGE 4)
+foreach(kind RANGE 8)
   list(GET test_plugin_names ${kind} plugin)
   add_library(test_plugin_${plugin} MODULE plugins/TestPlugins.cpp)
   target_compile_definitions(test_plugin_${plugin} PRIVATE TEST_PLUGIN_KIND=${kind})
@@ -52,8 +52,12 @@ if(TARGET junction_study_mpi AND MPIEXEC_EXECUTABLE)
 endif()
 junction_add_tests(cli nlohmann_json::nlohmann_json)
 if(TARGET test_cli)
-  add_dependencies(test_cli junction test_plugin_good)
+  add_dependencies(test_cli junction)
+  # The reliability tests run junction with the misbehaving plugins.
   target_compile_definitions(test_cli PRIVATE ${test_plugin_defs})
+  foreach(plugin ${test_plugin_names})
+    add_dependencies(test_cli test_plugin_${plugin})
+  endforeach()
 endif()
 
 # The out-of-tree plugin example, built against an installed Junction.
@@ -121,3 +125,6 @@ if(JUNCTION_BUILD_EXAMPLES)
                          PROPERTIES FIXTURES_REQUIRED de_vs_rades)
   endif()
 endif()
+
+# Fuzz targets and the replay of their committed inputs (tests/fuzz/, docs/reliability.md).
+add_subdirectory(fuzz)

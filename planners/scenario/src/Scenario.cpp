@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -27,12 +28,54 @@ namespace junction::planners
         constexpr double samePointTolerance = 1e-9;
         /** A reference must start and end within this distance of the start and goal positions. */
         constexpr double endpointTolerance = 1e-3;
+        /** Largest map side: every count derived from a distance (sweep samples, lattice layers)
+            then fits its integer type. */
+        constexpr double maxMapSize = 1e6;
 
         std::string formatNumber(double v)
         {
             std::ostringstream out;
             out << v;
             return out.str();
+        }
+
+        /** Well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF). */
+        bool validUtf8(const std::string &text)
+        {
+            std::size_t i = 0;
+            while (i < text.size())
+            {
+                const auto c = static_cast<unsigned char>(text[i]);
+                std::size_t n = 0;
+                std::uint32_t cp = 0;
+                if (c < 0x80)
+                {
+                    ++i;
+                    continue;
+                }
+                if (c >= 0xC2 && c <= 0xDF)
+                    n = 1, cp = c & 0x1F;
+                else if (c >= 0xE0 && c <= 0xEF)
+                    n = 2, cp = c & 0x0F;
+                else if (c >= 0xF0 && c <= 0xF4)
+                    n = 3, cp = c & 0x07;
+                else
+                    return false;
+                if (i + n >= text.size())
+                    return false;
+                for (std::size_t k = 1; k <= n; ++k)
+                {
+                    const auto d = static_cast<unsigned char>(text[i + k]);
+                    if ((d & 0xC0) != 0x80)
+                        return false;
+                    cp = (cp << 6) | (d & 0x3F);
+                }
+                if ((n == 2 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) ||
+                    (n == 3 && (cp < 0x10000 || cp > 0x10FFFF)))
+                    return false;
+                i += n + 1;
+            }
+            return true;
         }
 
         std::string formatPoint(Vec2 p)
@@ -87,6 +130,8 @@ namespace junction::planners
             {
                 if (!node.IsScalar())
                     fail(node.Mark(), field, "expected a string");
+                if (!validUtf8(node.Scalar()))
+                    fail(node.Mark(), field, "expected UTF-8 text"); // it is written back as JSON
                 return node.Scalar();
             }
 
@@ -360,6 +405,8 @@ namespace junction::planners
         {
             if (!node.IsScalar())
                 p.fail(node.Mark(), field, "expected a scalar value (number, string or boolean)");
+            if (!validUtf8(node.Scalar()))
+                p.fail(node.Mark(), field, "expected UTF-8 text");
             return node.Scalar();
         }
 
@@ -368,6 +415,47 @@ namespace junction::planners
             return std::filesystem::path(source).stem().string();
         }
     } // namespace
+
+    const std::vector<PlannerSettingRange> &referenceSettingRanges()
+    {
+        // Wide enough for any real map, narrow enough that counts fit their types and a reference
+        // stays a few hundred thousand points (see docs/reliability.md).
+        static const std::vector<PlannerSettingRange> ranges{
+            {"reference_corner_radius", 1e-3, 1e4, false},
+            {"reference_iterations", 1, 1e7, true},
+            {"reference_margin", 0.0, 1e3, false},
+            {"reference_spacing", 1e-2, 1e4, false},
+            {"reference_seed", 0, 9007199254740992.0, true}, // 2^53: every whole number up to it is exact
+            {"reference_attempts", 1, 1000, true}};
+        return ranges;
+    }
+
+    const PlannerSettingRange *referenceSettingRange(const std::string &key)
+    {
+        for (const PlannerSettingRange &r : referenceSettingRanges())
+            if (key == r.key)
+                return &r;
+        return nullptr;
+    }
+
+    std::string checkPlannerSetting(const PlannerSettingRange &range, const std::string &text)
+    {
+        std::size_t used = 0;
+        double value = 0.0;
+        try
+        {
+            value = std::stod(text, &used);
+        }
+        catch (const std::exception &)
+        {
+            used = 0;
+        }
+        if (used == text.size() && std::isfinite(value) && value >= range.low && value <= range.high &&
+            (!range.integer || value == std::floor(value)))
+            return "";
+        return std::string("expected a ") + (range.integer ? "whole number" : "number") + " in [" +
+               formatNumber(range.low) + ", " + formatNumber(range.high) + "], got '" + text + "'";
+    }
 
     Scenario parseScenario(const std::string &text, const std::string &source, const ReferenceSource &references)
     {
@@ -419,6 +507,10 @@ namespace junction::planners
         }
         else
             s.map.width = s.map.height = p.positive(size, "map.size");
+        if (s.map.width > maxMapSize || s.map.height > maxMapSize)
+            p.fail(size.Mark(), "map.size",
+                   "expected at most " + formatNumber(maxMapSize) + " (1000 km), got " +
+                       formatNumber(std::max(s.map.width, s.map.height)));
         if (const YAML::Node obstacles = map["obstacles"]; obstacles && !obstacles.IsNull())
         {
             p.expectSequence(obstacles, "map.obstacles", "a list of convex polygons");
@@ -467,6 +559,9 @@ namespace junction::planners
             {
                 const std::string key = p.text(kv.first, "planner");
                 s.planner[key] = plannerValue(p, kv.second, "planner." + key);
+                if (const PlannerSettingRange *range = referenceSettingRange(key))
+                    if (const std::string wrong = checkPlannerSetting(*range, s.planner[key]); !wrong.empty())
+                        p.fail(kv.second.Mark(), "planner." + key, wrong);
             }
         }
 

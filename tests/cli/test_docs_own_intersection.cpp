@@ -1,5 +1,5 @@
-// docs/scenarios.md "Your own intersection": the files and commands of that section, run as
-// written in an empty folder, each must succeed.
+// docs/scenarios.md "Your own intersection" and "From CommonRoad": the files and commands of each
+// section, run as written in an empty folder, each must succeed.
 
 #include "CommandRunner.h"
 
@@ -84,4 +84,35 @@ TEST_CASE("docs: the commands of 'Your own intersection' run as written", "[cli]
     INFO(elsewhere.err);
     CHECK(elsewhere.exitCode == 0);
     CHECK(junction::test::fileLines((dir / "again/results.jsonl").string()).size() == 6);
+}
+
+TEST_CASE("docs: the commands of 'From CommonRoad' run as written", "[cli][docs]")
+{
+    const DocSection section = readSection(std::string(JUNCTION_SOURCE_DIR) + "/docs/scenarios.md", "From CommonRoad");
+    REQUIRE(section.commands.size() == 3);
+    // The section imports the CommonRoad file it names from the working folder; the test copies it
+    // there from the BSD-licensed files the project develops against.
+    const std::filesystem::path source = "/work/shared/commonroad/ZAM_Intersection-1_1_T-1.xml";
+    if (!std::filesystem::exists(source))
+    {
+        WARN("skipped: " << source << " is absent");
+        return;
+    }
+    const std::filesystem::path dir = std::filesystem::path(JUNCTION_BINARY_DIR) / "test-output/docs-commonroad";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(source, dir / source.filename());
+    const auto previous = std::filesystem::current_path();
+    std::filesystem::current_path(dir);
+    for (const std::string &command : section.commands)
+    {
+        INFO("junction " << command);
+        const auto r = runJunction(command);
+        INFO(r.out << r.err);
+        CHECK(r.exitCode == 0);
+    }
+    std::filesystem::current_path(previous);
+    CHECK(std::filesystem::exists(dir / "zam-6.yaml"));
+    CHECK(std::filesystem::exists(dir / "zam-6/solution.json"));
+    CHECK(std::filesystem::exists(dir / "zam-6b/solution.json"));
 }

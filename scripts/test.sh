@@ -3,7 +3,7 @@
 # the tests of the layers without OMPL (framework, optimizers, problems, scenario, lattice) with
 # AddressSanitizer + UBSan and runs them too
 # (SANITIZE=0 skips that part); then builds the libFuzzer targets with clang (ASan + UBSan) and runs
-# each for 30 s, two at a time (FUZZ=0 skips that part; docs/reliability.md).
+# each for 30 s, all four at once (FUZZ=0 skips that part; docs/reliability.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
@@ -28,6 +28,7 @@ if [ "${FUZZ:-1}" != 0 ]; then
       { tail -40 "$corpus.log"; echo "fuzz_$1 found an input: see docs/reliability.md"; return 1; }
     tail -1 "$corpus.log"
   }
-  fuzz scenario & a=$!; fuzz solution & b=$!; wait $a; wait $b
-  fuzz results & a=$!; fuzz study & b=$!; wait $a; wait $b
+  # All four at once: each still fuzzes for its 30 s of wall time, and CI stays under 20 minutes.
+  fuzz scenario & a=$!; fuzz solution & b=$!; fuzz results & c=$!; fuzz study & d=$!
+  wait $a; wait $b; wait $c; wait $d
 fi

@@ -52,6 +52,20 @@ namespace
         }
         return out;
     }
+    /** Runs every command of the section with `dir` as the working folder; each must succeed. */
+    void runCommandsIn(const std::filesystem::path &dir, const DocSection &section)
+    {
+        const auto previous = std::filesystem::current_path();
+        std::filesystem::current_path(dir);
+        for (const std::string &command : section.commands)
+        {
+            INFO("junction " << command);
+            const auto r = runJunction(command);
+            INFO(r.out << r.err);
+            CHECK(r.exitCode == 0);
+        }
+        std::filesystem::current_path(previous);
+    }
 } // namespace
 
 TEST_CASE("docs: the commands of 'Your own intersection' run as written", "[cli][docs]")
@@ -65,16 +79,7 @@ TEST_CASE("docs: the commands of 'Your own intersection' run as written", "[cli]
     std::filesystem::create_directories(dir);
     for (const auto &[name, text] : section.files)
         std::ofstream(dir / name) << text;
-    const auto previous = std::filesystem::current_path();
-    std::filesystem::current_path(dir);
-    for (const std::string &command : section.commands)
-    {
-        INFO("junction " << command);
-        const auto r = runJunction(command);
-        INFO(r.out << r.err);
-        CHECK(r.exitCode == 0);
-    }
-    std::filesystem::current_path(previous);
+    runCommandsIn(dir, section);
     CHECK(std::filesystem::exists(dir / "my-solve/solution.json"));
     CHECK(junction::test::fileLines((dir / "my-results/results.jsonl").string()).size() == 6);
     CHECK(std::filesystem::exists(dir / "my-compare/report.md"));
@@ -102,16 +107,7 @@ TEST_CASE("docs: the commands of 'From CommonRoad' run as written", "[cli][docs]
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     std::filesystem::copy_file(source, dir / source.filename());
-    const auto previous = std::filesystem::current_path();
-    std::filesystem::current_path(dir);
-    for (const std::string &command : section.commands)
-    {
-        INFO("junction " << command);
-        const auto r = runJunction(command);
-        INFO(r.out << r.err);
-        CHECK(r.exitCode == 0);
-    }
-    std::filesystem::current_path(previous);
+    runCommandsIn(dir, section);
     CHECK(std::filesystem::exists(dir / "zam-6.yaml"));
     CHECK(std::filesystem::exists(dir / "zam-6/solution.json"));
     CHECK(std::filesystem::exists(dir / "zam-6b/solution.json"));

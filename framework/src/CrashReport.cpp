@@ -44,13 +44,17 @@ namespace junction
             for (int i = 0; i < k; ++i)
                 number[i] = digits[k - 1 - i];
             number[k] = '\0';
-            writeAll("junction: fatal signal ");
-            writeAll(number);
-            writeAll(" (");
-            writeAll(strsignal(signal)); // glibc's table of constant strings
-            writeAll(") while ");
-            writeAll(scope.text[0] != '\0' ? scope.text : "running");
-            writeAll("\n");
+            // One write of the whole line: a progress line written by another thread at the same
+            // moment then cannot land in the middle of it.
+            char line[1024];
+            std::size_t used = 0;
+            for (const char *part : {"junction: fatal signal ", static_cast<const char *>(number), " (",
+                                     static_cast<const char *>(strsignal(signal)), ") while ",
+                                     static_cast<const char *>(scope.text[0] != '\0' ? scope.text : "running"), "\n"})
+                for (; *part != '\0' && used + 1 < sizeof line; ++part)
+                    line[used++] = *part;
+            line[used] = '\0';
+            writeAll(line); // strsignal: glibc's table of constant strings
             std::signal(signal, SIG_DFL);
             std::raise(signal);
         }

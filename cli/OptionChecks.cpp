@@ -1,6 +1,6 @@
-// The CLI's conventions, in one place that every subcommand gets (docs/cli.md "Conventions"):
-// validators with messages people write, output paths checked before any work, and the one
-// handler of parse errors (exit 2, "did you mean").
+// The CLI's conventions, in one place that every subcommand gets (docs/architecture.md, the cli row; docs/scenarios.md
+// shows them in use): validators with messages people write, output paths checked before any work, and the one handler
+// of parse errors (exit 2, "did you mean").
 
 #include "Commands.h"
 #include "junction/framework/Spec.h"

@@ -1,4 +1,4 @@
-// The CLI's conventions (docs/cli.md): one test per defect found by a new user, each of which
+// The CLI's conventions (cli/OptionChecks.cpp): one test per defect found by a new user, each of which
 // failed before the conventions were made central (cli/OptionChecks.cpp).
 
 #include "CommandRunner.h"
@@ -11,17 +11,10 @@
 
 using Catch::Matchers::Contains;
 using junction::test::runJunction;
+using junction::test::scratchFolder;
 
 namespace
 {
-    std::string scratch(const std::string &name)
-    {
-        const std::string dir = std::string(JUNCTION_BINARY_DIR) + "/test-output/conventions-" + name;
-        std::filesystem::remove_all(dir);
-        std::filesystem::create_directories(dir);
-        return dir;
-    }
-
     std::size_t lineCount(const std::string &text)
     {
         return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
@@ -59,7 +52,7 @@ TEST_CASE("conventions: usage errors exit 2 (not CLI11's 105-109), unknown optio
 
 TEST_CASE("conventions: ranges are printed as people write them", "[cli][conventions]")
 {
-    const std::string dir = scratch("ranges");
+    const std::string dir = scratchFolder("conventions-ranges");
     std::ofstream(dir + "/s.yaml") << "problems: [sphere]\noptimizers: [random-search]\nruns: 1\nbudget: 5\n";
     const auto jobs = runJunction("study " + dir + "/s.yaml --jobs 0");
     CHECK(jobs.exitCode == 2);
@@ -78,7 +71,7 @@ TEST_CASE("conventions: ranges are printed as people write them", "[cli][convent
 
 TEST_CASE("conventions: negative seeds are refused, not wrapped to 2^64-1", "[cli][conventions]")
 {
-    const std::string dir = scratch("seed");
+    const std::string dir = scratchFolder("conventions-seed");
     for (const std::string &command : {std::string("optimize --problem sphere --fes 5 --seed -1"),
                                        "solve --scenario paper-1 --fes 2 --out " + dir + " --seed -1",
                                        "compare --scenario paper-1 --out " + dir + " --seed -1"})
@@ -92,7 +85,7 @@ TEST_CASE("conventions: negative seeds are refused, not wrapped to 2^64-1", "[cl
 
 TEST_CASE("conventions: an option given both on the command line and in --problem is an error", "[cli][conventions]")
 {
-    const std::string dir = scratch("twice");
+    const std::string dir = scratchFolder("conventions-twice");
     const auto r = runJunction("solve --scenario paper-2 --problem scenario=paper-3 --fes 2 --out " + dir + "/o");
     CHECK(r.exitCode == 2);
     CHECK_THAT(r.err, Contains("--problem scenario=paper-3 and --scenario both set the scenario; give it once"));
@@ -104,7 +97,7 @@ TEST_CASE("conventions: an option given both on the command line and in --proble
 
 TEST_CASE("conventions: output paths are checked before any work, the message names the option", "[cli][conventions]")
 {
-    const std::string dir = scratch("outputs");
+    const std::string dir = scratchFolder("conventions-outputs");
     std::ofstream(dir + "/file") << "not a folder\n";
     struct Case
     {
@@ -159,7 +152,7 @@ TEST_CASE("conventions: --plugin is accepted after the subcommand too", "[cli][c
 
 TEST_CASE("conventions: Ctrl-C on a study says how many runs are saved and exits 130", "[cli][conventions]")
 {
-    const std::string dir = scratch("sigint");
+    const std::string dir = scratchFolder("conventions-sigint");
     const std::string study = dir + "/s.yaml";
     std::ofstream(study) << "problems: [lattice:scenario=paper-1]\noptimizers: [random-search]\nruns: 40\n"
                             "budget: 20\n";

@@ -74,9 +74,7 @@ TEST_CASE("docs: the commands of 'Your own intersection' run as written", "[cli]
         readSection(std::string(JUNCTION_SOURCE_DIR) + "/docs/scenarios.md", "Your own intersection");
     REQUIRE(section.files.size() == 2);
     REQUIRE(section.commands.size() >= 8);
-    const std::filesystem::path dir = std::filesystem::path(JUNCTION_BINARY_DIR) / "test-output/docs-own-intersection";
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
+    const std::filesystem::path dir = junction::test::scratchFolder("docs-own-intersection");
     for (const auto &[name, text] : section.files)
         std::ofstream(dir / name) << text;
     runCommandsIn(dir, section);
@@ -103,9 +101,7 @@ TEST_CASE("docs: the commands of 'From CommonRoad' run as written", "[cli][docs]
         WARN("skipped: " << source << " is absent");
         return;
     }
-    const std::filesystem::path dir = std::filesystem::path(JUNCTION_BINARY_DIR) / "test-output/docs-commonroad";
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
+    const std::filesystem::path dir = junction::test::scratchFolder("docs-commonroad");
     std::filesystem::copy_file(source, dir / source.filename());
     runCommandsIn(dir, section);
     CHECK(std::filesystem::exists(dir / "zam-6.yaml"));

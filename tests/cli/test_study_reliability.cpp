@@ -8,17 +8,10 @@
 using Catch::Contains;
 using junction::test::fileLines;
 using junction::test::runJunction;
+using junction::test::scratchFolder;
 
 namespace
 {
-    std::string scratch(const std::string &name)
-    {
-        const std::string dir = std::string(JUNCTION_BINARY_DIR) + "/tests/" + name;
-        std::filesystem::remove_all(dir);
-        std::filesystem::create_directories(dir);
-        return dir;
-    }
-
     std::string writeStudy(const std::string &dir, const std::string &optimizers)
     {
         const std::string path = dir + "/study.yaml";
@@ -30,7 +23,7 @@ namespace
 
 TEST_CASE("study reliability: --isolate records a segfaulting optimizer's runs as failures and goes on", "[cli]")
 {
-    const std::string dir = scratch("cli-isolate");
+    const std::string dir = scratchFolder("cli-isolate");
     const std::string study = writeStudy(dir, "random-search, bad.segv");
     const auto r =
         runJunction(std::string("--plugin ") + TEST_PLUGIN_SEGV + " study " + study + " -o " + dir + "/out --isolate");
@@ -41,7 +34,7 @@ TEST_CASE("study reliability: --isolate records a segfaulting optimizer's runs a
     CHECK(fileLines(dir + "/out/results.jsonl").size() == 2); // random-search's runs are saved
     CHECK(fileLines(dir + "/out/failures.jsonl").size() == 2);
     // Without --isolate the crash takes the process down, named by the handler; the records stay.
-    const std::string plain = scratch("cli-isolate-plain");
+    const std::string plain = scratchFolder("cli-isolate-plain");
     const auto p =
         runJunction(std::string("--plugin ") + TEST_PLUGIN_SEGV + " study " + study + " -o " + plain + "/out");
     CHECK(p.exitCode == 128 + 11);
@@ -51,7 +44,7 @@ TEST_CASE("study reliability: --isolate records a segfaulting optimizer's runs a
 
 TEST_CASE("study reliability: --repair moves unreadable and unfit lines aside; report leaves them out", "[cli]")
 {
-    const std::string dir = scratch("cli-repair");
+    const std::string dir = scratchFolder("cli-repair");
     const std::string study = writeStudy(dir, "random-search");
     REQUIRE(runJunction("study " + study + " -o " + dir + "/out").exitCode == 0);
     const std::string results = dir + "/out/results.jsonl";

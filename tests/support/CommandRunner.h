@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fcntl.h>
+#include <filesystem>
 #include <fstream>
 #include <spawn.h>
 #include <sstream>
@@ -84,6 +85,15 @@ namespace junction::test
         if (::waitpid(pid, &status, 0) != pid)
             throw std::runtime_error("waitpid failed");
         return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    }
+
+    /** An empty folder <build>/test-output/<name> for a test's files, made anew on every call. */
+    inline std::string scratchFolder(const std::string &name)
+    {
+        const std::string dir = std::string(JUNCTION_BINARY_DIR) + "/test-output/" + name;
+        std::filesystem::remove_all(dir);
+        std::filesystem::create_directories(dir);
+        return dir;
     }
 
     /** The lines of a file (none when it is missing). */

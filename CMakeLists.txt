@@ -15,6 +15,12 @@ option(BUILD_SHARED_LIBS "Build Junction's libraries as shared libraries" ON)
 option(JUNCTION_BUILD_TESTS "Build the Catch2 tests" ON)
 option(JUNCTION_BUILD_PYTHON "Build the Python module (needs pybind11)" ON)
 option(JUNCTION_BUILD_EXAMPLES "Build the example programs of examples/" ON)
+# Unity build: each library, the CLI and each test binary compiled a few sources per translation unit,
+# so that their heavy headers (OMPL, Boost, CLI11, Catch2, nlohmann/json) are parsed once per batch;
+# a fresh build (CI's) takes about half the CPU time. Names at file scope must then be unique per
+# target, anonymous namespaces included. OFF gives faster rebuilds of a single edited file.
+option(JUNCTION_UNITY_BUILD "Compile several sources per translation unit" ON)
+set(JUNCTION_UNITY_BATCH 6)
 # libFuzzer targets fuzz_<reader> (tests/fuzz/, docs/reliability.md): clang only; every library is
 # built with the fuzzer's coverage instrumentation, so use it with CMAKE_BUILD_TYPE=Sanitize.
 option(JUNCTION_FUZZ "Build the libFuzzer targets (needs clang)" OFF)

@@ -19,7 +19,7 @@ namespace junction::cli
 {
     namespace
     {
-        struct BenchOptions
+        struct EvaluationBenchOptions
         {
             std::vector<std::string> scenarios{"paper-1", "paper-2", "paper-3", "paper-4", "paper-5",
                                                "paper-6", "paper-7", "paper-8", "paper-9", "cross-24"};
@@ -49,7 +49,7 @@ namespace junction::cli
             return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
         }
 
-        void run(const BenchOptions &o, Context &context)
+        void run(const EvaluationBenchOptions &o, Context &context)
         {
             if (o.points != "fixed" && o.points != "random")
                 throw UsageError("bench-eval: --points must be fixed or random");
@@ -135,7 +135,7 @@ namespace junction::cli
     Command addBenchEvaluationCommand(CLI::App &app, Context &context)
     {
         auto *cmd = app.add_subcommand("bench-eval", "Time one evaluation of the lattice problem on each scenario");
-        auto o = std::make_shared<BenchOptions>();
+        auto o = std::make_shared<EvaluationBenchOptions>();
         cmd->add_option("--scenario", o->scenarios, "scenarios to time (repeatable)")->capture_default_str();
         cmd->add_option("--evaluations", o->evaluations, "evaluations per scenario")
             ->capture_default_str()

@@ -13,7 +13,8 @@ function(junction_add_part part)
   add_library(junction_${part} ${sources})
   add_library(junction::${part} ALIAS junction_${part})
   set_target_properties(junction_${part} PROPERTIES EXPORT_NAME ${part} OUTPUT_NAME junction_${part}
-                                                    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+                                                    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                                                    UNITY_BUILD ${JUNCTION_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE ${JUNCTION_UNITY_BATCH})
   target_include_directories(junction_${part} PUBLIC $<BUILD_INTERFACE:${folder}/include>
                                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(junction_${part} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE junction_warnings ${ARG_PRIVATE_LIBS})

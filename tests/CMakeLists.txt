@@ -1,19 +1,18 @@
-# One Catch2 executable per part (tests/<part>/*.cpp), sharing one compiled Catch2 main.
+# One Catch2 executable per part (tests/<part>/*.cpp), each linked with Debian's compiled Catch2 main.
 find_package(Catch2 REQUIRED)
 include(Catch)
-add_library(junction_catch_main OBJECT main.cpp)
-target_link_libraries(junction_catch_main PUBLIC Catch2::Catch2)
 
 function(junction_add_tests part)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp)
   if(NOT sources)
     return()
   endif()
-  add_executable(test_${part} ${sources} $<TARGET_OBJECTS:junction_catch_main>)
-  target_link_libraries(test_${part} PRIVATE Catch2::Catch2 junction_warnings ${ARGN})
+  add_executable(test_${part} ${sources})
+  target_link_libraries(test_${part} PRIVATE Catch2::Catch2WithMain junction_warnings ${ARGN})
   target_include_directories(test_${part} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(test_${part} PRIVATE JUNCTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   JUNCTION_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set_target_properties(test_${part} PROPERTIES UNITY_BUILD ${JUNCTION_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE ${JUNCTION_UNITY_BATCH})
   catch_discover_tests(test_${part} TEST_PREFIX "${part}: ")
 endfunction()
 
@@ -86,9 +85,8 @@ if(TARGET junction_python)
            COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${JUNCTION_PYTHON_DIR}:${PROJECT_SOURCE_DIR}/examples/python"
                    ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties("python: pytest tests/python" PROPERTIES TIMEOUT 300)
-  add_executable(test_python_conformance optimizers/test_conformance.cpp python/PythonConformance.cpp
-                                         $<TARGET_OBJECTS:junction_catch_main>)
-  target_link_libraries(test_python_conformance PRIVATE Catch2::Catch2 junction_warnings junction::optimizers
+  add_executable(test_python_conformance optimizers/test_conformance.cpp python/PythonConformance.cpp)
+  target_link_libraries(test_python_conformance PRIVATE Catch2::Catch2WithMain junction_warnings junction::optimizers
                                                         junction::problems pybind11::embed)
   target_include_directories(test_python_conformance PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(test_python_conformance PRIVATE JUNCTION_TEST_OPTIMIZERS=registerPythonOptimizers

@@ -14,7 +14,7 @@ namespace junction::planners
 
     namespace
     {
-        std::string text(double v)
+        std::string shortest(double v)
         {
             std::ostringstream out;
             out << v;
@@ -88,14 +88,14 @@ namespace junction::planners
 
     void checkContinues(const ComparisonManifest &before, const ComparisonManifest &now, const std::string &folder)
     {
-        requireSame(folder, "--time", before.time, now.time, text(before.time), text(now.time));
+        requireSame(folder, "--time", before.time, now.time, shortest(before.time), shortest(now.time));
         requireSame(folder, "--seed", before.seed, now.seed, std::to_string(before.seed), std::to_string(now.seed));
-        requireSame(folder, "--max-step", before.maxStep, now.maxStep, text(before.maxStep), text(now.maxStep));
-        requireSame(folder, "--goal-tolerance", before.goalTolerance, now.goalTolerance, text(before.goalTolerance),
-                    text(now.goalTolerance));
+        requireSame(folder, "--max-step", before.maxStep, now.maxStep, shortest(before.maxStep), shortest(now.maxStep));
+        requireSame(folder, "--goal-tolerance", before.goalTolerance, now.goalTolerance, shortest(before.goalTolerance),
+                    shortest(now.goalTolerance));
         requireSame(folder, "--simplify", before.simplify, now.simplify, std::string(before.simplify ? "on" : "off"),
                     std::string(now.simplify ? "on" : "off"));
-        requireSame(folder, "--memory", before.memory, now.memory, text(before.memory), text(now.memory));
+        requireSame(folder, "--memory", before.memory, now.memory, shortest(before.memory), shortest(now.memory));
         requireAll(folder, "scenario", before.scenarios, now.scenarios);
         requireAll(folder, "planner", before.planners, now.planners);
         if (now.runs < before.runs)

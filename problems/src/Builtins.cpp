@@ -19,7 +19,7 @@ namespace junction
             {"griewank", F::Griewank, "product of cosines on a wide quadratic; multimodal"}};
         for (const auto &[name, function, description] : functions)
             registry.add(name, description, AnalyticProblem::parameters,
-                         [function](const ParamSet &params)
-                         { return std::make_unique<AnalyticProblem>(function, params); });
+                         [f = function](const ParamSet &params) // clang 14 cannot capture a binding
+                         { return std::make_unique<AnalyticProblem>(f, params); });
     }
 } // namespace junction

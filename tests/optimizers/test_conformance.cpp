@@ -75,7 +75,7 @@ namespace
     std::vector<std::string> optimizerNames()
     {
         std::vector<std::string> names;
-        for (const auto *entry : optimizers().entries())
+        for (const auto *entry : test::optimizers().entries())
             names.push_back(entry->name);
         return names;
     }
@@ -177,7 +177,7 @@ namespace
     /** Median over the seeds of the best cost after the full budget; instance = seed. */
     double medianBest(const std::string &optimizerName, const std::string &function)
     {
-        const auto optimizer = optimizers().create(optimizerName);
+        const auto optimizer = test::optimizers().create(optimizerName);
         std::vector<double> best;
         for (std::size_t seed = 1; seed <= comparisonSeeds; ++seed)
         {
@@ -195,7 +195,7 @@ namespace
         comparison is the full-budget one, only faster (NEWUOA-BOUND needs ~3 ms per evaluation). */
     std::size_t runsBelow(const std::string &optimizerName, const std::string &function, double target)
     {
-        const auto optimizer = optimizers().create(optimizerName);
+        const auto optimizer = test::optimizers().create(optimizerName);
         std::size_t below = 0;
         for (std::size_t seed = 1; seed <= comparisonSeeds; ++seed)
         {
@@ -223,7 +223,7 @@ TEST_CASE("conformance: every optimizer stays within the budget", "[conformance]
     for (const auto &name : optimizerNames())
         DYNAMIC_SECTION(name)
         {
-            const auto optimizer = optimizers().create(name);
+            const auto optimizer = test::optimizers().create(name);
             for (std::size_t budget : {1, 2, 3, 17, 400})
             {
                 INFO("budget " << budget);
@@ -245,7 +245,7 @@ TEST_CASE("conformance: every optimizer evaluates only inside the bounds", "[con
     for (const auto &name : optimizerNames())
         DYNAMIC_SECTION(name)
         {
-            const auto optimizer = optimizers().create(name);
+            const auto optimizer = test::optimizers().create(name);
             Run r;
             REQUIRE_NOTHROW(r = run(*optimizer, problem, 800, 3));
             CHECK(!r.points.empty());
@@ -261,7 +261,7 @@ TEST_CASE("conformance: the same seed gives the same trace", "[conformance]")
     for (const auto &name : optimizerNames())
         DYNAMIC_SECTION(name)
         {
-            const auto optimizer = optimizers().create(name);
+            const auto optimizer = test::optimizers().create(name);
             const Run a = run(*optimizer, problem, 700, 42);
             const Run b = run(*optimizer, problem, 700, 42);
             CHECK(a.points == b.points);
@@ -278,7 +278,7 @@ TEST_CASE("conformance: different seeds differ exactly for stochastic optimizers
     for (const auto &name : optimizerNames())
         DYNAMIC_SECTION(name)
         {
-            const auto optimizer = optimizers().create(name);
+            const auto optimizer = test::optimizers().create(name);
             const Run a = run(*optimizer, problem, 700, 1);
             const Run b = run(*optimizer, problem, 700, 2);
             INFO("isStochastic() = " << optimizer->isStochastic());
@@ -307,7 +307,7 @@ TEST_CASE("conformance: NaN and infinite costs are survived", "[conformance]")
     for (const auto &name : optimizerNames())
         DYNAMIC_SECTION(name)
         {
-            const auto optimizer = optimizers().create(name);
+            const auto optimizer = test::optimizers().create(name);
             Run r;
             REQUIRE_NOTHROW(r = run(*optimizer, problem, 600, 9));
             CHECK(r.result.evaluations <= 600);
@@ -322,7 +322,7 @@ TEST_CASE("conformance: every declared parameter rejects bad values by name", "[
     for (const auto &name : optimizerNames())
         DYNAMIC_SECTION(name)
         {
-            const ParamSet params = optimizers().parameters(name);
+            const ParamSet params = test::optimizers().parameters(name);
             for (const auto &spec : params.specs())
                 for (const auto &bad : badValues(spec))
                 {
@@ -330,7 +330,7 @@ TEST_CASE("conformance: every declared parameter rejects bad values by name", "[
                     bool rejected = false;
                     try
                     {
-                        optimizers().create(Spec{name, {{spec.name, bad}}});
+                        test::optimizers().create(Spec{name, {{spec.name, bad}}});
                     }
                     catch (const ParamError &e)
                     {
@@ -339,9 +339,9 @@ TEST_CASE("conformance: every declared parameter rejects bad values by name", "[
                     }
                     CHECK(rejected);
                 }
-            CHECK_THROWS_AS(optimizers().create(Spec{name, {{"no_such_parameter", "1"}}}), ParamError);
+            CHECK_THROWS_AS(test::optimizers().create(Spec{name, {{"no_such_parameter", "1"}}}), ParamError);
             // The defaults themselves are valid and build an optimizer.
-            CHECK_NOTHROW(optimizers().create(name));
+            CHECK_NOTHROW(test::optimizers().create(name));
         }
 }
 

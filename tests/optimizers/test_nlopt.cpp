@@ -62,7 +62,7 @@ namespace
     std::vector<double> runTrace(const std::string &spec, const Problem &problem, std::size_t budget,
                                  std::uint64_t seed)
     {
-        const auto optimizer = optimizers().create(spec);
+        const auto optimizer = test::optimizers().create(spec);
         ObservedProblem observed(problem, budget);
         Rng rng(seed);
         optimizer->minimize(observed, rng);
@@ -75,8 +75,8 @@ TEST_CASE("nlopt: every algorithm is registered with a description", "[nlopt]")
     for (const auto &name : nloptNames)
     {
         INFO(name);
-        REQUIRE(optimizers().contains(name));
-        CHECK(!optimizers().entry(name).description.empty());
+        REQUIRE(test::optimizers().contains(name));
+        CHECK(!test::optimizers().entry(name).description.empty());
     }
 }
 
@@ -87,7 +87,7 @@ TEST_CASE("nlopt: the whole budget is used, also by methods that converge early"
     for (const auto &name : nloptNames)
     {
         INFO(name);
-        const auto optimizer = optimizers().create(name);
+        const auto optimizer = test::optimizers().create(name);
         ObservedProblem observed(problem, 3000);
         Rng rng(1);
         const OptimizationResult result = optimizer->minimize(observed, rng);
@@ -102,7 +102,7 @@ TEST_CASE("nlopt: without restarts a converged local method stops before the bud
     for (const char *name : {"nlopt.cobyla", "nlopt.bobyqa", "nlopt.neldermead", "nlopt.sbplx", "nlopt.praxis"})
     {
         INFO(name);
-        const auto optimizer = optimizers().create(std::string(name) + ":restarts=false");
+        const auto optimizer = test::optimizers().create(std::string(name) + ":restarts=false");
         ObservedProblem observed(problem, 3000);
         Rng rng(1);
         const OptimizationResult result = optimizer->minimize(observed, rng);
@@ -115,7 +115,7 @@ TEST_CASE("nlopt: the budget holds where NLopt overshoots maxeval", "[nlopt]")
 {
     // CRS2 with a small population overshoots maxeval (524 evaluations at maxeval = 500 in NLopt 2.7.1).
     const Sphere problem(3);
-    const auto optimizer = optimizers().create("nlopt.crs2-lm:population=4,restarts=false");
+    const auto optimizer = test::optimizers().create("nlopt.crs2-lm:population=4,restarts=false");
     ObservedProblem observed(problem, 500);
     Rng rng(3);
     const OptimizationResult result = optimizer->minimize(observed, rng);
@@ -131,7 +131,7 @@ TEST_CASE("nlopt: dimension limits are errors before any evaluation", "[nlopt]")
         const Sphere problem(n);
         ObservedProblem observed(problem, 100);
         Rng rng(1);
-        const auto optimizer = optimizers().create(spec);
+        const auto optimizer = test::optimizers().create(spec);
         CHECK_THROWS_WITH(optimizer->minimize(observed, rng),
                           Catch::Contains(why) && Catch::Contains(spec.substr(0, spec.find(':'))));
         CHECK(problem.calls == 0);
@@ -145,7 +145,7 @@ TEST_CASE("nlopt: dimension limits are errors before any evaluation", "[nlopt]")
     const Sphere line(1);
     ObservedProblem observed(line, 200);
     Rng rng(1);
-    CHECK(optimizers().create("nlopt.bobyqa")->minimize(observed, rng).cost < 1e-8);
+    CHECK(test::optimizers().create("nlopt.bobyqa")->minimize(observed, rng).cost < 1e-8);
 }
 
 TEST_CASE("nlopt: an exception of the problem crosses NLopt with its type and message", "[nlopt]")
@@ -156,7 +156,7 @@ TEST_CASE("nlopt: an exception of the problem crosses NLopt with its type and me
         const Sphere problem(3, 25);
         ObservedProblem observed(problem, 1000);
         Rng rng(1);
-        const auto optimizer = optimizers().create(name);
+        const auto optimizer = test::optimizers().create(name);
         CHECK_THROWS_AS(optimizer->minimize(observed, rng), std::domain_error);
         CHECK(problem.calls == 25); // NLopt stopped at once: no further evaluation
     }
@@ -164,7 +164,7 @@ TEST_CASE("nlopt: an exception of the problem crosses NLopt with its type and me
 
 TEST_CASE("nlopt: isStochastic follows the algorithm and the start parameters", "[nlopt]")
 {
-    auto stochastic = [](const std::string &spec) { return optimizers().create(spec)->isStochastic(); };
+    auto stochastic = [](const std::string &spec) { return test::optimizers().create(spec)->isStochastic(); };
     CHECK_FALSE(stochastic("nlopt.direct-l"));
     CHECK(stochastic("nlopt.direct-l-rand"));
     CHECK(stochastic("nlopt.cobyla"));
@@ -191,7 +191,7 @@ TEST_CASE("nlopt: start=centre starts local methods at the box centre", "[nlopt]
         const Sphere problem(3);
         ObservedProblem observed(problem, 50);
         Rng rng(1);
-        optimizers().create(std::string(name) + ":start=centre")->minimize(observed, rng);
+        test::optimizers().create(std::string(name) + ":start=centre")->minimize(observed, rng);
         REQUIRE(!problem.points.empty());
         CHECK(problem.points.front() == std::vector<double>(3, 0.0));
     }
@@ -220,7 +220,7 @@ TEST_CASE("nlopt: concurrent runs give the same traces as serial runs", "[nlopt]
 TEST_CASE("nlopt: every local optimizer of MLSL runs", "[nlopt]")
 {
     const Sphere problem(3);
-    const ParamSet params = optimizers().parameters("nlopt.mlsl-lds");
+    const ParamSet params = test::optimizers().parameters("nlopt.mlsl-lds");
     for (const auto &spec : params.specs())
         if (spec.name == "local")
             for (const auto &local : spec.choices)
@@ -228,7 +228,7 @@ TEST_CASE("nlopt: every local optimizer of MLSL runs", "[nlopt]")
                 INFO(local);
                 ObservedProblem observed(problem, 1500);
                 Rng rng(2);
-                const auto result = optimizers().create("nlopt.mlsl-lds:local=" + local)->minimize(observed, rng);
+                const auto result = test::optimizers().create("nlopt.mlsl-lds:local=" + local)->minimize(observed, rng);
                 CHECK(result.evaluations == 1500);
                 CHECK(result.cost < 1e-3);
             }

@@ -1,6 +1,7 @@
 // Scenario loader: error messages name file, line and field; semantic checks; angle
 // normalization; JSON round trip; computed references are deterministic.
 
+#include "QuietOmpl.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/planners/ReferencePlanner.h"
 #include "junction/planners/scenario/ObstacleMap.h"
@@ -20,12 +21,6 @@ using Catch::Matchers::Contains;
 
 namespace
 {
-    /** Reference planning for robots without a reference would print OMPL's progress. */
-    const bool quietOmpl = []
-    {
-        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        return true;
-    }();
 
     /** A valid two-robot scenario on a 60 map with one block; tests break one thing at a time. */
     const std::string base = R"(name: small

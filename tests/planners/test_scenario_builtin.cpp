@@ -1,5 +1,6 @@
 // Every built-in scenario loads, is listed, and has valid starts, goals and references.
 
+#include "QuietOmpl.h"
 #include "junction/planners/ReferencePlanner.h"
 #include "junction/planners/scenario/ObstacleMap.h"
 #include "junction/planners/scenario/Scenario.h"
@@ -14,12 +15,6 @@ using namespace junction::planners;
 
 namespace
 {
-    /** Reference planning for robots without a reference would print OMPL's progress. */
-    const bool quietOmpl = []
-    {
-        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        return true;
-    }();
 
     /** Footprints along the reference every `step` with the segment heading, plus the start and
         goal poses themselves: all must be valid on the map. Returns the first bad position. */

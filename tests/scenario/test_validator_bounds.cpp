@@ -40,7 +40,7 @@ TEST_CASE("validator: a motion late in time still advances (time 2^56, where t +
 {
     const auto [scenario, trajectories] = grazing(72057594037927936.0, 1e-3);
     ValidationReport report;
-    const double seconds = secondsOf([&] { report = validateTrajectories(scenario, trajectories); });
+    const double seconds = secondsOf([&, &s = scenario, &t = trajectories] { report = validateTrajectories(s, t); });
     CHECK(report.valid);
     CHECK(report.minMapClearance == Approx(1e-3).margin(1e-6));
     CHECK(seconds < 5.0);
@@ -52,7 +52,8 @@ TEST_CASE("validator: a motion grazing an obstacle for long is refused as uncert
     {
         const auto [scenario, trajectories] = grazing(t0, 1e-9);
         ValidationReport report;
-        const double seconds = secondsOf([&] { report = validateTrajectories(scenario, trajectories); });
+        const double seconds =
+            secondsOf([&, &s = scenario, &t = trajectories] { report = validateTrajectories(s, t); });
         CHECK_FALSE(report.valid);
         CHECK_THAT(report.reason,
                    Catch::Contains("robot r1 grazes obstacle 0") && Catch::Contains("cannot be certified"));

@@ -21,11 +21,6 @@ namespace
             std::system(("cd '" + folder + "' && " + kJunction + " " + arguments + " > /dev/null 2>&1").c_str());
         return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     }
-
-    bool contains(const std::string &text, const std::string &part)
-    {
-        return text.find(part) != std::string::npos;
-    }
 } // namespace
 
 TEST_CASE("junction report writes the tables and the SVG figures of a study", "[studies][report]")

@@ -13,14 +13,6 @@
 using namespace junction;
 using namespace junction::test;
 
-namespace
-{
-    bool contains(const std::string &text, const std::string &part)
-    {
-        return text.find(part) != std::string::npos;
-    }
-} // namespace
-
 TEST_CASE("writeReport renders a report folder from a results folder, with a caller's extra section",
           "[studies][report]")
 {

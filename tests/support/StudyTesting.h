@@ -18,6 +18,11 @@
 
 namespace junction::test
 {
+    inline bool contains(const std::string &text, const std::string &part)
+    {
+        return text.find(part) != std::string::npos;
+    }
+
     /** A fresh folder under the system temp directory, removed at scope exit. */
     class ScratchDir
     {

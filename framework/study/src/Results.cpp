@@ -22,7 +22,7 @@ namespace junction
         constexpr double kInf = std::numeric_limits<double>::infinity();
 
         /** JSON has no infinity: a non-finite number is stored as null. */
-        ordered number(double v)
+        ordered jsonNumber(double v)
         {
             return std::isfinite(v) ? ordered(v) : ordered(nullptr);
         }
@@ -125,10 +125,10 @@ namespace junction
     {
         ordered metrics = ordered::object();
         for (const auto &[key, value] : r.metrics)
-            metrics[key] = number(value);
+            metrics[key] = jsonNumber(value);
         ordered trace = ordered::array();
         for (const auto &[k, value] : r.improvements)
-            trace.push_back(ordered::array({ordered(k), number(value)}));
+            trace.push_back(ordered::array({ordered(k), jsonNumber(value)}));
         ordered j = {{"problem", r.problem},
                      {"optimizer", r.optimizer},
                      {"spec", r.spec},
@@ -137,7 +137,7 @@ namespace junction
                      {"problem_seed", r.problemSeed},
                      {"budget", r.budget},
                      {"evaluations", r.evaluations},
-                     {"best_cost", number(r.bestCost)},
+                     {"best_cost", jsonNumber(r.bestCost)},
                      {"feasible", r.feasible},
                      {"best_x", r.bestX},
                      {"wall_time", r.wallTime}};

@@ -334,7 +334,10 @@ namespace junction::cli
                 scratch.emplace();
             const std::string folder = o.results.empty() ? scratch->path() : o.results;
 
-            const StudySummary summary = runStudyWithProgress("bench", study, context, o.jobs, folder);
+            StudyRunOptions options;
+            options.jobs = o.jobs;
+            options.output = folder;
+            const StudySummary summary = runStudyWithProgress("bench", study, context, options);
             const ResultsSet results = loadResultsSet(folder);
             const std::string md = BenchTables(o, results, summary).markdown();
             if (o.out.empty())

@@ -31,6 +31,7 @@ namespace junction::cli
             double memory = 4096.0;
             bool listPlanners = false;
             std::size_t jobs = 1;
+            double timeLimit = 0.0; // seconds of the whole comparison; 0 is none
         };
 
         std::string loadAverage()
@@ -42,6 +43,13 @@ namespace junction::cli
             std::ostringstream out;
             out << "load average " << std::fixed << std::setprecision(1) << load << " at the start on "
                 << std::thread::hardware_concurrency() << " cores";
+            return out.str();
+        }
+
+        std::string formatted(double seconds)
+        {
+            std::ostringstream out;
+            out << seconds;
             return out.str();
         }
 
@@ -76,6 +84,9 @@ namespace junction::cli
                 throw UsageError("compare: --scenario is required");
             if (o.out.empty())
                 throw UsageError("compare: --out is required");
+            if (o.timeLimit > 0.0 && o.timeLimit < o.time)
+                throw UsageError("compare: --time-limit " + formatted(o.timeLimit) +
+                                 " is shorter than one run (--time " + formatted(o.time) + ")");
             ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
             planners::ComparisonSettings settings;
@@ -100,12 +111,16 @@ namespace junction::cli
             options.jobs = o.jobs;
             options.command = commandLine(o);
             options.machine = loadAverage();
+            options.timeLimit = o.timeLimit;
             Progress progress("compare", cells.size());
             options.progress = [&](std::size_t done, std::size_t, const std::string &current)
             { progress.update(done, current); };
             const planners::ComparisonSummary done = planners::runComparison(cells, options);
             progress.finish();
             std::cout << done.report;
+            if (done.notStarted > 0)
+                std::cout << "stopped by --time-limit " << o.timeLimit << " s: " << done.notStarted << " of "
+                          << done.cells << " runs not started; run the same command to add them" << std::endl;
             if (done.skipped > 0)
                 std::cout << "resumed: " << done.skipped << " of " << done.cells << " runs were already in " << o.out
                           << "/results.jsonl" << std::endl;
@@ -150,6 +165,10 @@ namespace junction::cli
                         "runs at a time; runs are timed, so more than one shares the cores between them")
             ->capture_default_str()
             ->check(positiveInteger());
+        cmd->add_option("--time-limit", o->timeLimit,
+                        "wall time of the whole comparison (s): a run starts only when its --time ends before this "
+                        "limit; the report covers the runs made, and the same command adds the others")
+            ->check(positiveNumber());
         cmd->add_flag("--list-planners", o->listPlanners, "list the planner names and exit");
         return [cmd, o, &context]
         {

@@ -72,20 +72,15 @@ namespace junction::cli
     } // namespace
 
     StudySummary runStudyWithProgress(const std::string &label, const StudyDefinition &study, const Context &context,
-                                      std::size_t jobs, const std::string &folder, const CellRunnerFunction &runner,
-                                      bool isolate)
+                                      StudyRunOptions options)
     {
         std::unique_ptr<Progress> progress; // made at the first report, when the work left is known
-        StudyRunOptions options;
-        options.jobs = jobs;
-        options.output = folder;
+        const std::string &folder = options.output;
         // Ctrl-C: every finished run is already on disk (one line each), so the study stops at the
         // next report with a word on how to resume; a run cut mid-line is redone then.
         const std::string where = folder.empty() ? study.output : folder;
         interrupted = false;
         auto previous = std::signal(SIGINT, onInterrupt);
-        options.runner = runner;
-        options.isolate = isolate;
         options.progress = [&](const StudyProgress &p)
         {
             if (interrupted)

@@ -30,10 +30,9 @@ namespace junction::cli
         std::chrono::steady_clock::time_point lastDraw_;
     };
 
-    /** runStudy on `jobs` threads into `folder`, with a progress line named `label` (counting
-        evaluations, showing runs done; none for an empty label), its cells run by `runner` (default
-        runCells); `isolate` runs each in a child process (StudyRunOptions). */
+    /** runStudy with `options` (jobs, folder, runner, isolate, time limit) and a progress line named
+        `label` (counting evaluations, showing runs done; none for an empty label); Ctrl-C stops it
+        with a word on how to resume. */
     StudySummary runStudyWithProgress(const std::string &label, const StudyDefinition &study, const Context &context,
-                                      std::size_t jobs, const std::string &folder,
-                                      const CellRunnerFunction &runner = {}, bool isolate = false);
+                                      StudyRunOptions options);
 } // namespace junction::cli

@@ -34,6 +34,7 @@ namespace junction::cli
             std::string out;
             std::string problem; // further lattice parameters, e.g. "iterations=4000"
             std::size_t snapshots = 8;
+            double timeLimit = 0.0; // seconds of the search; 0 is none
         };
 
         nlohmann::json versions()
@@ -58,6 +59,7 @@ namespace junction::cli
             problems::SolveSettings settings;
             settings.budget = o.fes;
             settings.seed = o.seed;
+            settings.timeLimit = o.timeLimit;
             settings.listener = [&](const ObservedProblem &p)
             {
                 std::ostringstream detail;
@@ -86,13 +88,23 @@ namespace junction::cli
                                       {"wall_time", seconds},
                                       {"metrics", solved.metrics},
                                       {"versions", versions()}};
+            std::string stopped; // " (stopped by --time-limit 5 s)"
+            if (solved.stoppedByTimeLimit)
+            {
+                summary["stopped"] = "time_limit";
+                summary["time_limit"] = o.timeLimit;
+                std::ostringstream note;
+                note << " (stopped by --time-limit " << o.timeLimit << " s)";
+                stopped = note.str();
+            }
             const std::filesystem::path dir(o.out);
             if (!solved.feasible)
             {
                 writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
                 throw std::runtime_error("no feasible solution for " + scenario.name + " within " +
-                                         std::to_string(result.evaluations) + " evaluations (best penalty " +
-                                         std::to_string(result.cost) + "); see " + (dir / "summary.json").string());
+                                         std::to_string(result.evaluations) + " evaluations" + stopped +
+                                         " (best penalty " + std::to_string(result.cost) + "); see " +
+                                         (dir / "summary.json").string());
             }
             const problems::LatticePlan &plan = solved.plan;
             const planners::ValidationReport &check = solved.check;
@@ -131,7 +143,7 @@ namespace junction::cli
                       << " robots)\n"
                       << "optimizer    " << optimizer->name() << "\n"
                       << "seed         " << o.seed << "\n"
-                      << "evaluations  " << result.evaluations << " / " << o.fes << "\n"
+                      << "evaluations  " << result.evaluations << " / " << o.fes << stopped << "\n"
                       << "cost         " << plan.cost << "  (lower bound at this x " << plan.lowerBound << ")\n"
                       << "makespan     " << check.makespan << "  (flowtime " << check.flowtime << ", delay "
                       << check.delay << ", sum length " << check.totalLength << ")\n"
@@ -156,6 +168,10 @@ namespace junction::cli
         cmd->add_option("--snapshots", o->snapshots, "panels in snapshots.svg")
             ->capture_default_str()
             ->check(between(2, 64));
+        cmd->add_option("--time-limit", o->timeLimit,
+                        "stop the search after SECONDS of wall time and write the best plan found so far, marked "
+                        "\"stopped\": \"time_limit\" (checked before each evaluation; one started is finished)")
+            ->check(positiveNumber());
         return [cmd, o, &context]
         {
             if (*cmd)

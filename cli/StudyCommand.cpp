@@ -24,6 +24,7 @@ namespace junction::cli
             std::string output;
             bool repair = false;
             bool isolate = false;
+            double timeLimit = 0.0; // seconds per run; 0 is none
         };
 
         /** `suite: paper` is every built-in scenario named paper-<n>, in suite order, as a lattice problem. */
@@ -69,15 +70,22 @@ namespace junction::cli
 #endif
             const StudyDefinition study = loadStudy(o.file, builtinSuite);
             const std::string folder = o.output.empty() ? study.output : o.output;
+            StudyRunOptions options;
+            options.jobs = o.jobs;
+            options.output = folder;
+            options.runner = runner;
+            options.isolate = o.isolate;
+            options.timeLimit = o.timeLimit;
             if (o.repair && !lead)
                 return; // rank 0 alone touches the records
             if (o.repair)
             {
                 // Runs nothing: moves the lines that do not fit the study aside (CellRunner.h).
-                const StudySummary summary =
-                    runStudyWithProgress("", study, context, 1, folder,
-                                         [](const std::string &dir, const CellJob &job, const CellRunOptions &)
-                                         { return rejectUnfitRecords(dir, job); });
+                StudyRunOptions repair;
+                repair.output = folder;
+                repair.runner = [](const std::string &dir, const CellJob &job, const CellRunOptions &)
+                { return rejectUnfitRecords(dir, job); };
+                const StudySummary summary = runStudyWithProgress("", study, context, repair);
                 for (const std::string &reason : summary.rejectedReasons)
                     std::cout << "rejected " << reason << "\n";
                 std::cout << summary.rejected << " line" << (summary.rejected == 1 ? "" : "s") << " moved to "
@@ -87,7 +95,9 @@ namespace junction::cli
             }
             if (!lead)
             {
-                runStudyWithProgress("", study, context, o.jobs, folder, runner);
+                StudyRunOptions worker = options;
+                worker.isolate = false; // as before: the ranks other than 0 run cells as they are sent
+                runStudyWithProgress("", study, context, worker);
                 return;
             }
             std::cout << "study " << study.name << ": " << study.problems.size() << " problems x "
@@ -97,8 +107,7 @@ namespace junction::cli
                 std::cout << " on each of " << ranks << " MPI ranks";
             std::cout << std::endl;
 
-            const StudySummary summary =
-                runStudyWithProgress("study", study, context, o.jobs, folder, runner, o.isolate);
+            const StudySummary summary = runStudyWithProgress("study", study, context, options);
             std::cout << std::fixed << std::setprecision(1) << summary.completed << " runs done in " << summary.seconds
                       << " s";
             if (summary.skipped > 0)
@@ -126,6 +135,10 @@ namespace junction::cli
         cmd->add_flag("--isolate", o->isolate,
                       "run each run in a child process: a run that dies by a signal (a crashing plugin) is recorded "
                       "in failures.jsonl and the study goes on");
+        cmd->add_option("--time-limit", o->timeLimit,
+                        "end each run after SECONDS of wall time with its best so far, recorded with \"stopped\": "
+                        "\"time_limit\" (checked before each evaluation; one started is finished)")
+            ->check(positiveNumber());
         return [cmd, o, &context]
         {
             if (*cmd)

@@ -18,9 +18,9 @@ function(junction_add_tests part)
 endfunction()
 
 # Plugins for the loader tests (see plugins/TestPlugins.cpp).
-set(test_plugin_names good abi throws duplicate noentry zero segv abort segvload)
+set(test_plugin_names good abi throws duplicate noentry zero segv abort segvload throwing)
 set(test_plugin_defs "")
-foreach(kind RANGE 8)
+foreach(kind RANGE 9)
   list(GET test_plugin_names ${kind} plugin)
   add_library(test_plugin_${plugin} MODULE plugins/TestPlugins.cpp)
   target_compile_definitions(test_plugin_${plugin} PRIVATE TEST_PLUGIN_KIND=${kind})

@@ -1,5 +1,6 @@
 #include "junction/framework/ObservedProblem.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -33,7 +34,8 @@ namespace junction
       , budget_(budget)
       , start_(std::chrono::steady_clock::now())
     {
-        trace_.reserve(budget);
+        trace_.reserve(
+            std::min<std::size_t>(budget, 1 << 16)); // a huge budget (or --time-limit) must not reserve it all
     }
 
     void ObservedProblem::checkPoint(std::span<const double> x) const
@@ -59,6 +61,11 @@ namespace junction
     {
         if (exhausted())
             throw BudgetExhausted(problem_.name() + ": evaluation budget of " + std::to_string(budget_) + " is spent");
+        if (timeLimit_ > 0.0 && elapsedSeconds() >= timeLimit_)
+        {
+            stoppedByTimeLimit_ = true;
+            throw BudgetExhausted(problem_.name() + ": time limit of " + exact(timeLimit_) + " s is reached");
+        }
         checkPoint(x);
         Evaluation e = problem_.evaluate(x);
         if (!std::isfinite(e.cost))

@@ -7,7 +7,7 @@
 #include "junction/planners/ComparisonLog.h"
 #include "junction/planners/ComparisonManifest.h"
 #include "junction/planners/ComparisonReport.h"
-#include "junction/planners/PrioritizedPlanner.h"
+#include "junction/planners/PlannerFailure.h"
 #include "junction/planners/scenario/PlanningError.h"
 
 #include <chrono>
@@ -118,8 +118,8 @@ namespace junction::planners
                     }
                     else if (setup.haveSolutionPath())
                         r.note = "approximate solution only";
-                    else if (const auto *pp = dynamic_cast<const PrioritizedPlanner *>(p.get()))
-                        r.note = pp->failure();
+                    else if (const auto *failing = dynamic_cast<const PlannerFailure *>(p.get()))
+                        r.note = failing->failure(); // PP's unplanned robot, a planner's exception
                     run["validated BOOLEAN"] = std::to_string(validated ? 1 : 0);
                     run["ompl seed INTEGER"] = std::to_string(r.omplSeed);
                 });
@@ -203,7 +203,7 @@ namespace junction::planners
         /** <scenario>.log, runs.csv and report.md from the records; returns the report. */
         std::string renderOutputs(const std::string &folder, const std::vector<Scenario> &scenarios,
                                   const ComparisonSettings &settings, const std::vector<RunRecord> &records,
-                                  const std::string &command, const std::string &machine)
+                                  const std::string &command, const std::string &machine, std::size_t cells)
         {
             for (const Scenario &scenario : scenarios)
             {
@@ -238,6 +238,7 @@ namespace junction::planners
             info.timeLimit = settings.timeLimit;
             info.runs = settings.runs;
             info.machine = machine;
+            info.cells = cells;
             std::string report = comparisonMarkdown(records, info);
             writeFileAtomically((std::filesystem::path(folder) / "report.md").string(), report);
             return report;
@@ -374,7 +375,7 @@ namespace junction::planners
     {
         ComparisonSummary summary;
         summary.runs = savedRecords(resultsPath, keys_);
-        summary.report = renderOutputs(folder_, scenarios_, settings_, summary.runs, command, machine);
+        summary.report = renderOutputs(folder_, scenarios_, settings_, summary.runs, command, machine, keys_.size());
         return summary;
     }
 
@@ -392,6 +393,15 @@ namespace junction::planners
         job.run = [&](std::size_t i, CellWorker &) { return cells.run(i); };
         CellRunOptions run;
         run.jobs = options.jobs;
+        if (options.timeLimit > 0.0)
+        {
+            // A run starts only when its own --time fits before the limit: every record is a whole
+            // run, and the cells left are run by a new start.
+            const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.timeLimit);
+            const double perRun = cells.settings().timeLimit;
+            run.mayStart = [deadline, perRun]
+            { return std::chrono::steady_clock::now() + std::chrono::duration<double>(perRun) <= deadline; };
+        }
         if (options.progress)
             run.progress = [&](const CellProgress &p)
             { options.progress(p.cellsSkipped + p.cellsDone, p.cellsTotal, cells.current()); };
@@ -409,6 +419,7 @@ namespace junction::planners
         ComparisonSummary summary = cells.render(done.resultsPath, options.command, options.machine);
         summary.cells = done.cells;
         summary.skipped = done.skipped;
+        summary.notStarted = done.notStarted;
         return summary;
     }
 } // namespace junction::planners

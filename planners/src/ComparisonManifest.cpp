@@ -1,5 +1,6 @@
 #include "junction/planners/ComparisonManifest.h"
 
+#include "junction/framework/study/JsonFields.h"
 #include "junction/planners/ComparisonError.h"
 
 #include <algorithm>
@@ -72,8 +73,8 @@ namespace junction::planners
             m.scenarios = j.at("scenarios").get<std::vector<std::string>>();
             m.planners = j.at("planners").get<std::vector<std::string>>();
             m.time = j.at("time").get<double>();
-            m.runs = j.at("runs").get<unsigned int>();
-            m.seed = j.at("seed").get<std::uint64_t>();
+            m.runs = jsonField<unsigned int, ComparisonError>(j, "runs", path);
+            m.seed = jsonField<std::uint64_t, ComparisonError>(j, "seed", path);
             m.maxStep = j.at("max_step").get<double>();
             m.goalTolerance = j.at("goal_tolerance").get<double>();
             m.simplify = j.at("simplify").get<bool>();

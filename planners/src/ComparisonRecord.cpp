@@ -1,5 +1,7 @@
 #include "junction/planners/ComparisonRecord.h"
 
+#include "junction/framework/study/JsonFields.h"
+
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -10,6 +12,11 @@ namespace junction::planners
 
     namespace
     {
+        template <class T> T field(const json &j, const char *key, const std::string &where)
+        {
+            return jsonField<T, ComparisonError>(j, key, where);
+        }
+
         json number(double v)
         {
             return std::isfinite(v) ? json(v) : json(nullptr);
@@ -28,7 +35,7 @@ namespace junction::planners
                     {"setup_info", b.setupInfo},  {"started", b.started}, {"duration", b.duration}};
         }
 
-        BenchmarkRun benchmarkRunFrom(const json &j)
+        BenchmarkRun benchmarkRunFrom(const json &j, const std::string &where)
         {
             BenchmarkRun b;
             b.properties = j.at("properties").get<BenchmarkRun::Properties>();
@@ -38,7 +45,7 @@ namespace junction::planners
             b.host = j.at("host").get<std::string>();
             b.cpuInfo = j.at("cpu_info").get<std::string>();
             b.setupInfo = j.at("setup_info").get<std::string>();
-            b.started = j.at("started").get<std::int64_t>();
+            b.started = field<std::int64_t>(j, "started", where);
             b.duration = j.at("duration").get<double>();
             return b;
         }
@@ -88,12 +95,12 @@ namespace junction::planners
                 throw ComparisonError(where + ": not a record of junction compare (no \"kind\": \"compare\")");
             RunRecord r;
             r.scenario = j.at("scenario").get<std::string>();
-            r.robots = j.at("robots").get<std::size_t>();
+            r.robots = field<std::size_t>(j, "robots", where);
             r.planner = j.at("planner").get<std::string>();
             r.spec = j.at("spec").get<std::string>();
-            r.run = j.at("run").get<unsigned int>();
-            r.seed = j.at("seed").get<std::uint64_t>();
-            r.omplSeed = j.at("ompl_seed").get<std::uint32_t>();
+            r.run = field<unsigned int>(j, "run", where);
+            r.seed = field<std::uint64_t>(j, "seed", where);
+            r.omplSeed = field<std::uint32_t>(j, "ompl_seed", where);
             r.timeLimit = j.at("time_limit").get<double>();
             r.status = j.at("status").get<std::string>();
             r.solved = j.at("solved").get<bool>();
@@ -105,10 +112,10 @@ namespace junction::planners
             r.flowtime = numberOr(j, "flowtime", nan);
             r.delay = numberOr(j, "delay", nan);
             r.minClearance = numberOr(j, "min_clearance", nan);
-            r.waits = j.at("waits").get<std::size_t>();
+            r.waits = field<std::size_t>(j, "waits", where);
             r.note = j.at("note").get<std::string>();
             r.wallTime = j.at("wall_time").get<double>();
-            r.ompl = benchmarkRunFrom(j.at("ompl"));
+            r.ompl = benchmarkRunFrom(j.at("ompl"), where + ": field 'ompl'");
             return r;
         }
         catch (const json::exception &e)

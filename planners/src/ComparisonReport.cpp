@@ -160,6 +160,10 @@ namespace junction::planners
             out << " (" << info.machine << ")";
         out << ". A run succeeds only when its path, completed to the exact goals and turned into "
                "per-robot trajectories, passes the independent validator. Columns: scenario (robots).\n\n";
+        if (info.cells > runs.size())
+            out << "**Incomplete:** " << runs.size() << " of " << info.cells
+                << " runs are in the records (the command was stopped early, e.g. by `--time-limit`); run the "
+                   "same command again to add the others.\n\n";
 
         out << "## Success rate (validated runs / runs)\n\n";
         table(out, runs, columns, planners,

@@ -10,6 +10,7 @@
 #include <functional>
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
 #include <sstream>
 #include <stdexcept>
 
@@ -396,6 +397,13 @@ namespace junction::planners
         return -1;
     }
 
+    std::size_t DrrtStar::maxNodes(std::size_t robots)
+    {
+        // Per node: its vertex, positions and per-robot index entries (24 bytes a robot), parent,
+        // costs, children and hash entry (about 100 bytes); twice that for the vectors' growth.
+        return std::max<std::size_t>(1, maxTreeBytes / (2 * (24 * robots + 100)));
+    }
+
     std::size_t DrrtStar::addNode(const std::uint32_t *v, int parent, double cost)
     {
         const std::size_t n = parent_.size();
@@ -558,8 +566,10 @@ namespace junction::planners
     }
 
     ob::PlannerStatus DrrtStar::solve(const ob::PlannerTerminationCondition &ptc)
+    try
     {
         checkValidity();
+        failure_.clear();
         // A lattice starts and ends at its robot's start and goal poses (LatticeRoadmap.h).
         std::vector<Pose> starts, goals;
         for (const auto &r : roadmaps_)
@@ -594,7 +604,9 @@ namespace junction::planners
         std::vector<Vec2> sample(robotCount_);
         int continueFrom = -1;
         unsigned int it = 0;
-        for (; it < iterations_ && !ptc; ++it)
+        const std::size_t nodeBound =
+            nodeBound_ > 0 ? std::min(nodeBound_, maxNodes(robotCount_)) : maxNodes(robotCount_);
+        for (; it < iterations_ && !ptc && parent_.size() < nodeBound; ++it)
         {
             iterationsDone_ = it + 1;
             // Expansion: greedy along the cost-to-go after a step that lowered H (informed
@@ -661,6 +673,13 @@ namespace junction::planners
         }
         iterationsDone_ = it;
         rng_ = nullptr;
+        if (parent_.size() >= nodeBound)
+        {
+            // The memory bound ends the search as the iteration budget would, with what was found.
+            failure_ = "the tree reached its memory bound of " + std::to_string(nodeBound) + " nodes for " +
+                       std::to_string(robotCount_) + " robots after " + std::to_string(it) + " iterations";
+            OMPL_WARN("%s: %s", getName().c_str(), failure_.c_str());
+        }
         if (goalNode_ < 0)
             return ob::PlannerStatus::TIMEOUT;
 
@@ -688,6 +707,11 @@ namespace junction::planners
         si_->freeState(state);
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+    catch (...) // an exception must not leave solve() (PlannerFailure.h)
+    {
+        rng_ = nullptr; // pointed into the unwound frame
+        return crashed(getName());
     }
 
     void DrrtStar::extractSolution()

@@ -364,6 +364,7 @@ namespace junction::planners
     }
 
     ob::PlannerStatus PrioritizedPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    try
     {
         checkValidity();
         if (const auto refused =
@@ -395,6 +396,10 @@ namespace junction::planners
         auto path = std::make_shared<ompl::geometric::PathGeometric>(compositePath(si_, steps));
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+    catch (...) // an exception must not leave solve() (PlannerFailure.h)
+    {
+        return crashed(getName());
     }
 
     void PrioritizedPlanner::getPlannerData(ob::PlannerData &data) const

@@ -53,3 +53,22 @@ TEST_CASE("reliability: an optimizer that segfaults or aborts is named with the 
                        Contains(std::string("(plugins loaded: ") + c.plugin + ")"));
     }
 }
+
+TEST_CASE("reliability: a planner that throws inside compare is a crashed run with the message; compare goes on",
+          "[cli]")
+{
+    // Before: "terminate called without an active exception" (the exception left solve() inside
+    // OMPL's Benchmark, past its joinable progress thread), and no output at all.
+    const std::string dir = junction::test::scratchFolder("cli-compare-throwing");
+    const auto r = runJunction(std::string("--plugin ") + TEST_PLUGIN_THROWING +
+                               " compare --scenario paper-1 --planners 'RADES+dRRT*:optimizer=bad.throw,fes=5,PP' "
+                               "--time 2 --runs 1 --out " +
+                               dir);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.err, !Contains("terminate called"));
+    const std::string csv = junction::test::slurp(dir + "/runs.csv");
+    CHECK_THAT(csv, Contains("Crash") && Contains("crashed: bad.throw: the search failed on purpose"));
+    const std::vector<std::string> lines = junction::test::fileLines(dir + "/results.jsonl");
+    REQUIRE(lines.size() == 2);
+    CHECK(nlohmann::json::parse(lines[1])["validated"] == true); // PP ran after the crash
+}

@@ -144,3 +144,22 @@ TEST_CASE("the listener sees every evaluation", "[observer]")
     observed.evaluate(x);
     CHECK(seen == 2);
 }
+
+TEST_CASE("the time limit ends a search as a spent budget would, keeping the best so far", "[observer]")
+{
+    CountingProblem problem;
+    // A budget far beyond what 50 ms allows: only the time limit can end the search.
+    ObservedProblem observed(problem, std::size_t(1) << 40);
+    observed.setTimeLimit(0.05);
+    Rng rng(7);
+    const OptimizationResult result = Greedy().minimize(observed, rng);
+    CHECK(observed.stoppedByTimeLimit());
+    CHECK(observed.elapsedSeconds() >= 0.05);
+    CHECK(result.evaluations > 0);
+    CHECK(result.evaluations == static_cast<std::size_t>(problem.calls)); // the refused one never ran
+    CHECK(result.cost == observed.bestCost());
+    // Without a limit the budget ends it, and the flag stays down.
+    ObservedProblem budgeted(problem, 10);
+    Greedy().minimize(budgeted, rng);
+    CHECK_FALSE(budgeted.stoppedByTimeLimit());
+}

@@ -172,3 +172,19 @@ TEST_CASE("lattice: vertices and edges that are invalid on the map are dropped",
     }
     CHECK(blocked.costToGo()[blocked.start()] == LatticeRoadmap::unreachable);
 }
+
+TEST_CASE("lattice: a base far too small for the path is refused before any vertex is made", "[lattice]")
+{
+    Scenario s = straightScenario();
+    s.robots[0] = straightRobot("r1", {2.0, 30.0}, {32.0, 30.0}); // L = 30
+    const ReferencePath path(s.robots[0].reference);
+    const ObstacleMap map(s.map);
+    // 30 / 1e-9 points would not fit in memory (and overflowed the int cast before).
+    CHECK_THROWS_WITH(
+        LatticeRoadmap(s.robots[0], path, 1e-9, 1.0, map, 0.1),
+        Catch::Contains("lattice of robot r1: base 1e-09 on a reference of 30 m would make ") &&
+            Catch::Contains("points, more than the bound of 1000000; use a larger base"));
+    // At the bound: 1 + 30 / 3e-5 = 1000001 points (building one just under it takes seconds).
+    CHECK_THROWS_WITH(LatticeRoadmap(s.robots[0], path, 3e-5, 1.0, map, 0.1),
+                      Catch::Contains("would make 1000001 points, more than the bound of 1000000"));
+}

@@ -1,6 +1,7 @@
 // The cells of a comparison, without the runner (the planners layer does not include it): their keys
 // and seeds, records that belong to other settings, compare.json, and OMPL seeded per cell.
 #include "junction/planners/Comparison.h"
+#include "junction/planners/ComparisonManifest.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -148,4 +149,45 @@ TEST_CASE("OMPL is seeded per cell: a run's random path does not depend on the c
     CHECK(a.sumLength == b.sumLength); // RRTConnect stops at its first solution: the same path
     CHECK(a.ompl.properties.at("ompl seed INTEGER") == std::to_string(a.omplSeed));
     CHECK(c.omplSeed != a.omplSeed);
+}
+
+TEST_CASE("compare records and compare.json refuse counts and seeds that are not whole numbers in range",
+          "[compare][resume]")
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const PlannerRegistry planners = registry();
+    const fs::path dir = fs::path(JUNCTION_BINARY_DIR) / "test-output" / "compare-cells-ranges";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    ComparisonCells cells({resolveScenario("paper-1")}, tiny({"PP"}), planners, nullptr, dir.string());
+    cells.ready();
+    const std::string line = cells.run(0);
+    auto with = [&](const std::string &field, const std::string &value)
+    {
+        std::string changed = line;
+        const std::string key = "\"" + field + "\":";
+        const auto at = changed.find(key) + key.size();
+        changed.replace(at, changed.find_first_of(",}", at) - at, value);
+        return changed;
+    };
+    // nlohmann's get<unsigned>() would cast these (undefined behaviour for the too large ones).
+    CHECK_THROWS_WITH(runRecordFromJson(with("run", "2.5"), "runs:4"),
+                      "runs:4: field 'run': expected a whole number in [0, 4294967295], got 2.5");
+    CHECK_THROWS_WITH(runRecordFromJson(with("ompl_seed", "4294967296"), "runs:4"),
+                      Catch::StartsWith("runs:4: field 'ompl_seed': expected a whole number in [0, 4294967295]"));
+    CHECK_THROWS_WITH(runRecordFromJson(with("waits", "-1"), "runs:4"),
+                      Catch::StartsWith("runs:4: field 'waits': expected a whole number"));
+    CHECK_THROWS_WITH(runRecordFromJson(with("seed", "1e30"), "runs:4"),
+                      Catch::StartsWith("runs:4: field 'seed': expected a whole number"));
+    CHECK_THROWS_WITH(runRecordFromJson(with("started", "1e300"), "runs:4"),
+                      Catch::StartsWith("runs:4: field 'ompl': field 'started': expected a whole number"));
+    CHECK_NOTHROW(runRecordFromJson(with("run", "0"), "runs:4"));
+
+    const std::string manifest = comparisonManifestPath(dir.string());
+    std::ifstream in(manifest);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("\"runs\": 2"), 9, "\"runs\": 1e10");
+    std::ofstream(manifest) << text;
+    CHECK_THROWS_WITH(readComparisonManifest(manifest),
+                      manifest + ": field 'runs': expected a whole number in [0, 4294967295], got 10000000000.0");
 }

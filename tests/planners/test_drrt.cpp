@@ -237,3 +237,37 @@ TEST_CASE("dRRT*'s knobs are declared once: the planner, the pipeline and the la
     planner.setMaxStep(2.0); // a problem's resolution is taken even outside max_step's range
     CHECK(planner.getMaxStep() == 2.0);
 }
+
+TEST_CASE("dRRT*: the tree's memory bound ends the search with what was found, and says so", "[drrt]")
+{
+    // The bound follows the robots (bytes per node), not the iteration budget.
+    CHECK(DrrtStar::maxNodes(100) < DrrtStar::maxNodes(2));
+    CHECK(DrrtStar::maxNodes(100) * 2 * (24 * 100 + 100) <= DrrtStar::maxTreeBytes);
+    const Scenario s = crossScenario(2);
+    const ObstacleMap map(s.map);
+    Lattices lattices;
+    for (const auto &r : s.robots)
+        lattices.push_back(std::make_shared<const LatticeRoadmap>(r, ReferencePath(r.reference), 3.0, 1.5, map, 0.1));
+    auto si = makeCompositeSpaceInformation(s, std::make_shared<ObstacleMap>(s.map), 0.05);
+    DrrtStar planner(si, lattices, s.robots);
+    planner.setIterations(100000000); // an absurd budget: only the bound ends it
+    planner.setNodeBound(5);          // far fewer than a trip across needs (over 13 lattice steps)
+    auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+    ompl::base::ScopedState<> start(si), goal(si);
+    for (unsigned i = 0; i < 2; ++i)
+    {
+        setRobotPose(start.get(), i, s.robots[i].start);
+        setRobotPose(goal.get(), i, s.robots[i].goal);
+    }
+    pdef->setStartAndGoalStates(start, goal);
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+    const auto level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const auto status = planner.solve(ompl::base::plannerNonTerminatingCondition());
+    ompl::msg::setLogLevel(level);
+    CHECK(planner.treeSize() == 5);
+    CHECK(planner.iterationsDone() < 100000000);
+    CHECK_THAT(planner.failure(), Catch::Contains("the tree reached its memory bound of 5 nodes for 2 robots"));
+    CHECK(status == ompl::base::PlannerStatus::TIMEOUT); // as a spent iteration budget without a solution
+}

@@ -1,11 +1,12 @@
 // Plugins for the loader tests, one per TEST_PLUGIN_KIND: a working one, one built for another ABI,
 // one whose registration throws, one that takes a built-in name, one without the entry point; and for
 // the reliability tests an optimizer that evaluates nothing, optimizers that segfault or abort, and
-// a plugin that segfaults while it registers.
+// a plugin that segfaults while it registers, and an optimizer that throws.
 
 #include <csignal>
 #include <cstdlib>
 #include <junction/framework/Plugin.h>
+#include <stdexcept>
 
 namespace
 {
@@ -43,7 +44,7 @@ namespace
         int repeats_;
     };
 
-    /** Returns without evaluating (kind 5), or dies in its search: SIGSEGV (6) or abort (7). */
+    /** Returns without evaluating (kind 5), dies in its search: SIGSEGV (6) or abort (7), or throws (9). */
     template <int Kind> class Misbehaving : public junction::Optimizer
     {
     public:
@@ -67,6 +68,8 @@ namespace
                 std::raise(SIGSEGV);
             else if constexpr (Kind == 7)
                 std::abort();
+            else if constexpr (Kind == 9)
+                throw std::runtime_error("bad.throw: the search failed on purpose");
         }
     };
 } // namespace
@@ -115,6 +118,11 @@ JUNCTION_PLUGIN(registries)
 {
     (void)registries;
     std::raise(SIGSEGV); // dies while the host loads it
+}
+#elif TEST_PLUGIN_KIND == 9
+JUNCTION_PLUGIN(registries)
+{
+    registries.optimizers.add<Misbehaving<9>>("bad.throw", "throws in its search");
 }
 #elif TEST_PLUGIN_KIND == 4
 // A shared library without the entry point.

@@ -271,9 +271,10 @@ namespace junction
 
         std::atomic<std::size_t> next{0}, work{0};
         std::atomic<bool> stop{false};
-        std::mutex mutex; // guards the results file, cellsDone and failure
+        std::atomic<bool> declined{false}; // mayStart said no once: no further cell starts
+        std::mutex mutex;                  // guards the results file, cellsDone and failure
         std::condition_variable changed;
-        std::size_t cellsDone = 0, workersLeft = 0;
+        std::size_t cellsDone = 0, workersLeft = 0, notStarted = 0;
         std::exception_ptr failure;
         std::string failedCell;
 
@@ -283,6 +284,13 @@ namespace junction
             for (std::size_t i = next++; i < pending.size() && !stop; i = next++)
             {
                 const std::size_t cell = pending[i];
+                if (declined || (options.mayStart && !options.mayStart()))
+                {
+                    declined = true;
+                    const std::lock_guard<std::mutex> guard(mutex);
+                    ++notStarted;
+                    continue; // counts every cell left, one by one
+                }
                 try
                 {
                     self.startCell();
@@ -358,6 +366,7 @@ namespace junction
         report(cellsDone);
 
         summary.completed = cellsDone;
+        summary.notStarted = notStarted;
         summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (failure)
             try

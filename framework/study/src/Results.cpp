@@ -1,5 +1,6 @@
 #include "junction/framework/study/Results.h"
 
+#include "junction/framework/study/JsonFields.h"
 #include "junction/framework/study/JsonLines.h"
 
 #include <cerrno>
@@ -55,36 +56,9 @@ namespace junction
             }
         }
 
-        /** A count or a seed must be a whole number in T's range: nlohmann would cast a larger or a
-            fractional number, which is undefined. */
-        template <class T> void checkWhole(const json &v, const char *key, const std::string &where)
-        {
-            const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= std::numeric_limits<T>::max()
-                                                     : v.is_number_integer() && v.get<std::int64_t>() >= 0;
-            if (!fits)
-                throw ResultsError(where + ": field '" + key + "': expected a whole number in [0, " +
-                                   std::to_string(std::numeric_limits<T>::max()) + "], got " + v.dump());
-        }
-
         template <class T> T field(const json &j, const char *key, const std::string &where)
         {
-            const auto it = j.find(key);
-            if (it == j.end())
-                throw ResultsError(where + ": record has no field '" + key + "'");
-            if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>)
-                checkWhole<T>(*it, key, where);
-            if constexpr (std::is_same_v<T, std::vector<std::size_t>>)
-                if (it->is_array())
-                    for (const json &v : *it)
-                        checkWhole<std::size_t>(v, key, where);
-            try
-            {
-                return it->get<T>();
-            }
-            catch (const json::exception &e)
-            {
-                throw ResultsError(where + ": field '" + key + "': " + e.what());
-            }
+            return jsonField<T, ResultsError>(j, key, where);
         }
     } // namespace
 
@@ -145,6 +119,8 @@ namespace junction
             j["cpu_time"] = *r.cpuTime;
         j["metrics"] = metrics;
         j["trace"] = trace;
+        if (!r.stopped.empty())
+            j["stopped"] = r.stopped;
         return j.dump();
     }
 
@@ -236,6 +212,12 @@ namespace junction
         }
         if (r.evaluations > 0 && (r.improvements.empty() || r.improvements.front().first != 1))
             throw ResultsError(where + ": field 'trace': must start at evaluation 1");
+        if (j.contains("stopped"))
+        {
+            r.stopped = field<std::string>(j, "stopped", where);
+            if (r.stopped != "time_limit")
+                throw ResultsError(where + ": field 'stopped': expected \"time_limit\", got \"" + r.stopped + "\"");
+        }
         return r;
     }
 

@@ -70,6 +70,8 @@ namespace junction
             r.cpuTime = cpuSeconds;
             r.metrics = observed.hasBest() ? observed.best().metrics : std::map<std::string, double>{};
             r.improvements = RunRecord::compress(observed.trace());
+            if (observed.stoppedByTimeLimit())
+                r.stopped = "time_limit";
             return r;
         }
     } // namespace
@@ -139,6 +141,7 @@ namespace junction
                 *problem = problems.create(cellProblemSpec(study, cell));
             (*problem)->setRunSeed(cell.problemSeed);
             ObservedProblem observed(**problem, cell.budget);
+            observed.setTimeLimit(options.timeLimit);
             observed.setListener([&](const ObservedProblem &) { worker.addWork(1); });
             Rng rng(cell.seed);
             const double start = threadCpuSeconds();

@@ -7,7 +7,9 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/graph/reverse_graph.hpp>
 #include <cmath>
+#include <iomanip>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 namespace junction::planners
@@ -70,8 +72,19 @@ namespace junction::planners
             throw PlanningError("lattice of robot " + robot.id + ": base, height and maxStep must be positive");
         const double reach = halfDiagonal(robot.length, robot.width);
         pathLength_ = path.length();
-        // R = 1 + ceil(L / b); the tolerance keeps L / b = 3 from becoming 4 by rounding.
-        const int segments = std::max(1, static_cast<int>(std::ceil(pathLength_ / base - 1e-9)));
+        // R = 1 + ceil(L / b); the tolerance keeps L / b = 3 from becoming 4 by rounding. Bounded
+        // before the cast (and before any vertex is made): 3 R vertices with their edges.
+        const double wanted = std::max(1.0, std::ceil(pathLength_ / base - 1e-9));
+        if (!(wanted < static_cast<double>(maxLatticePoints)))
+        {
+            std::ostringstream msg;
+            msg << "lattice of robot " << robot.id << ": base " << base << " on a reference of " << pathLength_
+                << " m would make " << std::fixed << std::setprecision(0) << wanted + 1.0
+                << " points, more than the bound of " << maxLatticePoints
+                << "; use a larger base (the lattice problem's b_min)";
+            throw PlanningError(msg.str());
+        }
+        const int segments = static_cast<int>(wanted);
         points_ = segments + 1;
         spacing_ = pathLength_ / segments;
 

@@ -67,8 +67,10 @@ namespace junction::problems
     }
 
     ob::PlannerStatus OptimizerPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    try
     {
         checkValidity();
+        failure_.clear();
         const Scenario &s = problem_->planner().scenario();
         if (const auto refused = checkScenarioEnds(*this, pis_.nextStart(), startPoses(s), goalPoses(s)))
             return *refused;
@@ -92,6 +94,10 @@ namespace junction::problems
         auto path = std::make_shared<ompl::geometric::PathGeometric>(compositePath(si_, solved.plan.steps));
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+    catch (...) // an exception must not leave solve() (PlannerFailure.h)
+    {
+        return crashed(getName());
     }
 
     void OptimizerPlanner::getPlannerData(ob::PlannerData &data) const

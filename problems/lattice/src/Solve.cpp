@@ -72,6 +72,7 @@ namespace junction::problems
         problem.setRunSeed(settings.seed);
         PlanKeepingProblem keeping(problem, settings.stop);
         ObservedProblem observed(keeping, settings.budget);
+        observed.setTimeLimit(settings.timeLimit);
         if (settings.listener)
             observed.setListener(settings.listener);
         Rng rng(settings.seed);
@@ -80,6 +81,7 @@ namespace junction::problems
         out.optimization = optimizer.minimize(observed, rng);
         out.trace = observed.trace();
         out.seconds = observed.elapsedSeconds();
+        out.stoppedByTimeLimit = observed.stoppedByTimeLimit();
         if (observed.hasBest())
             out.metrics = observed.best().metrics;
         if (!out.optimization.feasible)
@@ -97,6 +99,8 @@ namespace junction::problems
         solution.extra = settings.extra;
         solution.extra["problem"] = problem.name();
         solution.extra["evaluations"] = out.optimization.evaluations;
+        if (out.stoppedByTimeLimit)
+            solution.extra["stopped"] = "time_limit";
         const Objective &objective = problem.planner().settings().objective;
         if (objective.timed()) // absent: the sum of lengths, as in files written before objectives
             solution.extra["objective"] = {

@@ -34,7 +34,8 @@ namespace junction
         ObservedProblem(const Problem &problem, std::size_t budget);
 
         /** Evaluates x and returns its cost; NaN and +-inf costs are recorded as +inf (worst).
-            Throws BudgetExhausted when no evaluation is left, OutOfBounds for an invalid x. */
+            Throws BudgetExhausted when no evaluation is left or the time limit is reached,
+            OutOfBounds for an invalid x. */
         double evaluate(std::span<const double> x);
 
         const Problem &problem() const
@@ -92,6 +93,24 @@ namespace junction
         /** Wall time since construction. */
         double elapsedSeconds() const;
 
+        /** A second budget, in wall time (`--time-limit`): once `seconds` have passed since
+            construction, the next evaluation is refused as a spent budget would be, so the
+            optimizer ends normally with the best so far. An evaluation that has started is never
+            cut. 0 means none. */
+        void setTimeLimit(double seconds)
+        {
+            timeLimit_ = seconds;
+        }
+        double timeLimit() const
+        {
+            return timeLimit_;
+        }
+        /** An evaluation was refused because the time limit was reached (not the evaluation budget). */
+        bool stoppedByTimeLimit() const
+        {
+            return stoppedByTimeLimit_;
+        }
+
         /** Called after every evaluation (progress display, streaming logs). */
         void setListener(Listener listener)
         {
@@ -108,5 +127,7 @@ namespace junction
         Evaluation best_;
         Listener listener_;
         std::chrono::steady_clock::time_point start_;
+        double timeLimit_ = 0.0;
+        bool stoppedByTimeLimit_ = false;
     };
 } // namespace junction

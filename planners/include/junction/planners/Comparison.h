@@ -46,7 +46,8 @@ namespace junction::planners
         std::vector<RunRecord> runs;
         std::string report; // report.md
         std::size_t cells = 0;
-        std::size_t skipped = 0; // already in the records when this run started
+        std::size_t skipped = 0;    // already in the records when this run started
+        std::size_t notStarted = 0; // left unrun by ComparisonRunOptions::timeLimit
     };
 
     /** Interval of OMPL's progress sampling, which times the first solutions of anytime planners. */
@@ -75,6 +76,10 @@ namespace junction::planners
         const std::string &folder() const
         {
             return folder_;
+        }
+        const ComparisonSettings &settings() const
+        {
+            return settings_;
         }
         /** "scenario/planner/run". */
         const std::string &key(std::size_t cell) const
@@ -133,6 +138,9 @@ namespace junction::planners
         std::size_t jobs = 1;
         std::string command; // quoted by report.md
         std::string machine; // e.g. the load average at the start
+        /** Seconds of wall time for the whole comparison, 0 for none: a run starts only when its own
+            time limit ends before this one does (`compare --time-limit`). */
+        double timeLimit = 0.0;
         /** About ten times a second: cells done (skipped included), all cells, the cell running. */
         std::function<void(std::size_t done, std::size_t total, const std::string &current)> progress;
     };

@@ -22,6 +22,9 @@ namespace junction::planners
         double timeLimit = 0.0;
         unsigned int runs = 0;
         std::string machine; // e.g. the load average when it started
+        /** Runs the comparison asks for; when the records hold fewer (a stop by --time-limit, Ctrl-C
+            or a failure), the report says it is incomplete. 0: not known. */
+        std::size_t cells = 0;
     };
 
     std::string comparisonMarkdown(const std::vector<RunRecord> &runs, const ReportInfo &info);

@@ -6,6 +6,7 @@
 
 #include "junction/framework/Params.h"
 #include "junction/framework/Rng.h"
+#include "junction/planners/PlannerFailure.h"
 #include "junction/planners/SeededPlanner.h"
 #include "junction/planners/lattice/CompositeConflicts.h"
 #include "junction/planners/lattice/CompositeRoadmap.h"
@@ -32,7 +33,7 @@ namespace junction::planners
         std::vector<std::uint32_t> vertex; // that node's lattice vertex of each robot
     };
 
-    class DrrtStar : public ompl::base::Planner, public planners::SeededPlanner
+    class DrrtStar : public ompl::base::Planner, public planners::SeededPlanner, public planners::PlannerFailure
     {
     public:
         /** dRRT*'s knobs, the one declaration of their defaults, ranges and help: the planner's OMPL
@@ -130,6 +131,15 @@ namespace junction::planners
         {
             return iterationsDone_.load();
         }
+        /** Memory bound of the search tree: at maxNodes(robots) nodes (about maxTreeBytes) the
+            search ends as its iteration budget would, with what it found; failure() says so. */
+        static constexpr std::size_t maxTreeBytes = std::size_t(1) << 30;
+        static std::size_t maxNodes(std::size_t robots);
+        /** A smaller node bound than maxNodes(robots) (0: that one). */
+        void setNodeBound(std::size_t nodes)
+        {
+            nodeBound_ = nodes;
+        }
         /** Iteration at which the first solution was found (0: none) and its cost. */
         unsigned int firstSolutionIteration() const
         {
@@ -197,6 +207,7 @@ namespace junction::planners
         double maxStep_ = 0.0;
         Objective objective_;
         std::uint64_t seed_ = 1;
+        std::size_t nodeBound_ = 0;
 
         // The tree: node n's composite vertex is vertices_[n * N, (n + 1) * N).
         std::vector<std::uint32_t> vertices_;

@@ -7,6 +7,7 @@
 // time-expanded A* (moves along edges and waits of one time step) against the timed trajectories
 // of the robots before it. Details and the time model in docs/comparison.md.
 
+#include "junction/planners/PlannerFailure.h"
 #include "junction/planners/lattice/LatticeRoadmap.h"
 #include "junction/planners/scenario/FootprintSweep.h"
 #include "junction/planners/scenario/Scenario.h"
@@ -19,7 +20,7 @@
 
 namespace junction::planners
 {
-    class PrioritizedPlanner : public ompl::base::Planner
+    class PrioritizedPlanner : public ompl::base::Planner, public PlannerFailure
     {
     public:
         /** Scenario order, or the longest reference path first (the robots that are the hardest to
@@ -80,11 +81,6 @@ namespace junction::planners
         {
             return trajectories_;
         }
-        /** After a failed solve: the robot that could not be planned and why; empty on success. */
-        const std::string &failure() const
-        {
-            return failure_;
-        }
         std::size_t plannedRobots() const
         {
             return planned_;
@@ -110,7 +106,6 @@ namespace junction::planners
 
         std::vector<std::size_t> priorities_;
         std::vector<RobotTrajectory> trajectories_;
-        std::string failure_;
         std::size_t planned_ = 0;
         long failedRobot_ = -1;
     };

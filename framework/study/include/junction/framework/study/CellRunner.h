@@ -105,6 +105,9 @@ namespace junction
             0 .. remoteWorkers-1, or throws. Their records are written here like the local ones. */
         std::size_t remoteWorkers = 0;
         std::function<std::string(std::size_t worker, std::size_t cell)> remote;
+        /** Optional, called on worker threads: asked before a cell starts; false leaves that cell and
+            the later ones unrun (a clean early stop, `compare --time-limit`; a new start runs them). */
+        std::function<bool()> mayStart;
     };
 
     struct CellRunSummary
@@ -119,6 +122,8 @@ namespace junction
         std::vector<std::string> rejectedReasons;
         /** Cells whose isolated process died, one message each. */
         std::vector<std::string> failures;
+        /** Cells left unrun because mayStart said no. */
+        std::size_t notStarted = 0;
         double seconds = 0.0;
     };
 

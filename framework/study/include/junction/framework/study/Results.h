@@ -40,6 +40,9 @@ namespace junction
         /** Best-so-far trace, run-length encoded: (k, c) means the best of the first k evaluations
             is c, until the next entry. The first entry has k = 1; one entry per improvement. */
         std::vector<std::pair<std::size_t, double>> improvements;
+        /** Why the run ended before its budget when the optimizer did not choose to: "time_limit"
+            (`--time-limit`); empty otherwise, and then absent from the file. */
+        std::string stopped;
 
         /** Best of the first k evaluations (k >= 1); the final best for k >= evaluations. */
         double bestAt(std::size_t k) const;

@@ -28,6 +28,9 @@ namespace junction
         CellRunnerFunction runner;
         /** Each run in a child process (CellRunOptions::isolate): `junction study --isolate`. */
         bool isolate = false;
+        /** Seconds of wall time per run (ObservedProblem::setTimeLimit), 0 for none: a run it ends
+            is recorded with its best so far and `stopped` "time_limit". */
+        double timeLimit = 0.0;
     };
 
     /** What a study run did: the cell runner's summary. */

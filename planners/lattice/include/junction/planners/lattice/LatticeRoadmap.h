@@ -89,6 +89,9 @@ namespace junction::planners
     {
     public:
         static constexpr double unreachable = std::numeric_limits<double>::infinity();
+        /** Points on the path a lattice may have (three vertices each, about 200 bytes a point with
+            edges and costs): as many as a reference may have (ReferencePlannerSettings::maxPoints). */
+        static constexpr std::size_t maxLatticePoints = 1000000;
 
         /** Builds G_i for the robot with base b and height h (both > 0). The start and goal poses
             are the robot's exactly; vertices that are not valid on the map are dropped, and so are
@@ -96,7 +99,8 @@ namespace junction::planners
             two end footprints sum to more than the largest displacement of a footprint point over
             the motion (then no instant can touch the map), otherwise it is sampled conservatively
             with motionValidOnMap, no point moving more than maxStep between samples. Throws
-            PlanningError when the start or goal pose itself is invalid. */
+            PlanningError when the start or goal pose itself is invalid, or when the lattice would
+            have more than maxLatticePoints points (a base far too small for the path). */
         LatticeRoadmap(const RobotSpec &robot, const ReferencePath &path, double base, double height,
                        const ObstacleMap &map, double maxStep);
 

@@ -6,6 +6,7 @@
 // termination condition fires (checked before every evaluation; one evaluation may finish).
 
 #include "junction/framework/Optimizer.h"
+#include "junction/planners/PlannerFailure.h"
 #include "junction/planners/PlannerRegistry.h"
 #include "junction/planners/SeededPlanner.h"
 #include "junction/planners/scenario/Scenario.h"
@@ -19,7 +20,7 @@
 
 namespace junction::problems
 {
-    class OptimizerPlanner : public ompl::base::Planner, public planners::SeededPlanner
+    class OptimizerPlanner : public ompl::base::Planner, public planners::SeededPlanner, public planners::PlannerFailure
     {
     public:
         /** `si` is the composite space; `problemParams` are LatticeRoadmapProblem::parameters() with

@@ -24,6 +24,8 @@ namespace junction::problems
         ObservedProblem::Listener listener;
         /** Asked before every evaluation: true ends the search as a spent budget would. */
         std::function<bool()> stop;
+        /** Wall-time budget of the search in seconds (ObservedProblem::setTimeLimit); 0 is none. */
+        double timeLimit = 0.0;
         /** Keys added to solution.json beside the contract's (optimizer, versions, ...). */
         nlohmann::json extra = nlohmann::json::object();
     };
@@ -34,6 +36,7 @@ namespace junction::problems
         std::vector<double> trace;             // best-so-far cost after each evaluation
         std::map<std::string, double> metrics; // of the best evaluation
         double seconds = 0.0;                  // wall time of the search
+        bool stoppedByTimeLimit = false;       // the time limit ended the search before its budget
         /** A validated solution was found; otherwise plan, solution and check are empty. */
         bool feasible = false;
         LatticePlan plan; // the best feasible evaluation's plan (roadmaps, composite steps, trajectories)

@@ -5,6 +5,7 @@
 #include "junction/problems/lattice/Solve.h"
 
 #include <catch2/catch.hpp>
+#include <chrono>
 
 using namespace junction;
 using namespace junction::problems;
@@ -64,4 +65,34 @@ TEST_CASE("solve: a stop request ends the search as a spent budget", "[solve]")
     const SolveResult r = solve(problem, optimizer, settings);
     CHECK(r.optimization.evaluations == 3);
     CHECK(r.feasible); // paper-1 is solved at every x
+}
+
+TEST_CASE("solve: two separable robots on a 100 km map are solved as on a 60 m map (issue 15, repro 8)", "[solve]")
+{
+    // Before: reported infeasible after 21 s and 347 MB. The reference planner plans around the
+    // trips, and the lattices and dRRT* follow the references, not the map.
+    const std::string robots = "robots: [{id: a, start: [10, 10, 0], goal: [50, 10, 0]}, "
+                               "{id: b, start: [10, 30, 0], goal: [50, 30, 0]}]}";
+    auto solved = [&](const std::string &size)
+    {
+        const planners::Scenario s = planners::parseScenario("{name: far, map: {size: " + size + "}, " + robots,
+                                                             "far.yaml", planners::referencePlanner());
+        ParamSet params = LatticeRoadmapProblem::parameters();
+        params.set("scenario", "paper-1"); // the scenario object below is the one planned
+        LatticeRoadmapProblem problem(s, params);
+        const test::UniformPoints optimizer(ParamSet("uniform"));
+        SolveSettings settings;
+        settings.budget = 5;
+        const auto start = std::chrono::steady_clock::now();
+        SolveResult r = solve(problem, optimizer, settings);
+        return std::make_pair(std::move(r),
+                              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    };
+    const auto [small, smallSeconds] = solved("60");
+    const auto [large, largeSeconds] = solved("100000");
+    REQUIRE(small.feasible);
+    REQUIRE(large.feasible);
+    CHECK(large.solution.cost == Approx(small.solution.cost));
+    CHECK(large.solution.cost == Approx(80.0)); // two straight 40 m trips
+    CHECK(largeSeconds < 3.0 * smallSeconds + 1.0);
 }

@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <mutex>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -97,12 +99,16 @@ namespace junction::planners
             }
 
             /** "file:line:column: field 'f': message", the place taken from the node (1-based). */
-            [[noreturn]] void fail(const YAML::Mark &mark, const std::string &field, const std::string &message) const
+            std::string at(const YAML::Mark &mark, const std::string &field, const std::string &message) const
             {
                 std::string where = source_;
                 if (mark.line >= 0)
                     where += ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
-                throw ScenarioError(where + (field.empty() ? "" : ": field '" + field + "'") + ": " + message);
+                return where + (field.empty() ? "" : ": field '" + field + "'") + ": " + message;
+            }
+            [[noreturn]] void fail(const YAML::Mark &mark, const std::string &field, const std::string &message) const
+            {
+                throw ScenarioError(at(mark, field, message));
             }
 
             /** A required key of a map; a missing key is reported at the map. */
@@ -364,6 +370,58 @@ namespace junction::planners
             }
         }
 
+        /** Warnings for input that loads but is most likely a mistake (docs/reliability.md): a given
+            reference whose polyline crosses an obstacle (the lattice is built around it, so the
+            robot's lattice may be cut there), and a map far larger than the robots' region. */
+        void checkSuspicious(const Parser &p, Scenario &s, const ObstacleMap &checker,
+                             const std::vector<YAML::Node> &robotNodes)
+        {
+            for (std::size_t i = 0; i < s.robots.size(); ++i)
+            {
+                const RobotSpec &r = s.robots[i];
+                if (r.reference.empty() || r.referenceComputed)
+                    continue;
+                for (std::size_t k = 1; k < r.reference.size(); ++k)
+                {
+                    const Vec2 a = r.reference[k - 1], b = r.reference[k];
+                    const double length = std::hypot(b.x - a.x, b.y - a.y);
+                    // The segment as a box of no width: the obstacles' interiors it enters.
+                    const OrientedBox segment{
+                        {0.5 * (a.x + b.x), 0.5 * (a.y + b.y), std::atan2(b.y - a.y, b.x - a.x)}, length, 1e-9};
+                    const int hit = length > 0.0 ? checker.overlappingObstacle(segment) : -1;
+                    if (hit < 0)
+                        continue;
+                    s.warnings.push_back(p.at(robotNodes[i]["reference"].Mark(),
+                                              "robots[" + std::to_string(i) + "].reference",
+                                              "robot '" + r.id + "': the reference crosses obstacle map.obstacles[" +
+                                                  std::to_string(hit) + "] between points " + std::to_string(k - 1) +
+                                                  " and " + std::to_string(k) + "; its lattice may not get past it"));
+                    break;
+                }
+            }
+            // The reference planner's region rule (ReferencePlanner.cpp): padded box of the trips.
+            double xlo = 1e300, ylo = 1e300, xhi = -1e300, yhi = -1e300, pad = 20.0;
+            for (const RobotSpec &r : s.robots)
+            {
+                for (const Pose &q : {r.start, r.goal})
+                    xlo = std::min(xlo, q.x), xhi = std::max(xhi, q.x), ylo = std::min(ylo, q.y),
+                    yhi = std::max(yhi, q.y);
+                for (const Vec2 &q : r.reference)
+                    xlo = std::min(xlo, q.x), xhi = std::max(xhi, q.x), ylo = std::min(ylo, q.y),
+                    yhi = std::max(yhi, q.y);
+                pad = std::max({pad, 4.0 * r.length, 0.5 * std::hypot(r.goal.x - r.start.x, r.goal.y - r.start.y)});
+            }
+            const double w = std::min(s.map.width, xhi + pad) - std::max(0.0, xlo - pad);
+            const double h = std::min(s.map.height, yhi + pad) - std::max(0.0, ylo - pad);
+            if (s.map.width * s.map.height > 16.0 * w * h)
+                s.warnings.push_back(p.at(YAML::Mark::null_mark(), "map.size",
+                                          "the map (" + formatNumber(s.map.width) + " x " + formatNumber(s.map.height) +
+                                              ") is more than 16 times the robots' region (" + formatNumber(w) + " x " +
+                                              formatNumber(h) +
+                                              " around their starts, goals and references); planning "
+                                              "keeps to the region where it can, but check the map's size and units"));
+        }
+
         /** A start (goal) heading must roughly follow the reference where it leaves (reaches) the
             pose: more than 90 degrees off is a contradiction, most often degrees written as radians. */
         void checkHeadings(const Parser &p, const Scenario &s, const std::vector<YAML::Node> &robotNodes)
@@ -455,6 +513,15 @@ namespace junction::planners
             return "";
         return std::string("expected a ") + (range.integer ? "whole number" : "number") + " in [" +
                formatNumber(range.low) + ", " + formatNumber(range.high) + "], got '" + text + "'";
+    }
+
+    void warnOnce(const std::string &message)
+    {
+        static std::mutex mutex;
+        static std::set<std::string> said;
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (said.insert(message).second)
+            std::cerr << "junction: warning: " << message << "\n";
     }
 
     Scenario parseScenario(const std::string &text, const std::string &source, const ReferenceSource &references)
@@ -569,7 +636,10 @@ namespace junction::planners
         checkPoses(p, s, checker, robotNodes);
 
         if (!references)
+        {
+            checkSuspicious(p, s, checker, robotNodes); // warnings kept, not said: nothing is planned
             return s; // robots without a reference keep none (enough to draw and validate)
+        }
         for (std::size_t i = 0; i < s.robots.size(); ++i)
         {
             RobotSpec &r = s.robots[i];
@@ -583,6 +653,9 @@ namespace junction::planners
             r.referenceComputed = true;
         }
         checkHeadings(p, s, robotNodes);
+        checkSuspicious(p, s, checker, robotNodes);
+        for (const std::string &w : s.warnings)
+            warnOnce(w);
         return s;
     }
 

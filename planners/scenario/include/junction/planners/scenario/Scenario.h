@@ -47,7 +47,14 @@ namespace junction::planners
         /** The file's planner section as text: the reference planner's reference_* settings
             (docs/file-formats.md); other keys are kept and written back, read by nothing. */
         std::map<std::string, std::string> planner;
+        /** Input that loads but is most likely a mistake ("FILE:LINE:COL: field 'robots[0].reference':
+            robot 'a': the reference crosses obstacle ..."); the loader also says each once (warnOnce). */
+        std::vector<std::string> warnings;
     };
+
+    /** Writes "junction: warning: MESSAGE" to stderr the first time a message is given in this
+        process (a study loads its scenario once per run, and says it once). */
+    void warnOnce(const std::string &message);
 
     /** The range of one numeric setting of the planner section (docs/file-formats.md). */
     struct PlannerSettingRange

@@ -18,7 +18,7 @@ if [ "${SANITIZE:-1}" != 0 ]; then
 fi
 if [ "${FUZZ:-1}" != 0 ]; then
   CXX=clang++ cmake -S "$root" -B "$root/build-fuzz" -DCMAKE_BUILD_TYPE=Sanitize -DJUNCTION_FUZZ=ON >/dev/null
-  cmake --build "$root/build-fuzz" -j "$(nproc)" --target fuzz_scenario fuzz_solution fuzz_results fuzz_study
+  cmake --build "$root/build-fuzz" -j "$(nproc)" --target fuzz_scenario fuzz_solution fuzz_results fuzz_study fuzz_commonroad
   fuzz() {
     local corpus
     corpus="$(mktemp -d)"
@@ -28,7 +28,7 @@ if [ "${FUZZ:-1}" != 0 ]; then
       { tail -40 "$corpus.log"; echo "fuzz_$1 found an input: see docs/reliability.md"; return 1; }
     tail -1 "$corpus.log"
   }
-  # All four at once: each still fuzzes for its 30 s of wall time, and CI stays under 20 minutes.
-  fuzz scenario & a=$!; fuzz solution & b=$!; fuzz results & c=$!; fuzz study & d=$!
-  wait $a; wait $b; wait $c; wait $d
+  # All five at once: each still fuzzes for its 30 s of wall time, and CI stays under 20 minutes.
+  fuzz scenario & a=$!; fuzz solution & b=$!; fuzz results & c=$!; fuzz study & d=$!; fuzz commonroad & e=$!
+  wait $a; wait $b; wait $c; wait $d; wait $e
 fi

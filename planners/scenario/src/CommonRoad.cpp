@@ -228,10 +228,13 @@ namespace junction::planners
                     y0 = std::min(y0, p.y - origin.y), y1 = std::max(y1, p.y - origin.y);
                 }
                 const double half = cell / 2.0;
-                const long i0 = std::max(0L, static_cast<long>(std::floor(x0 / half)));
-                const long i1 = std::min(static_cast<long>(sx) - 1, static_cast<long>(std::ceil(x1 / half)));
-                const long j0 = std::max(0L, static_cast<long>(std::floor(y0 / half)));
-                const long j1 = std::min(static_cast<long>(sy) - 1, static_cast<long>(std::ceil(y1 / half)));
+                // Clamped before the cast: a lanelet far off the routes' box must not overflow a long.
+                auto sample = [](double v, std::size_t n)
+                { return static_cast<long>(std::clamp(v, -1.0, static_cast<double>(n))); };
+                const long i0 = std::max(0L, sample(std::floor(x0 / half), sx));
+                const long i1 = std::min(static_cast<long>(sx) - 1, sample(std::ceil(x1 / half), sx));
+                const long j0 = std::max(0L, sample(std::floor(y0 / half), sy));
+                const long j1 = std::min(static_cast<long>(sy) - 1, sample(std::ceil(y1 / half), sy));
                 for (long j = j0; j <= j1; ++j)
                     for (long i = i0; i <= i1; ++i)
                     {
@@ -366,7 +369,9 @@ namespace junction::planners
         std::map<std::string, std::size_t> queue, goals, used;
         std::vector<const Movement *> chosen;
         std::set<std::string> outgoingUsed;
-        for (std::size_t round = 0; chosen.size() < options.robots && round < options.robots; ++round)
+        for (std::size_t round = 0; chosen.size() < options.robots; ++round)
+        {
+            const std::size_t placed = chosen.size();
             for (const std::string &lane : lanes)
             {
                 if (chosen.size() == options.robots)
@@ -387,6 +392,9 @@ namespace junction::planners
                 outgoingUsed.insert(pick->outgoing);
                 chosen.push_back(pick);
             }
+            if (chosen.size() == placed)
+                break; // a round that places no robot: the queues are full, later rounds would loop
+        }
         if (chosen.size() < options.robots)
             fail(file, "intersection " + intersectionId,
                  "room for " + std::to_string(chosen.size()) + " robots in queues on its incoming lanes, " +
@@ -407,6 +415,13 @@ namespace junction::planners
                         format(-origin.y) + ")";
         s.map.width = std::ceil(x1 - x0 + 2 * margin);
         s.map.height = std::ceil(y1 - y0 + 2 * margin);
+        // The obstacles are the map's cells off the lanes: bound their number before allocating them.
+        constexpr double maxCells = 1e7;
+        if (!(s.map.width / options.cell * (s.map.height / options.cell) <= maxCells))
+            fail(file, "import",
+                 "the routes of intersection " + intersectionId + " span " + format(s.map.width) + " x " +
+                     format(s.map.height) + " m, more than " + format(maxCells) + " cells of " + format(options.cell) +
+                     " m; is it one intersection?");
         s.map.obstacles = complement(all, origin, s.map.width, s.map.height, options.cell);
 
         queue.clear();

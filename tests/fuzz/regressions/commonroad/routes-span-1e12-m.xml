@@ -1,0 +1,12 @@
+<?xml version='1.0' encoding='UTF-8'?>
+<commonRoad commonRoadVersion="2020a" timeStepSize="0.1" benchmarkID="TEST">
+<lanelet id="1"><leftBound><point><x>0</x><y>1.75</y></point><point><x>10</x><y>1.75</y></point><point><x>20</x><y>1.75</y></point><point><x>30</x><y>1.75</y></point><point><x>40</x><y>1.75</y></point></leftBound><rightBound><point><x>0</x><y>-1.75</y></point><point><x>10</x><y>-1.75</y></point><point><x>20</x><y>-1.75</y></point><point><x>30</x><y>-1.75</y></point><point><x>40</x><y>-1.75</y></point></rightBound><successor ref="2"/></lanelet>
+<lanelet id="2"><leftBound><point><x>40</x><y>1.75</y></point><point><x>9e+12</x><y>1.75</y></point></leftBound><rightBound><point><x>40</x><y>-1.75</y></point><point><x>9e+12</x><y>-1.75</y></point></rightBound><predecessor ref="1"/><successor ref="3"/></lanelet>
+<lanelet id="3"><leftBound><point><x>50</x><y>1.75</y></point><point><x>60</x><y>1.75</y></point><point><x>70</x><y>1.75</y></point><point><x>80</x><y>1.75</y></point><point><x>90</x><y>1.75</y></point></leftBound><rightBound><point><x>50</x><y>-1.75</y></point><point><x>60</x><y>-1.75</y></point><point><x>70</x><y>-1.75</y></point><point><x>80</x><y>-1.75</y></point><point><x>90</x><y>-1.75</y></point></rightBound><predecessor ref="2"/><predecessor ref="5"/></lanelet>
+<lanelet id="4"><leftBound><point><x>43.25</x><y>-45</y></point><point><x>43.25</x><y>-35</y></point><point><x>43.25</x><y>-25</y></point><point><x>43.25</x><y>-15</y></point><point><x>43.25</x><y>-5</y></point></leftBound><rightBound><point><x>46.75</x><y>-45</y></point><point><x>46.75</x><y>-35</y></point><point><x>46.75</x><y>-25</y></point><point><x>46.75</x><y>-15</y></point><point><x>46.75</x><y>-5</y></point></rightBound><successor ref="5"/></lanelet>
+<lanelet id="5"><leftBound><point><x>43.7626</x><y>-3.76256</y></point><point><x>45.0126</x><y>-2.51256</y></point><point><x>46.2626</x><y>-1.26256</y></point><point><x>47.5126</x><y>-0.0125631</y></point><point><x>48.7626</x><y>1.23744</y></point></leftBound><rightBound><point><x>46.2374</x><y>-6.23744</y></point><point><x>47.4874</x><y>-4.98744</y></point><point><x>48.7374</x><y>-3.73744</y></point><point><x>49.9874</x><y>-2.48744</y></point><point><x>51.2374</x><y>-1.23744</y></point></rightBound><successor ref="3"/></lanelet>
+<intersection id="100">
+  <incoming id="101"><incomingLanelet ref="1"/><successorsStraight ref="2"/></incoming>
+  <incoming id="102"><incomingLanelet ref="4"/><successorsRight ref="5"/></incoming>
+</intersection>
+</commonRoad>

@@ -44,6 +44,31 @@ namespace
                       normalizeAngle(from.theta + rng.uniform(-1.2, 1.2))};
         return {from, to, 3.2, 0.8};
     }
+
+    /** The lattices (base 3, height 1.5) of a scenario's robots. */
+    Lattices latticesOf(const Scenario &s)
+    {
+        const ObstacleMap map(s.map);
+        Lattices lattices;
+        for (const auto &r : s.robots)
+            lattices.push_back(
+                std::make_shared<const LatticeRoadmap>(r, ReferencePath(r.reference), 3.0, 1.5, map, 0.1));
+        return lattices;
+    }
+
+    /** The scenario's starts and goals as the planner's problem. */
+    void setEnds(ompl::base::Planner &planner, const Scenario &s, const ompl::base::SpaceInformationPtr &si)
+    {
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+        ompl::base::ScopedState<> start(si), goal(si);
+        for (unsigned i = 0; i < s.robots.size(); ++i)
+        {
+            setRobotPose(start.get(), i, s.robots[i].start);
+            setRobotPose(goal.get(), i, s.robots[i].goal);
+        }
+        pdef->setStartAndGoalStates(start, goal);
+        planner.setProblemDefinition(pdef);
+    }
 } // namespace
 
 TEST_CASE("composite conflicts never miss a collision the validator finds", "[drrt]")
@@ -244,23 +269,11 @@ TEST_CASE("dRRT*: the tree's memory bound ends the search with what was found, a
     CHECK(DrrtStar::maxNodes(100) < DrrtStar::maxNodes(2));
     CHECK(DrrtStar::maxNodes(100) * 2 * (24 * 100 + 100) <= DrrtStar::maxTreeBytes);
     const Scenario s = crossScenario(2);
-    const ObstacleMap map(s.map);
-    Lattices lattices;
-    for (const auto &r : s.robots)
-        lattices.push_back(std::make_shared<const LatticeRoadmap>(r, ReferencePath(r.reference), 3.0, 1.5, map, 0.1));
     auto si = makeCompositeSpaceInformation(s, std::make_shared<ObstacleMap>(s.map), 0.05);
-    DrrtStar planner(si, lattices, s.robots);
+    DrrtStar planner(si, latticesOf(s), s.robots);
     planner.setIterations(100000000); // an absurd budget: only the bound ends it
     planner.setNodeBound(5);          // far fewer than a trip across needs (over 13 lattice steps)
-    auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-    ompl::base::ScopedState<> start(si), goal(si);
-    for (unsigned i = 0; i < 2; ++i)
-    {
-        setRobotPose(start.get(), i, s.robots[i].start);
-        setRobotPose(goal.get(), i, s.robots[i].goal);
-    }
-    pdef->setStartAndGoalStates(start, goal);
-    planner.setProblemDefinition(pdef);
+    setEnds(planner, s, si);
     planner.setup();
     const auto level = ompl::msg::getLogLevel();
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -183,6 +184,16 @@ TEST_CASE("commonroad: bad files get one-line errors naming file, element and wh
     many.robots = 40;
     CHECK_THAT(errorOf(file("small.xml", junctionLanes(), kIntersection), many),
                Contains("intersection 100: room for") && Contains("40 asked for"));
+    // Absurd counts end as fast: placing stops after a round that places no robot (it looped 2^64 rounds).
+    many.robots = std::numeric_limits<std::size_t>::max();
+    CHECK_THAT(errorOf(file("small.xml", junctionLanes(), kIntersection), many), Contains("room for"));
+    // Routes over more than 10 million map cells are refused before the cells are made (bad_alloc).
+    auto far = junctionLanes();
+    far[1] = straight("2", {40, 0}, {9e12, 0});
+    far[1].predecessors = {"1"};
+    far[1].successors = {"3"};
+    CHECK_THAT(errorOf(file("far.xml", far, kIntersection)),
+               Contains("far.xml: import: the routes of intersection 100 span") && Contains("more than 1e+07 cells"));
     CommonRoadImport odd;
     odd.movements = {"u-turn"};
     CHECK_THAT(errorOf(file("small.xml", junctionLanes(), kIntersection), odd), Contains("unknown movement 'u-turn'"));

@@ -3,7 +3,7 @@
 # the tests of the layers without OMPL (framework, optimizers, problems, scenario, lattice) with
 # AddressSanitizer + UBSan and runs them too
 # (SANITIZE=0 skips that part); then builds the libFuzzer targets with clang (ASan + UBSan) and runs
-# each for 30 s, all four at once (FUZZ=0 skips that part; docs/reliability.md).
+# each for 30 s, all five at once (FUZZ=0 skips that part; docs/reliability.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"

@@ -445,8 +445,10 @@ namespace junction::planners
             r.reference = slice(route, startAt, goalAt);
             s.robots.push_back(std::move(r));
         }
-        // Through the loader, so the imported scenario passes the checks of every scenario file.
-        return parseScenario(scenarioToJson(s).dump(), file);
+        // Through the loader, so the imported scenario passes the checks of every scenario file. The
+        // description quotes the file's intersection id and name, which need not be UTF-8 (pugixml
+        // passes bytes through): replaced, not thrown on (found by fuzz_commonroad).
+        return parseScenario(scenarioToJson(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), file);
     }
 
     Scenario importCommonRoadSpec(const std::string &spec)

@@ -2,7 +2,7 @@
 # Installs what is missing, builds Junction (Release) and runs every test under ctest; then builds
 # with clang, AddressSanitizer and UBSan, the tests of the layers without OMPL (framework, optimizers,
 # problems, scenario, lattice) and runs them (SANITIZE=0 skips that part), and in the same build the
-# libFuzzer targets, each run for 30 s, all at once (FUZZ=0 skips that part; docs/reliability.md).
+# libFuzzer targets, each run for 30 s, all five at once (FUZZ=0 skips that part; docs/reliability.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
@@ -10,7 +10,7 @@ bash "$root/scripts/build.sh"
 ctest --test-dir "$root/build" --output-on-failure -j "$(nproc)"
 # One clang build serves both: ASan + UBSan, and libFuzzer's coverage instrumentation when fuzzing.
 sanitize_targets=(test_framework test_optimizers test_problems test_scenario test_lattice)
-fuzz_targets=(fuzz_scenario fuzz_solution fuzz_results fuzz_study)
+fuzz_targets=(fuzz_scenario fuzz_solution fuzz_results fuzz_study fuzz_commonroad)
 targets=()
 [ "${SANITIZE:-1}" != 0 ] && targets+=("${sanitize_targets[@]}")
 [ "${FUZZ:-1}" != 0 ] && targets+=("${fuzz_targets[@]}")
@@ -36,7 +36,7 @@ if [ "${FUZZ:-1}" != 0 ]; then
       { tail -40 "$corpus.log"; echo "fuzz_$1 found an input: see docs/reliability.md"; return 1; }
     tail -1 "$corpus.log"
   }
-  # All four at once: each still fuzzes for its 30 s of wall time, and CI stays under 20 minutes.
-  fuzz scenario & a=$!; fuzz solution & b=$!; fuzz results & c=$!; fuzz study & d=$!
-  wait $a; wait $b; wait $c; wait $d
+  # All five at once: each still fuzzes for its 30 s of wall time, and CI stays under 20 minutes.
+  fuzz scenario & a=$!; fuzz solution & b=$!; fuzz results & c=$!; fuzz study & d=$!; fuzz commonroad & e=$!
+  wait $a; wait $b; wait $c; wait $d; wait $e
 fi

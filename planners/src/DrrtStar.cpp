@@ -259,21 +259,19 @@ namespace junction::planners
         // and waits when it has none left.
         std::vector<std::vector<std::pair<double, std::uint32_t>>> alternatives(robotCount_);
         std::vector<bool> listed(robotCount_, false);
+        StepPairs pairs(roadmap_->conflicts(), motions.data());
         for (;;)
         {
-            std::size_t loser = robotCount_;
-            for (std::size_t i = 0; i < robotCount_ && loser == robotCount_; ++i)
-                for (std::size_t j = i + 1; j < robotCount_; ++j)
-                {
-                    if (!roadmap_->conflict(i, motions[i], j, motions[j]))
-                        continue;
-                    const bool iMoves = to[i] != from[i];
-                    const bool jMoves = to[j] != from[j];
-                    if (!iMoves && !jMoves)
-                        return false; // two robots standing still cannot be separated by waiting
-                    loser = !jMoves ? i : !iMoves ? j : (priority_[i] < priority_[j] ? i : j);
-                    break;
-                }
+            // The first conflicting pair in (i, j) order (StepPairs: the broad phase's pairs only).
+            std::size_t loser = robotCount_, i, j;
+            if (pairs.firstConflict(i, j))
+            {
+                const bool iMoves = to[i] != from[i];
+                const bool jMoves = to[j] != from[j];
+                if (!iMoves && !jMoves)
+                    return false; // two robots standing still cannot be separated by waiting
+                loser = !jMoves ? i : !iMoves ? j : (priority_[i] < priority_[j] ? i : j);
+            }
             if (loser == robotCount_)
                 break;
             const RobotGraph &rg = graph(loser);
@@ -299,6 +297,7 @@ namespace junction::planners
                 to[loser] = u;
                 motions[loser] = roadmap_->waitMotion(loser, u);
             }
+            pairs.changed(loser);
         }
         for (std::size_t i = 0; i < robotCount_; ++i)
             if (to[i] != from[i])

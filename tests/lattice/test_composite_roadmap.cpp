@@ -62,7 +62,8 @@ TEST_CASE("composite roadmap: per-robot graphs, motions, steps and their conflic
     roadmap.stepCost(from, to, motions);
     const bool free = roadmap.stepFree(motions);
     CHECK(free == !roadmap.conflict(0, motions[0], 1, motions[1]));
-    CHECK(roadmap.conflictStats().queries == 2);
+    // stepFree asks only the pairs the broad phase leaves; conflict() always asks.
+    CHECK(roadmap.conflictStats().queries + roadmap.conflictStats().pairsSkipped == 2);
     roadmap.setMaxStep(0.05);
     CHECK(roadmap.maxStep() == 0.05);
     CHECK(roadmap.conflictStats().queries == 0);

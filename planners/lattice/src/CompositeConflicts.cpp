@@ -4,12 +4,20 @@
 
 #include <algorithm>
 #include <bit>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 namespace junction::planners
 {
+    namespace
+    {
+        // Boxes must be this far apart (metres) to be told apart: far above the rounding of
+        // closestCentreOffset at map scale, so "apart" here always means centresStayApart too.
+        constexpr double boxMargin = 1e-6;
+    } // namespace
+
     CompositeConflicts::CompositeConflicts(std::vector<RobotMotionTable> robots, double maxStep)
       : robots_(std::move(robots))
       , maxStep_(maxStep)
@@ -29,6 +37,168 @@ namespace junction::planners
                                 std::to_string(motions) + " roadmap motions each do not fit the 63-bit cache key");
         keys_.assign(1024, 0);
         values_.assign(1024, 0);
+        boxes_.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double r = robots_[i].reach;
+            boxes_[i].reserve(robots_[i].motions.size());
+            for (const FootprintMotion &m : robots_[i].motions)
+                boxes_[i].push_back({std::min(m.from.x, m.to.x) - r, std::min(m.from.y, m.to.y) - r,
+                                     std::max(m.from.x, m.to.x) + r, std::max(m.from.y, m.to.y) + r});
+        }
+        // The grid covers every box; a cell is as large as the largest box.
+        double loX = std::numeric_limits<double>::infinity(), loY = loX, hiX = -loX, hiY = -loX, size = 0.0;
+        for (const auto &robot : boxes_)
+            for (const SweptBox &box : robot)
+            {
+                loX = std::min(loX, box.loX);
+                loY = std::min(loY, box.loY);
+                hiX = std::max(hiX, box.hiX);
+                hiY = std::max(hiY, box.hiY);
+                size = std::max({size, box.hiX - box.loX, box.hiY - box.loY});
+            }
+        if (size > 0.0)
+        {
+            gridX_ = loX;
+            gridY_ = loY;
+            cell_ = size;
+            // At most 2^20 cells: a map far larger than its robots' boxes gets coarser cells.
+            while ((hiX - loX) / cell_ * (hiY - loY) / cell_ > double(1 << 20))
+                cell_ *= 2.0;
+            columns_ = static_cast<std::size_t>((hiX - loX) / cell_) + 1;
+            rows_ = static_cast<std::size_t>((hiY - loY) / cell_) + 1;
+        }
+    }
+
+    bool CompositeConflicts::apart(const SweptBox &a, const SweptBox &b)
+    {
+        // Centre i stays in [lo + r_i, hi - r_i] on each axis over its motion (linear in t), so
+        // boxes apart by more than the margin keep the centres more than r_i + r_j apart.
+        return b.loX - a.hiX > boxMargin || a.loX - b.hiX > boxMargin || b.loY - a.hiY > boxMargin ||
+               a.loY - b.hiY > boxMargin;
+    }
+
+    void CompositeConflicts::candidatePairs(const std::uint32_t *motions, std::vector<RobotPair> &pairs)
+    {
+        pairs.clear();
+        const std::size_t n = robots_.size();
+        auto box = [&](std::size_t r) -> const SweptBox & { return boxes_[r][motions[r]]; };
+        auto column = [&](double x)
+        { return std::min(columns_ - 1, static_cast<std::size_t>(std::max(0.0, x - gridX_) / cell_)); };
+        auto row = [&](double y)
+        { return std::min(rows_ - 1, static_cast<std::size_t>(std::max(0.0, y - gridY_) / cell_)); };
+        // Cell ranges of the boxes grown by the margin: boxes that apart() does not tell apart then
+        // share a cell, the one at the larger of their low columns and rows among them.
+        cellRange_.resize(n);
+        for (std::size_t r = 0; r < n; ++r)
+        {
+            const SweptBox &b = box(r);
+            cellRange_[r] = {column(b.loX - boxMargin), row(b.loY - boxMargin), column(b.hiX + boxMargin),
+                             row(b.hiY + boxMargin)};
+        }
+        auto forCells = [&](std::size_t r, auto visit)
+        {
+            const CellRange &c = cellRange_[r];
+            for (std::size_t cy = c.loY; cy <= c.hiY; ++cy)
+                for (std::size_t cx = c.loX; cx <= c.hiX; ++cx)
+                    visit(cy * columns_ + cx);
+        };
+        // Robots of each cell, as CSR (counted, then filled).
+        cellStart_.assign(columns_ * rows_ + 1, 0);
+        for (std::size_t r = 0; r < n; ++r)
+            forCells(r, [&](std::size_t c) { ++cellStart_[c + 1]; });
+        for (std::size_t c = 1; c < cellStart_.size(); ++c)
+            cellStart_[c] += cellStart_[c - 1];
+        cellRobots_.resize(cellStart_.back());
+        robotPairs_.assign(cellStart_.begin(), cellStart_.end() - 1); // fill positions
+        for (std::size_t r = 0; r < n; ++r)
+            forCells(r, [&](std::size_t c) { cellRobots_[robotPairs_[c]++] = static_cast<std::uint32_t>(r); });
+        // Each robot's partners j > i; a pair that shares several cells counts in the one holding the
+        // low corner of the boxes' intersection.
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const SweptBox &bi = box(i);
+            robotPairs_.clear();
+            const CellRange &ci = cellRange_[i];
+            forCells(i,
+                     [&](std::size_t c)
+                     {
+                         for (std::uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k)
+                         {
+                             const std::uint32_t j = cellRobots_[k];
+                             if (j <= i || apart(bi, box(j)))
+                                 continue;
+                             const CellRange &cj = cellRange_[j];
+                             if (std::max(ci.loY, cj.loY) * columns_ + std::max(ci.loX, cj.loX) == c)
+                                 robotPairs_.push_back(j);
+                         }
+                     });
+            std::sort(robotPairs_.begin(), robotPairs_.end());
+            for (const std::uint32_t j : robotPairs_)
+                pairs.push_back((RobotPair(i) << 32) | j);
+        }
+        stats_.pairsSkipped += n * (n - 1) / 2 - pairs.size();
+    }
+
+    void CompositeConflicts::pairsOf(std::size_t r, const std::uint32_t *motions, std::vector<RobotPair> &pairs)
+    {
+        const SweptBox &br = boxes_[r][motions[r]];
+        for (std::size_t s = 0; s < robots_.size(); ++s)
+            if (s != r && !apart(br, boxes_[s][motions[s]]))
+                pairs.push_back(s < r ? (RobotPair(s) << 32) | r : (RobotPair(r) << 32) | s);
+    }
+
+    StepPairs::StepPairs(CompositeConflicts &conflicts, const std::uint32_t *motions)
+      : conflicts_(conflicts)
+      , motions_(motions)
+    {
+        conflicts_.candidatePairs(motions_, pairs_);
+        free_.assign(pairs_.size(), 0);
+    }
+
+    bool StepPairs::firstConflict(std::size_t &i, std::size_t &j)
+    {
+        for (std::size_t k = 0; k < pairs_.size(); ++k)
+        {
+            if (free_[k])
+                continue;
+            const std::size_t a = CompositeConflicts::first(pairs_[k]), b = CompositeConflicts::second(pairs_[k]);
+            if (conflicts_.conflict(a, motions_[a], b, motions_[b]))
+            {
+                i = a;
+                j = b;
+                return true;
+            }
+            free_[k] = 1;
+        }
+        return false;
+    }
+
+    void StepPairs::changed(std::size_t r)
+    {
+        // Drop r's pairs, then merge its new ones in (pairsOf gives them in order).
+        fresh_.clear();
+        conflicts_.pairsOf(r, motions_, fresh_);
+        merged_.clear();
+        mergedFree_.clear();
+        std::size_t f = 0;
+        for (std::size_t k = 0; k <= pairs_.size(); ++k)
+        {
+            const bool end = k == pairs_.size();
+            while (f < fresh_.size() && (end || fresh_[f] < pairs_[k]))
+            {
+                merged_.push_back(fresh_[f++]);
+                mergedFree_.push_back(0);
+            }
+            if (end)
+                break;
+            if (CompositeConflicts::first(pairs_[k]) == r || CompositeConflicts::second(pairs_[k]) == r)
+                continue;
+            merged_.push_back(pairs_[k]);
+            mergedFree_.push_back(free_[k]);
+        }
+        pairs_.swap(merged_);
+        free_.swap(mergedFree_);
     }
 
     std::uint64_t CompositeConflicts::key(std::size_t i, std::uint32_t a, std::size_t j, std::uint32_t b) const
@@ -82,7 +252,7 @@ namespace junction::planners
         const RobotMotionTable &rj = robots_[j];
         const FootprintMotion &ma = ri.motions[a];
         const FootprintMotion &mb = rj.motions[b];
-        if (centresStayApart(ma, mb, ri.reach + rj.reach))
+        if (apart(boxes_[i][a], boxes_[j][b]) || centresStayApart(ma, mb, ri.reach + rj.reach))
         {
             ++stats_.broadRejects;
             return false;

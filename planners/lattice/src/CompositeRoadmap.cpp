@@ -142,11 +142,13 @@ namespace junction::planners
     bool CompositeRoadmap::stepFree(const std::vector<std::uint32_t> &motions)
     {
         CompositeConflicts &c = conflicts();
-        const std::size_t n = graphs_.size();
-        for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t j = i + 1; j < n; ++j)
-                if (c.conflict(i, motions[i], j, motions[j]))
-                    return false;
+        c.candidatePairs(motions.data(), pairs_);
+        for (const CompositeConflicts::RobotPair p : pairs_)
+        {
+            const std::size_t i = CompositeConflicts::first(p), j = CompositeConflicts::second(p);
+            if (c.conflict(i, motions[i], j, motions[j]))
+                return false;
+        }
         return true;
     }
 

@@ -213,6 +213,7 @@ namespace junction::planners
         std::vector<std::vector<std::uint32_t>> mustPrecede_;           // [j]: robots that must pass j's goal first
         std::vector<std::uint32_t> motions_;                            // scratch
         std::vector<std::pair<double, std::uint32_t>> candidates_;      // scratch
+        std::vector<CompositeConflicts::RobotPair> pairs_;              // scratch of resolveConflicts
         unsigned int firstSolutionIteration_ = 0;
         double firstSolutionCost_ = 0.0;
         int goalNode_ = -1;

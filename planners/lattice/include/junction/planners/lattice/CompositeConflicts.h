@@ -1,6 +1,7 @@
 #pragma once
 // Robot-robot checks of composite steps for dRRT*: pairs of roadmap motions under synchronized
-// interpolation, with an exact broad phase in front of the conservative test, cached.
+// interpolation, with exact broad phases in front of the conservative test (sweep and prune over the
+// robots of a step, then closest approach per pair), cached.
 
 #include "junction/planners/scenario/FootprintSweep.h"
 
@@ -16,6 +17,8 @@ namespace junction::planners
         std::vector<FootprintMotion> motions;
     };
 
+    class CompositeConflicts;
+
     /** Pairwise conflicts of robot motions for one set of roadmaps. Both robots of a pair are at the
         same fraction t of their motions at every instant, so whether two motions conflict depends
         on the two motions alone: answers are cached by (robot i, motion a, robot j, motion b) and
@@ -28,8 +31,9 @@ namespace junction::planners
     public:
         struct Stats
         {
-            std::uint64_t queries = 0;
-            std::uint64_t broadRejects = 0;
+            std::uint64_t queries = 0;      // calls of conflict()
+            std::uint64_t pairsSkipped = 0; // left out by candidatePairs (never queried)
+            std::uint64_t broadRejects = 0; // queries answered by boxes or discs apart
             std::uint64_t cacheHits = 0;
             std::uint64_t narrowChecks = 0;
         };
@@ -49,18 +53,58 @@ namespace junction::planners
         /** True when robot i doing motion a and robot j doing motion b may collide (i != j). */
         bool conflict(std::size_t i, std::uint32_t a, std::size_t j, std::uint32_t b);
 
+        /** A robot pair i < j, packed as (i << 32) | j so that pairs sort lexicographically. */
+        using RobotPair = std::uint64_t;
+        static std::size_t first(RobotPair p)
+        {
+            return static_cast<std::size_t>(p >> 32);
+        }
+        static std::size_t second(RobotPair p)
+        {
+            return static_cast<std::size_t>(p & 0xffffffffULL);
+        }
+        /** The robot pairs of one composite step (robot i doing motions[i]) that may conflict, in
+            lexicographic order. Broad phase: a uniform grid over the boxes each robot's disc sweeps
+            (cells as large as the largest box, so a box covers at most four); a pair sharing a cell
+            is kept unless its boxes are apart. Every pair left out has boxes more than a rounding
+            margin apart, so its centres stay apart and conflict() would answer false without a
+            narrow check: checking the pairs returned in this order asks the same narrow checks as
+            all N(N-1)/2 pairs in order. O(N + cells + pairs log pairs/N). */
+        void candidatePairs(const std::uint32_t *motions, std::vector<RobotPair> &pairs);
+        /** The pairs of robot r against every other robot whose box is not apart from r's, appended
+            in lexicographic order (O(N)). */
+        void pairsOf(std::size_t r, const std::uint32_t *motions, std::vector<RobotPair> &pairs);
+
         const Stats &stats() const
         {
             return stats_;
         }
 
     private:
+        /** Axis-aligned box of the disc of radius reach around the centre over a motion. */
+        struct SweptBox
+        {
+            double loX, loY, hiX, hiY;
+        };
+        static bool apart(const SweptBox &a, const SweptBox &b);
+
         std::uint64_t key(std::size_t i, std::uint32_t a, std::size_t j, std::uint32_t b) const;
         /** Open addressing with linear probing; a slot holds key + 1 (0 marks it empty). */
         int lookup(std::uint64_t key) const;
         void store(std::uint64_t key, bool value);
 
         std::vector<RobotMotionTable> robots_;
+        std::vector<std::vector<SweptBox>> boxes_; // by robot, motion
+        // The grid of candidatePairs: origin, cell size, cells per row and column, and per call the
+        // robots of each cell (CSR) and each robot's pairs before sorting.
+        double gridX_ = 0.0, gridY_ = 0.0, cell_ = 1.0;
+        std::size_t columns_ = 1, rows_ = 1;
+        struct CellRange
+        {
+            std::size_t loX, loY, hiX, hiY;
+        };
+        std::vector<CellRange> cellRange_;
+        std::vector<std::uint32_t> cellStart_, cellRobots_, robotPairs_;
         double maxStep_;
         int motionBits_ = 0; // width of a motion id in the cache key
         std::vector<std::uint64_t> keys_;
@@ -69,4 +113,25 @@ namespace junction::planners
         Stats stats_;
     };
 
+    /** The candidate pairs of one composite step while its robots' motions change one robot at a time
+        (dRRT*'s conflict resolution): firstConflict() is the first conflicting pair in (i, j) order,
+        as a scan over all pairs would find it; changed(r) refreshes robot r's pairs after its motion
+        changed. A pair found free stays known free until one of its robots changes (the answer
+        depends on the two motions alone), so a rescan only asks the pairs still open. */
+    class StepPairs
+    {
+    public:
+        /** motions: one per robot, kept by pointer; change an entry, then call changed(). */
+        StepPairs(CompositeConflicts &conflicts, const std::uint32_t *motions);
+
+        /** The first conflicting pair, or false when the step is free. */
+        bool firstConflict(std::size_t &i, std::size_t &j);
+        void changed(std::size_t r);
+
+    private:
+        CompositeConflicts &conflicts_;
+        const std::uint32_t *motions_;
+        std::vector<CompositeConflicts::RobotPair> pairs_, fresh_, merged_;
+        std::vector<std::uint8_t> free_, mergedFree_;
+    };
 } // namespace junction::planners

@@ -91,7 +91,7 @@ namespace junction::planners
         {
             return conflicts().conflict(i, a, j, b);
         }
-        /** True when no two robots' motions of a step conflict. */
+        /** True when no two robots' motions of a step conflict (the candidate pairs only, in order). */
         bool stepFree(const std::vector<std::uint32_t> &motions);
 
         double maxStep() const
@@ -112,5 +112,6 @@ namespace junction::planners
         double maxStep_;
         Objective objective_;
         std::unique_ptr<CompositeConflicts> conflicts_;
+        std::vector<CompositeConflicts::RobotPair> pairs_; // stepFree's buffer
     };
 } // namespace junction::planners

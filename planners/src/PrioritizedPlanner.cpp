@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -24,7 +25,79 @@ namespace junction::planners
         double length = 3.2;
         double width = 0.8;
         std::size_t robot = 0;
+        /** Broad phase: per time bucket [b w, (b + 1) w) the box of the centre over it, grown by the
+            half diagonal; the last box holds from the arrival on (the robot stands at its goal). */
+        struct Box
+        {
+            double loX, loY, hiX, hiY;
+        };
+        std::vector<Box> buckets;
+        double bucket = 1.0;
+
+        Reservation(RobotTrajectory t, double l, double w, std::size_t r, double bucketWidth);
+        /** True when the footprint doing `motion` over [t0, t1] stays more than a rounding margin
+            away from this robot's boxes: every piece collides() would check then has its bounding
+            circles apart, so motionsMayCollide answers false for each (exact: skips no collision). */
+        bool apartOver(const FootprintMotion &motion, double t0, double t1) const;
     };
+
+    namespace
+    {
+        constexpr double boxMargin = 1e-6; // metres, far above the rounding of the centre distances
+    }
+
+    PrioritizedPlanner::Reservation::Reservation(RobotTrajectory t, double l, double w, std::size_t r,
+                                                 double bucketWidth)
+      : trajectory(std::move(t))
+      , length(l)
+      , width(w)
+      , robot(r)
+      , bucket(bucketWidth)
+    {
+        const auto &p = trajectory.waypoints;
+        const double reach = halfDiagonal(length, width);
+        auto index = [&](double time) { return static_cast<std::size_t>(std::max(0.0, time) / bucket); };
+        buckets.assign(index(p.back().t) + 1,
+                       {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
+        // Each segment's box in every bucket it spans (the robot moves linearly along it); before the
+        // first waypoint the robot stands at it.
+        auto add = [&](const Pose &a, const Pose &b, double from, double to)
+        {
+            for (std::size_t k = index(from), last = index(to); k <= last; ++k)
+            {
+                Box &box = buckets[k];
+                box.loX = std::min({box.loX, a.x - reach, b.x - reach});
+                box.loY = std::min({box.loY, a.y - reach, b.y - reach});
+                box.hiX = std::max({box.hiX, a.x + reach, b.x + reach});
+                box.hiY = std::max({box.hiY, a.y + reach, b.y + reach});
+            }
+        };
+        add(p.front().pose, p.front().pose, 0.0, p.front().t);
+        for (std::size_t k = 1; k < p.size(); ++k)
+            add(p[k - 1].pose, p[k].pose, p[k - 1].t, p[k].t);
+        add(p.back().pose, p.back().pose, p.back().t, p.back().t);
+    }
+
+    bool PrioritizedPlanner::Reservation::apartOver(const FootprintMotion &motion, double t0, double t1) const
+    {
+        const double reach = halfDiagonal(motion.length, motion.width);
+        const double loX = std::min(motion.from.x, motion.to.x) - reach,
+                     hiX = std::max(motion.from.x, motion.to.x) + reach;
+        const double loY = std::min(motion.from.y, motion.to.y) - reach,
+                     hiY = std::max(motion.from.y, motion.to.y) + reach;
+        const std::size_t last = buckets.size() - 1;
+        for (std::size_t k = std::min(last, static_cast<std::size_t>(std::max(0.0, t0) / bucket)),
+                         end = std::min(last, static_cast<std::size_t>(std::max(0.0, t1) / bucket));
+             k <= end; ++k)
+        {
+            const Box &b = buckets[k];
+            if (!(b.loX - hiX > boxMargin || loX - b.hiX > boxMargin || b.loY - hiY > boxMargin ||
+                  loY - b.hiY > boxMargin))
+                return false;
+        }
+        return true;
+    }
 
     namespace
     {
@@ -146,6 +219,8 @@ namespace junction::planners
     bool PrioritizedPlanner::collides(const FootprintMotion &motion, double t0, double t1,
                                       const Reservation &other) const
     {
+        if (other.apartOver(motion, t0, t1))
+            return false;
         const auto &w = other.trajectory.waypoints;
         const double span = t1 - t0;
         auto next = std::upper_bound(w.begin(), w.end(), t0, [](double t, const Waypoint &p) { return t < p.t; });
@@ -190,12 +265,14 @@ namespace junction::planners
         }
 
         // Dynamic reservations: the robots planned before; static ones: the starts of those after.
+        // Their broad phase buckets time by 8 steps (a few edges of a robot).
+        const double bucketWidth = 8.0 * timeStep_;
         std::vector<Reservation> moving, standing;
         double lastArrival = 0.0;
         for (std::size_t j : before)
         {
             const RobotSpec &o = scenario_.robots[j];
-            moving.push_back({trajectories_[j], o.length, o.width, j});
+            moving.emplace_back(trajectories_[j], o.length, o.width, j, bucketWidth);
             lastArrival = std::max(lastArrival, trajectories_[j].arrival());
         }
         for (std::size_t j : after)
@@ -204,7 +281,7 @@ namespace junction::planners
             RobotTrajectory parked;
             parked.id = o.id;
             parked.waypoints = {{0.0, o.start}};
-            standing.push_back({std::move(parked), o.length, o.width, j});
+            standing.emplace_back(std::move(parked), o.length, o.width, j, bucketWidth);
         }
 
         // The goal must be free for good from the arrival on: after the last moment a robot before

@@ -1,7 +1,7 @@
 #pragma once
 // Robot-robot checks of composite steps for dRRT*: pairs of roadmap motions under synchronized
-// interpolation, with exact broad phases in front of the conservative test (sweep and prune over the
-// robots of a step, then closest approach per pair), cached.
+// interpolation, with exact broad phases in front of the conservative test (a uniform grid over the
+// robots of a step, then boxes and closest approach per pair), cached.
 
 #include "junction/planners/scenario/FootprintSweep.h"
 
@@ -17,14 +17,12 @@ namespace junction::planners
         std::vector<FootprintMotion> motions;
     };
 
-    class CompositeConflicts;
-
     /** Pairwise conflicts of robot motions for one set of roadmaps. Both robots of a pair are at the
         same fraction t of their motions at every instant, so whether two motions conflict depends
         on the two motions alone: answers are cached by (robot i, motion a, robot j, motion b) and
-        hold across steps and iterations. Broad phase (exact): the footprints lie in discs of their
-        half diagonals whose centres move linearly in t; when the closest approach of the two discs
-        over t in [0, 1] leaves them apart, there is no conflict and no cache entry. Otherwise
+        hold across steps and iterations. Broad phase (exact): boxes of the swept discs apart, or
+        else the footprints' discs of their half diagonals, whose centres move linearly in t, apart
+        at their closest approach over t in [0, 1]: no conflict and no cache entry. Otherwise
         motionsMayCollide (conservative, FootprintSweep.h) decides. Not thread-safe (the cache). */
     class CompositeConflicts
     {

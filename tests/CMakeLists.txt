@@ -78,6 +78,11 @@ if(Python3_Interpreter_FOUND)
                    ${CMAKE_CURRENT_SOURCE_DIR}/viewer ${PROJECT_BINARY_DIR}/viewer)
   set_tests_properties("viewer: plan.html in headless Chromium draws the trajectories' poses, fetches nothing"
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  add_test(NAME "viewer: compare and study folders side by side on one clock in headless Chromium"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_folders_test.sh $<TARGET_FILE:junction>
+                   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer ${PROJECT_BINARY_DIR}/viewer-folders)
+  set_tests_properties("viewer: compare and study folders side by side on one clock in headless Chromium"
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 # The Python module: pytest from Debian, and the optimizer conformance suite on a Python optimizer.

@@ -9,7 +9,9 @@
 #include "junction/planners/ComparisonReport.h"
 #include "junction/planners/PrioritizedPlanner.h"
 #include "junction/planners/scenario/PlanningError.h"
+#include "junction/planners/scenario/Solution.h"
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -21,6 +23,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 namespace junction::planners
 {
@@ -86,7 +89,7 @@ namespace junction::planners
             of an earlier cell (samplers, caches, RNGs) reaches it. */
         RunRecord runCell(const Scenario &scenario, const std::string &spec, RunRecord r,
                           const ComparisonSettings &settings, const PlannerRegistry &registry,
-                          const Registry<Optimizer> *optimizers)
+                          const Registry<Optimizer> *optimizers, std::vector<RobotTrajectory> &plan)
         {
             seedOmpl(r.omplSeed);
             CentralizedProblem problem(scenario, settings.problem);
@@ -108,6 +111,7 @@ namespace junction::planners
                         r.note = check.reason;
                         if (validated)
                         {
+                            plan = check.trajectories;
                             run["sum path length REAL"] = text(check.sumLength);
                             run["makespan REAL"] = text(check.makespan);
                             run["flowtime REAL"] = text(check.flowtime);
@@ -244,6 +248,22 @@ namespace junction::planners
         }
     } // namespace
 
+    std::string comparisonPlanPath(const std::string &folder, const std::string &scenario, const std::string &planner,
+                                   unsigned int run)
+    {
+        const auto safe = [](std::string name)
+        {
+            for (char &ch : name)
+                if (!std::isalnum(static_cast<unsigned char>(ch)) &&
+                    std::string_view("._+=-").find(ch) == std::string_view::npos)
+                    ch = '_';
+            return name;
+        };
+        return (std::filesystem::path(folder) / "plans" / safe(scenario) / safe(planner) /
+                ("run-" + std::to_string(run)) / "solution.json")
+            .string();
+    }
+
     std::uint32_t omplCellSeed(std::uint64_t seed, const std::string &scenario, const std::string &planner,
                                unsigned int run)
     {
@@ -357,9 +377,26 @@ namespace junction::planners
             current_ = describe(cell);
         }
         const auto started = std::chrono::steady_clock::now();
+        std::vector<RobotTrajectory> plan;
         RunRecord r = runCell(scenarios_[c.scenario], settings_.planners[c.planner], recordOf(c), settings_, planners_,
-                              optimizers_);
+                              optimizers_, plan);
         r.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        // The plan before the record: a record always has its plan (a kill in between re-runs the cell).
+        const std::string planPath = comparisonPlanPath(folder_, r.scenario, r.planner, r.run);
+        if (r.validated && !plan.empty())
+        {
+            Solution solution;
+            solution.scenario = scenarios_[c.scenario];
+            solution.feasible = true;
+            solution.cost = r.sumLength;
+            solution.robots = std::move(plan);
+            solution.seeds = {{"planner", r.seed}, {"ompl", r.omplSeed}};
+            solution.metrics = {{"time", r.time}, {"first_solution_time", r.firstSolution}};
+            solution.extra = {{"kind", "compare"}, {"planner", r.planner}, {"spec", r.spec}, {"run", r.run}};
+            writeFileAtomically(planPath, solutionToJson(solution).dump(1) + "\n");
+        }
+        else
+            std::filesystem::remove(planPath);
         return toJsonLine(r);
     }
 

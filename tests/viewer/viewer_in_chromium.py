@@ -6,6 +6,7 @@ trajectory's interpolated pose (docs/file-formats.md, an implementation of its o
 that the page made no network request and logged no console error; it writes a screenshot at each time.
 
 usage: viewer_in_chromium.py PAGE SOLUTION_JSON SCREENSHOT_DIR
+       viewer_in_chromium.py --panels PAGE COUNT SCREENSHOT_DIR   (several plans on one clock)
 Exit 0 pass, 1 fail, 77 skip (no chromium that can run here). Standard library only; Chromium is
 driven over --remote-debugging-pipe (fds 3 and 4, NUL-terminated JSON messages)."""
 
@@ -118,14 +119,37 @@ class Browser:
         self.log.close()
 
 
+def embedded_plans(page):
+    """The plans the page carries: [[{id, waypoints}, ...] per plan] from its data element."""
+    with open(page) as f:
+        html = f.read()
+    start = html.index('<script id="junction-data" type="application/json">')
+    start = html.index(">", start) + 1
+    data = json.loads(html[start:html.index("</script>", start)].replace("<\\/", "</"))
+    return [[{"id": str(r["id"]), "trajectory": r["waypoints"]} for r in plan["robots"]] for plan in data["plans"]]
+
+
 def main():
-    page, solution_path, shots = sys.argv[1:4]
+    """PAGE SOLUTION_JSON SCREENSHOT_DIR: one plan, against its solution file, lattices, screenshots.
+    --panels PAGE COUNT SCREENSHOT_DIR: a page of COUNT plans (compare or study folders), each panel
+    against the plan the page embeds at the same three times of the one clock; the draw time."""
+    panels = sys.argv[1] == "--panels"
+    if panels:
+        page, count, shots = sys.argv[2], int(sys.argv[3]), sys.argv[4]
+    else:
+        page, solution_path, shots = sys.argv[1:4]
     exe = shutil.which("chromium") or shutil.which("chromium-browser")
     if not exe:
         print("SKIP: chromium is not installed (scripts/packages.txt lists it; scripts/setup.sh installs it)")
         return SKIP
-    with open(solution_path) as f:
-        solution = json.load(f)
+    if panels:
+        plans = embedded_plans(page)
+        if len(plans) != count:
+            print(f"FAIL: the page embeds {len(plans)} plans, expected {count}")
+            return 1
+    else:
+        with open(solution_path) as f:
+            plans = [json.load(f)["robots"]]
     os.makedirs(shots, exist_ok=True)
     profile = tempfile.mkdtemp(prefix="junction-viewer-")
     browser = Browser(exe, profile, os.path.join(shots, "chromium.log"))
@@ -154,43 +178,52 @@ def main():
             return result["result"].get("value")
 
         duration = evaluate("window.junctionViewer.duration")
-        makespan = max(r["trajectory"][-1][0] for r in solution["robots"])
+        makespan = max(r["trajectory"][-1][0] for plan in plans for r in plan)
         if abs(duration - makespan) > 1e-9:
             failures.append(f"the page's duration {duration} is not the makespan {makespan}")
+        if evaluate("window.junctionViewer.plans") != len(plans):
+            failures.append(f"the page shows {evaluate('window.junctionViewer.plans')} plans, not {len(plans)}")
+        prefix = "panels" if panels else "viewer"
         for name, t in (("start", 0.0), ("middle", 0.5 * makespan), ("end", makespan)):
-            drawn = json.loads(evaluate(f"JSON.stringify((window.junctionViewer.setTime({t!r}), "
-                                        "window.junctionViewer.drawnPoses(0)))"))
-            by_id = {d["id"]: d for d in drawn}
+            evaluate(f"window.junctionViewer.setTime({t!r})")  # one clock: every panel at t
             worst = 0.0
-            for robot in solution["robots"]:
-                rid = str(robot["id"])
-                if rid not in by_id:
-                    failures.append(f"t = {t}: robot {rid} is not drawn")
-                    continue
-                x, y, theta = interpolate(robot["trajectory"], t)
-                d = by_id[rid]
-                gap = max(abs(d["x"] - x), abs(d["y"] - y), angle_gap(d["theta"], theta))
-                worst = max(worst, gap)
-                if gap > 1e-6:
-                    failures.append(f"t = {t}: robot {rid} drawn at ({d['x']}, {d['y']}, {d['theta']}), "
-                                    f"trajectory at ({x}, {y}, {theta})")
-            if len(drawn) != len(solution["robots"]):
-                failures.append(f"t = {t}: {len(drawn)} robots drawn, {len(solution['robots'])} in the solution")
+            for k, robots in enumerate(plans):
+                drawn = json.loads(evaluate(f"JSON.stringify(window.junctionViewer.drawnPoses({k}))"))
+                by_id = {d["id"]: d for d in drawn}
+                for robot in robots:
+                    rid = str(robot["id"])
+                    if rid not in by_id:
+                        failures.append(f"t = {t}: plan {k}: robot {rid} is not drawn")
+                        continue
+                    x, y, theta = interpolate(robot["trajectory"], t)
+                    d = by_id[rid]
+                    gap = max(abs(d["x"] - x), abs(d["y"] - y), angle_gap(d["theta"], theta))
+                    worst = max(worst, gap)
+                    if gap > 1e-6:
+                        failures.append(f"t = {t}: plan {k}: robot {rid} drawn at ({d['x']}, {d['y']}, "
+                                        f"{d['theta']}), trajectory at ({x}, {y}, {theta})")
+                if len(drawn) != len(robots):
+                    failures.append(f"t = {t}: plan {k}: {len(drawn)} robots drawn, {len(robots)} in the plan")
             shot = browser.send("Page.captureScreenshot", {"format": "png", "captureBeyondViewport": True},
                                 session=session)
-            path = os.path.join(shots, f"viewer-{name}.png")
+            path = os.path.join(shots, f"{prefix}-{name}.png")
             with open(path, "wb") as f:
                 f.write(base64.b64decode(shot["data"]))
-            print(f"t = {t:.6f}: {len(drawn)} robots, largest pose difference {worst:.3g}; screenshot {path}")
+            print(f"t = {t:.6f}: {len(plans)} plan(s), {sum(map(len, plans))} robots, largest pose difference "
+                  f"{worst:.3g}; screenshot {path}")
+        ms = evaluate("window.junctionViewer.drawMilliseconds(50)")
+        print(f"one draw of every panel (with layout): {ms:.2f} ms (mean of 50 at spread times)")
 
-        # Lattices on demand: built and shown when the box is ticked (one path per robot).
-        shown = evaluate("(() => { document.getElementById('lattices').click(); "
-                         "const g = document.querySelector('svg g.lattices'); "
-                         "return [getComputedStyle(g).display, g.querySelectorAll('path').length]; })()")
-        if shown != ["inline", len(solution["robots"])]:
-            failures.append(f"lattices after ticking the box: display, paths = {shown}")
-        else:
-            print(f"lattices: shown on demand, {shown[1]} layers")
+        # Lattices on demand: built and shown when the box is ticked (one path per robot); the pages
+        # of compare and study folders carry none.
+        if not panels:
+            shown = evaluate("(() => { document.getElementById('lattices').click(); "
+                             "const g = document.querySelector('svg g.lattices'); "
+                             "return [getComputedStyle(g).display, g.querySelectorAll('path').length]; })()")
+            if shown != ["inline", len(plans[0])]:
+                failures.append(f"lattices after ticking the box: display, paths = {shown}")
+            else:
+                print(f"lattices: shown on demand, {shown[1]} layers")
 
         # Events that arrived meanwhile: requests, console messages, exceptions.
         browser.send("Runtime.evaluate", {"expression": "1"}, session=session)

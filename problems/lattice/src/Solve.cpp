@@ -67,6 +67,26 @@ namespace junction::problems
         };
     } // namespace
 
+    Solution solutionOf(const LatticeRoadmapProblem &problem, const LatticePlan &plan, std::span<const double> x,
+                        std::map<std::string, double> metrics, nlohmann::json extra)
+    {
+        Solution solution;
+        solution.scenario = problem.planner().scenario();
+        solution.feasible = true;
+        solution.cost = plan.cost;
+        solution.x.assign(x.begin(), x.end());
+        solution.robots = plan.trajectories;
+        solution.seeds = {{"run", problem.runSeed()}, {"planner", problem.plannerSeed(x)}};
+        solution.metrics = std::move(metrics);
+        solution.extra = std::move(extra);
+        solution.extra["problem"] = problem.name();
+        const Objective &objective = problem.planner().settings().objective;
+        if (objective.timed()) // absent: the sum of lengths, as in files written before objectives
+            solution.extra["objective"] = {
+                {"name", objective.name()}, {"w", objective.weight}, {"free_flow", plan.freeFlow}};
+        return solution;
+    }
+
     SolveResult solve(LatticeRoadmapProblem &problem, const Optimizer &optimizer, const SolveSettings &settings)
     {
         problem.setRunSeed(settings.seed);
@@ -86,21 +106,9 @@ namespace junction::problems
             return out;
 
         out.plan = keeping.takeBest();
-        Solution &solution = out.solution;
-        solution.scenario = problem.planner().scenario();
-        solution.feasible = true;
-        solution.cost = out.plan.cost;
-        solution.x = out.optimization.x;
-        solution.robots = out.plan.trajectories;
-        solution.seeds = {{"run", settings.seed}, {"planner", problem.plannerSeed(out.optimization.x)}};
-        solution.metrics = out.metrics;
-        solution.extra = settings.extra;
-        solution.extra["problem"] = problem.name();
-        solution.extra["evaluations"] = out.optimization.evaluations;
-        const Objective &objective = problem.planner().settings().objective;
-        if (objective.timed()) // absent: the sum of lengths, as in files written before objectives
-            solution.extra["objective"] = {
-                {"name", objective.name()}, {"w", objective.weight}, {"free_flow", out.plan.freeFlow}};
+        out.solution = solutionOf(problem, out.plan, out.optimization.x, out.metrics, settings.extra);
+        out.solution.extra["evaluations"] = out.optimization.evaluations;
+        const Solution &solution = out.solution;
         // Every solution handed out has passed the validator, read back from its own JSON.
         out.solutionText = solutionToJson(solution).dump(1) + "\n";
         out.check = validateSolution(solutionFromJson(nlohmann::json::parse(out.solutionText), "solution.json"));

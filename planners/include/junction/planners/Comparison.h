@@ -56,6 +56,12 @@ namespace junction::planners
     std::uint32_t omplCellSeed(std::uint64_t seed, const std::string &scenario, const std::string &planner,
                                unsigned int run);
 
+    /** Where a validated run's plan is written (solution.json format, docs/file-formats.md):
+        <folder>/plans/<scenario>/<planner>/run-<run>/solution.json, every character of the two names
+        outside [A-Za-z0-9._+=-] written '_' (dRRT* -> dRRT_). `junction view` shows them. */
+    std::string comparisonPlanPath(const std::string &folder, const std::string &scenario, const std::string &planner,
+                                   unsigned int run);
+
     /** The cells of a comparison into one folder. Every function but run() is meant for the runner's
         calling thread; run() may be called on several threads, one cell at a time each. */
     class ComparisonCells
@@ -96,7 +102,8 @@ namespace junction::planners
         {
             return ready_;
         }
-        /** Runs the cell and returns its record line (toJsonLine). */
+        /** Runs the cell and returns its record line (toJsonLine); a validated run's plan is written
+            first (comparisonPlanPath), an unvalidated one's stale plan removed. */
         std::string run(std::size_t cell);
         /** The cell last started, for progress lines; empty before the first. */
         std::string current() const;

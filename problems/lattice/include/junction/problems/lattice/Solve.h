@@ -42,6 +42,13 @@ namespace junction::problems
         planners::ValidationReport check; // the validator on solutionText read back
     };
 
+    /** The solution of a solved plan of the problem at x, as solve() hands it out: the plan's
+        trajectories and cost, x, seeds `run` (the problem's run seed) and `planner`, the metrics,
+        `extra` with `problem` and, for a time objective, `objective` added. Not validated here. */
+    planners::Solution solutionOf(const LatticeRoadmapProblem &problem, const LatticePlan &plan,
+                                  std::span<const double> x, std::map<std::string, double> metrics,
+                                  nlohmann::json extra);
+
     /** Runs the optimizer on the problem with the settings' budget and seed (set as the problem's run
         seed, hence the non-const problem). Throws PlanningError
         when the solution read back from its JSON fails the validator (a bug, never a user error). */

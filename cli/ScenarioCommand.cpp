@@ -3,6 +3,7 @@
 
 #include "Commands.h"
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/PngExport.h"
 #include "junction/planners/ReferencePlanner.h"
 #include "junction/planners/scenario/Scenario.h"
 #include "junction/planners/scenario/ScenarioJson.h"
@@ -68,7 +69,8 @@ namespace junction::cli
             if (!o->svg.empty())
             {
                 planners::drawScenario(s, o->pixels).save(o->svg);
-                std::cout << "wrote " << o->svg << "\n";
+                const bool png = writePngBeside(o->svg);
+                std::cout << "wrote " << o->svg << (png ? " (and a PNG beside it)" : "") << "\n";
             }
             if (!o->json.empty())
             {

@@ -13,8 +13,6 @@ namespace junction::planners
 {
     namespace
     {
-        constexpr double kAxisMargin = 34.0; // room for the axes' labels
-
         std::vector<Vec2> pathUntil(const RobotTrajectory &t, double time)
         {
             std::vector<Vec2> points;
@@ -63,14 +61,6 @@ namespace junction::planners
             return out.str();
         }
 
-        /** The id beside a pose, on the left of its heading. */
-        void label(SvgCanvas &canvas, const RobotSpec &r, const Pose &at, const std::string &colour)
-        {
-            const double off = 0.5 * r.width + 1.2;
-            canvas.text({at.x - off * std::sin(at.theta), at.y + off * std::cos(at.theta)}, r.id,
-                        std::clamp(1.6 * canvas.scale(), 8.0, 12.0), colour);
-        }
-
         /** The document without its XML declaration, as an element placed at (x, y). */
         std::string nested(const SvgCanvas &canvas, double x, double y)
         {
@@ -105,7 +95,7 @@ namespace junction::planners
                 canvas.circle({p.x, p.y}, 2.6 / scale, {robotColour(i), "#ffffff", 0.8, 1.0, ""});
             }
         for (std::size_t i = 0; i < s.robots.size(); ++i)
-            label(canvas, s.robots[i], s.robots[i].start, robotColour(i));
+            drawRobotId(canvas, s.robots[i], s.robots[i].start, robotColour(i));
         canvas.axes();
         canvas.legend(robotLegend(s), "dots every " + number(step) + " s; makespan " + number(makespan) + " s");
         return canvas.str();
@@ -143,7 +133,7 @@ namespace junction::planners
             for (std::size_t i = 0; i < trajectories.size(); ++i)
                 drawRobot(canvas, s.robots[i], trajectories[i].poseAt(time), robotColour(i), true);
             for (std::size_t i = 0; i < trajectories.size(); ++i)
-                label(canvas, s.robots[i], trajectories[i].poseAt(time), robotColour(i));
+                drawRobotId(canvas, s.robots[i], trajectories[i].poseAt(time), robotColour(i));
             canvas.axes();
             panels.push_back(nested(canvas, double(k % columns) * panelWidth, double(k / columns) * panelHeight));
         }

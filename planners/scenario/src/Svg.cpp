@@ -1,6 +1,7 @@
 #include "junction/planners/scenario/Svg.h"
 
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/Colour.h"
 
 #include <algorithm>
 #include <cmath>
@@ -257,13 +258,20 @@ namespace junction::planners
     {
         static const char *palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
                                         "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#393b79", "#ad494a"};
-        return palette[i % std::size(palette)];
+        if (i < std::size(palette))
+            return palette[i];
+        // Beyond the palette (grids of 100 robots): hues a golden angle apart, so that neighbours in
+        // id order differ most, at three luminance levels each dark enough for text on white (WCAG
+        // contrast >= 4.5); every robot gets its own colour.
+        static constexpr double levels[] = {0.07, 0.12, 0.17};
+        return colourOfLuminance(std::fmod(static_cast<double>(i) * 137.50776405003785, 360.0), 0.85,
+                                 levels[i % std::size(levels)]);
     }
 
     void drawMap(SvgCanvas &canvas, const MapSpec &map)
     {
         canvas.polygon({{0, 0}, {map.width, 0}, {map.width, map.height}, {0, map.height}},
-                       {"#f4f4f4", "#333333", 1.5, 1.0, ""});
+                       {kMapBackground, "#333333", 1.5, 1.0, ""});
         for (const Polygon &p : map.obstacles)
             canvas.polygon(p, {"#9a9a9a", "#6a6a6a", 1.0, 1.0, ""});
     }
@@ -273,31 +281,34 @@ namespace junction::planners
         canvas.box(robot.footprint(pose), {filled ? colour : "none", colour, filled ? 0.8 : 1.4, 1.0, ""});
     }
 
+    void drawRobotId(SvgCanvas &canvas, const RobotSpec &robot, const Pose &at, const std::string &colour)
+    {
+        const double off = 0.5 * robot.width + 1.2;
+        canvas.text({at.x - off * std::sin(at.theta), at.y + off * std::cos(at.theta)}, robot.id,
+                    std::clamp(1.6 * canvas.scale(), 8.0, 12.0), legibleOn(colour, kMapBackground));
+    }
+
     SvgCanvas drawScenario(const Scenario &s, double pixels)
     {
-        const double scale = pictureScale(s.map, pixels);
-        SvgCanvas canvas(s.map.width, s.map.height, scale, 12.0, 24.0);
+        // As the plan pictures (SolutionPictures.cpp): cropped to the region the robots use, axes in
+        // metres, a legend of the ids.
+        const SvgWindow window = usedRegion(s);
+        const double scale = pictureScale(window, pixels);
+        const double w = (window.upper.x - window.lower.x) * scale, h = (window.upper.y - window.lower.y) * scale;
+        const double legend = SvgCanvas::legendWidth(s.robots.size(), h);
+        SvgCanvas canvas(window, scale, kAxisMargin, 24.0, legend);
         const std::string title = s.description.empty() ? s.name : s.name + ": " + s.description;
         // Sans-serif glyphs average about 0.55 em: shrink the title to fit the picture's width.
-        const double fit = (s.map.width * scale + 12.0) / (0.55 * static_cast<double>(title.size()));
+        const double fit = (w + legend + 2.0 * kAxisMargin) / (0.55 * static_cast<double>(title.size()));
         canvas.title(title, std::clamp(fit, 7.0, 13.0));
         drawMap(canvas, s.map);
         for (std::size_t i = 0; i < s.robots.size(); ++i)
             canvas.polyline(s.robots[i].reference, {"none", robotColour(i), 1.2, 0.8, "4 3"});
+        drawStartsAndGoals(canvas, s);
         for (std::size_t i = 0; i < s.robots.size(); ++i)
-        {
-            const RobotSpec &r = s.robots[i];
-            drawRobot(canvas, r, r.goal, robotColour(i), false);
-            drawRobot(canvas, r, r.start, robotColour(i), true);
-        }
-        for (std::size_t i = 0; i < s.robots.size(); ++i)
-        {
-            const RobotSpec &r = s.robots[i];
-            // The id beside the start, on the left of its heading.
-            const double off = 0.5 * r.width + 1.2;
-            canvas.text({r.start.x - off * std::sin(r.start.theta), r.start.y + off * std::cos(r.start.theta)}, r.id,
-                        std::clamp(1.6 * scale, 6.0, 11.0), robotColour(i));
-        }
+            drawRobotId(canvas, s.robots[i], s.robots[i].start, robotColour(i));
+        canvas.axes();
+        canvas.legend(robotLegend(s));
         return canvas;
     }
 

@@ -1,8 +1,10 @@
 #include "junction/planners/scenario/Viewer.h"
 
 #include "ViewerTemplate.h" // generated from viewer/plan.html
+#include "junction/framework/Colour.h"
 #include "junction/planners/scenario/PlanningError.h"
 #include "junction/planners/scenario/ScenarioJson.h"
+#include "junction/planners/scenario/Svg.h"
 
 #include <cmath>
 
@@ -22,6 +24,15 @@ namespace junction::planners
                     out += '\\';
             }
             return out;
+        }
+
+        /** The robot's index in the scenario (its colour in the pictures), else past the last. */
+        std::size_t indexOf(const Scenario &scenario, const nlohmann::json &id)
+        {
+            for (std::size_t i = 0; i < scenario.robots.size(); ++i)
+                if (id.is_string() && scenario.robots[i].id == id.get<std::string>())
+                    return i;
+            return scenario.robots.size();
         }
 
         nlohmann::ordered_json finiteOrNull(double v)
@@ -62,8 +73,13 @@ namespace junction::planners
             const nlohmann::json solution = solutionToJson(p.solution);
             nlohmann::json robots = nlohmann::json::array();
             for (const nlohmann::json &r : solution["robots"])
-                robots.push_back(
-                    {{"id", r["id"]}, {"length", r["length"]}, {"width", r["width"]}, {"waypoints", r["trajectory"]}});
+                robots.push_back({{"id", r["id"]},
+                                  {"length", r["length"]},
+                                  {"width", r["width"]},
+                                  {"waypoints", r["trajectory"]},
+                                  {"colour", robotColour(indexOf(p.solution.scenario, r["id"]))},
+                                  // the id's text: darkened for the white halo it is drawn on
+                                  {"ink", legibleOn(robotColour(indexOf(p.solution.scenario, r["id"])), "#ffffff")}});
             nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
             for (const auto &[key, value] : p.solution.metrics)
                 metrics[key] = finiteOrNull(value);

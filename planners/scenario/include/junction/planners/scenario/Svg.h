@@ -77,8 +77,18 @@ namespace junction::planners
         std::vector<std::string> overlay_;  // title, axes, legend
     };
 
-    /** Colour of robot i: 12 distinct colours, then cycling. */
+    /** Pixels of margin around a cropped picture with axes: room for their labels. */
+    constexpr double kAxisMargin = 34.0;
+
+    /** Colour of robot i: a 12-colour palette, then generated ones (each robot its own, legible on white). */
     std::string robotColour(std::size_t i);
+
+    /** The map's ground, under the robots and their ids. */
+    inline const std::string kMapBackground = "#f4f4f4";
+
+    /** The robot's id beside a pose, on the left of its heading, in the colour darkened for text
+        on the map (legibleOn). */
+    void drawRobotId(SvgCanvas &canvas, const RobotSpec &robot, const Pose &at, const std::string &colour);
 
     /** Map background, border and obstacles. */
     void drawMap(SvgCanvas &canvas, const MapSpec &map);
@@ -103,7 +113,8 @@ namespace junction::planners
     void drawStartsAndGoals(SvgCanvas &canvas, const Scenario &scenario);
 
     /** Picture of a scenario: map, dashed reference paths, starts filled, goals outlined, robot ids at
-        the starts; about `pixels` wide or high, whichever is larger. */
+        the starts; cropped to usedRegion with axes in metres and a legend of the ids; the region
+        about `pixels` wide or high, whichever is larger. */
     SvgCanvas drawScenario(const Scenario &scenario, double pixels = 600.0);
 
     /** Escapes &, <, >, " and ' for SVG text and attributes. */

@@ -83,6 +83,12 @@ if(Python3_Interpreter_FOUND)
                    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer ${PROJECT_BINARY_DIR}/viewer-folders)
   set_tests_properties("viewer: compare and study folders side by side on one clock in headless Chromium"
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # Legible pictures: the WCAG contrast of every text of every kind of picture and chart.
+  add_test(NAME "pictures: every text of the pictures and charts has a WCAG contrast of at least 4.5"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/contrast_test.sh $<TARGET_FILE:junction>
+                   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer ${PROJECT_BINARY_DIR}/contrast)
+  set_tests_properties("pictures: every text of the pictures and charts has a WCAG contrast of at least 4.5"
+                       PROPERTIES TIMEOUT 120)
 endif()
 
 # The Python module: pytest from Debian, and the optimizer conformance suite on a Python optimizer.

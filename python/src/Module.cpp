@@ -20,6 +20,7 @@
 #include "junction/problems/lattice/OptimizerPlanner.h"
 #include "junction/problems/lattice/Solve.h"
 
+#include <optional>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -400,8 +401,23 @@ PYBIND11_MODULE(junction, m)
     m.def(
         "create_planner", [](const std::string &spec) { return context().planners.create(spec); }, py::arg("spec"));
     m.def(
-        "load_scenario", [](const std::string &name) { return scenarioOf(py::str(name)); }, py::arg("name_or_path"),
-        "a built-in scenario name or a scenario file (YAML or JSON)");
+        "load_scenario",
+        [](const py::object &name, std::optional<unsigned> robots, std::optional<std::uint64_t> seed)
+        {
+            // A CommonRoad file's robots and seed as the CLI takes them: FILE.xml?robots=N&seed=S.
+            std::string text = py::str(name);
+            std::string query;
+            if (robots)
+                query += "robots=" + std::to_string(*robots);
+            if (seed)
+                query += (query.empty() ? "" : "&") + std::string("seed=") + std::to_string(*seed);
+            if (!query.empty())
+                text += (text.find('?') == std::string::npos ? "?" : "&") + query;
+            return scenarioOf(py::str(text));
+        },
+        py::arg("name_or_path"), py::arg("robots") = py::none(), py::arg("seed") = py::none(),
+        "a built-in scenario name, a scenario file (YAML or JSON) or a CommonRoad file (FILE.xml?robots=N&seed=S, "
+        "or robots= and seed= given here); a str or a pathlib.Path");
     m.def(
         "lattice_problem",
         [](const py::object &scenario, const std::string &problem) -> std::shared_ptr<Problem>

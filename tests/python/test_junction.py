@@ -175,3 +175,21 @@ def test_a_study_with_python_components_and_its_records(tmp_path):
     assert len(records) == 8
     assert {r["optimizer"] for r in records} == {"rades", "PyDE"}
     assert all(r["evaluations"] <= 100 for r in records)
+
+
+COMMONROAD = "/work/shared/commonroad/ZAM_Intersection-1_1_T-1.xml"
+
+
+@pytest.mark.skipif(not __import__("os").path.exists(COMMONROAD),
+                    reason=f"no CommonRoad data at {COMMONROAD} (the shared data set of docs/scenarios.md)")
+def test_a_commonroad_scenario_loads_as_the_cli_reads_it():
+    import pathlib
+    query = junction.load_scenario(COMMONROAD + "?robots=3&seed=2")
+    keywords = junction.load_scenario(pathlib.Path(COMMONROAD), robots=3, seed=2)
+    assert len(query.robots) == 3
+    assert query.to_json() == keywords.to_json()
+    assert junction.load_scenario(COMMONROAD, robots=3, seed=5).to_json() != query.to_json()
+    result = junction.solve(query, optimizer="rades", fes=10, seed=1)
+    assert result.feasible and result.cost > 0 and len(result.trajectories) == 3
+    with pytest.raises((ValueError, RuntimeError), match="at least one robot"):
+        junction.load_scenario(COMMONROAD, robots=0)

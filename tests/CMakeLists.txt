@@ -117,6 +117,8 @@ if(JUNCTION_BUILD_EXAMPLES)
            COMMAND example_solve paper-3 20 ${example_out}/solution.json)
   add_test(NAME "examples: compare (C++) benchmarks dRRT*, PP and RRTConnect with ompl::tools::Benchmark"
            COMMAND example_compare paper-3 0.5 1 ${example_out}/compare.log)
+  add_test(NAME "examples: compare (C++) with OMPL's PathSimplifier on (it used to segfault)"
+           COMMAND example_compare paper-3 0.5 1 ${example_out}/compare-simplified.log simplify)
   add_test(NAME "examples: custom-problem (C++) registers a problem and solves it"
            COMMAND example_custom_problem 2000)
   if(TARGET junction_python)

@@ -1,7 +1,8 @@
 // examples/compare: an ompl::tools::Benchmark of Junction's planners (dRRT* on the default lattices,
 // prioritized planning PP) beside OMPL's RRTConnect on the composite problem of a scenario; writes
 // OMPL's benchmark log, which ompl_benchmark_statistics.py reads (docs/examples.md).
-//   compare [SCENARIO [SECONDS [RUNS [LOG]]]]      e.g. compare paper-3 1 2 compare.log
+//   compare [SCENARIO [SECONDS [RUNS [LOG [simplify]]]]]   e.g. compare paper-3 1 2 compare.log
+// With `simplify`, OMPL's PathSimplifier shortens every path before it is checked.
 
 #include "junction/framework/Registry.h"
 #include "junction/optimizers/Builtins.h"
@@ -21,6 +22,7 @@ int main(int argc, char **argv)
     const double seconds = argc > 2 ? std::stod(argv[2]) : 1.0;
     const unsigned runs = argc > 3 ? unsigned(std::stoul(argv[3])) : 2;
     const std::string log = argc > 4 ? argv[4] : "compare.log";
+    const bool simplify = argc > 5 && std::string(argv[5]) == "simplify";
     try
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -51,8 +53,9 @@ int main(int argc, char **argv)
                     std::cout << " (rejected: " << check.reason << ")";
                 std::cout << "\n";
             });
-        // Raw paths, as junction compare reports them (no PathSimplifier: it would shortcut the lattice paths).
-        benchmark.benchmark(ompl::tools::Benchmark::Request(seconds, 4096.0, runs, 0.05, false, false, false));
+        // Raw paths by default, as junction compare reports them (the PathSimplifier shortcuts the lattice
+        // paths); the problem's SimpleSetup has a simplifier (CentralizedProblem), which Benchmark needs.
+        benchmark.benchmark(ompl::tools::Benchmark::Request(seconds, 4096.0, runs, 0.05, false, false, simplify));
         if (!benchmark.saveResultsToFile(log.c_str()))
             throw std::runtime_error("cannot write " + log);
         std::cout << name << ": " << solved << " of " << 3 * runs << " runs solved, " << validated << " validated; log "

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ompl/base/samplers/informed/RejectionInfSampler.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <stdexcept>
 
 namespace junction::planners
@@ -141,6 +142,11 @@ namespace junction::planners
         pdef->addStartState(*start_);
         pdef->setGoal(std::make_shared<RobotwiseGoal>(si, scenario_, settings_.goalTolerance));
         setup_->setOptimizationObjective(std::make_shared<CompositePathLengthObjective>(si));
+        // OMPL 1.5.2's SimpleSetup makes its PathSimplifier only in setup(), which
+        // ompl::tools::Benchmark never calls: its simplify step (compare --simplify) then used a null
+        // simplifier and crashed. This one shortcuts towards the goal region under the objective.
+        setup_->getPathSimplifier() =
+            std::make_shared<og::PathSimplifier>(si, pdef->getGoal(), setup_->getOptimizationObjective());
     }
 
     ob::ProblemDefinitionPtr CentralizedProblem::newProblemDefinition() const

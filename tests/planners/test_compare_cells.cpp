@@ -131,8 +131,10 @@ TEST_CASE("OMPL is seeded per cell: a run's random path does not depend on the c
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     const PlannerRegistry planners = registry();
     const std::vector<Scenario> scenarios = {resolveScenario("paper-1")};
-    ComparisonCells alone(scenarios, tiny({"RRTConnect"}), planners, nullptr, "unused");
-    ComparisonCells beside(scenarios, tiny({"dRRT*", "PP", "RRTConnect"}), planners, nullptr, "unused");
+    const std::string folder = (fs::temp_directory_path() / "junction-test-cells-seeded").string();
+    fs::remove_all(folder);
+    ComparisonCells alone(scenarios, tiny({"RRTConnect"}), planners, nullptr, folder);
+    ComparisonCells beside(scenarios, tiny({"dRRT*", "PP", "RRTConnect"}), planners, nullptr, folder);
     // RRTConnect run 1 alone, and after other planners' runs in the same process.
     const RunRecord a = runRecordFromJson(alone.run(1), "alone");
     beside.run(0);
@@ -148,4 +150,38 @@ TEST_CASE("OMPL is seeded per cell: a run's random path does not depend on the c
     CHECK(a.sumLength == b.sumLength); // RRTConnect stops at its first solution: the same path
     CHECK(a.ompl.properties.at("ompl seed INTEGER") == std::to_string(a.omplSeed));
     CHECK(c.omplSeed != a.omplSeed);
+}
+
+TEST_CASE("compare --simplify runs OMPL's PathSimplifier on the composite problem, and each validated run's plan "
+          "is written",
+          "[compare]")
+{
+    // Benchmark's simplify step used SimpleSetup's simplifier, which SimpleSetup makes only in
+    // setup(), never called by Benchmark: a null pointer, a segfault for every planner.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const PlannerRegistry planners = registry();
+    const std::vector<Scenario> scenarios = {resolveScenario("paper-3")};
+    const std::string folder = (fs::temp_directory_path() / "junction-test-cells-simplify").string();
+    fs::remove_all(folder);
+    ComparisonSettings raw = tiny({"RRTConnect", "PP"});
+    raw.runs = 1;
+    ComparisonSettings simplified = raw;
+    simplified.simplify = true;
+    ComparisonCells before(scenarios, raw, planners, nullptr, folder + "/raw");
+    ComparisonCells after(scenarios, simplified, planners, nullptr, folder + "/simplified");
+    for (std::size_t cell = 0; cell < 2; ++cell)
+    {
+        const RunRecord r = runRecordFromJson(before.run(cell), "raw");
+        const RunRecord s = runRecordFromJson(after.run(cell), "simplified");
+        INFO(s.planner << ": " << s.note);
+        REQUIRE(r.validated);
+        REQUIRE(s.solved);
+        CHECK(s.ompl.properties.count("simplification time REAL") == 1);
+        if (s.validated) // the same first path (same seed), shortcut
+        {
+            CHECK(s.sumLength <= r.sumLength + 1e-9);
+            CHECK(fs::exists(comparisonPlanPath(folder + "/simplified", "paper-3", s.planner, 0)));
+        }
+    }
+    fs::remove_all(folder);
 }

@@ -55,7 +55,7 @@ TEST_CASE("svg: a scenario picture has the map, every obstacle, start, goal and 
     CHECK(robotColour(0) != robotColour(1));
 }
 
-TEST_CASE("svg: 100 robots get 100 colours; the generated ones are legible on white", "[svg]")
+TEST_CASE("svg: 100 robots get 100 colours, the generated ones legible on white", "[svg]")
 {
     std::set<std::string> colours;
     for (std::size_t i = 0; i < 100; ++i)

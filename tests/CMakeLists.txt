@@ -77,6 +77,17 @@ if(Python3_Interpreter_FOUND)
                    ${CMAKE_CURRENT_SOURCE_DIR}/viewer ${PROJECT_BINARY_DIR}/viewer)
   set_tests_properties("viewer: plan.html in headless Chromium draws the trajectories' poses, fetches nothing"
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  add_test(NAME "viewer: compare and study folders side by side on one clock in headless Chromium"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_folders_test.sh $<TARGET_FILE:junction>
+                   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer ${PROJECT_BINARY_DIR}/viewer-folders)
+  set_tests_properties("viewer: compare and study folders side by side on one clock in headless Chromium"
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # Legible pictures: the WCAG contrast of every text of every kind of picture and chart.
+  add_test(NAME "pictures: every text of the pictures and charts has a WCAG contrast of at least 4.5"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/contrast_test.sh $<TARGET_FILE:junction>
+                   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer ${PROJECT_BINARY_DIR}/contrast)
+  set_tests_properties("pictures: every text of the pictures and charts has a WCAG contrast of at least 4.5"
+                       PROPERTIES TIMEOUT 120)
 endif()
 
 # The Python module: pytest from Debian, and the optimizer conformance suite on a Python optimizer.
@@ -104,6 +115,8 @@ if(JUNCTION_BUILD_EXAMPLES)
            COMMAND example_solve paper-3 20 ${example_out}/solution.json)
   add_test(NAME "examples: compare (C++) benchmarks dRRT*, PP and RRTConnect with ompl::tools::Benchmark"
            COMMAND example_compare paper-3 0.5 1 ${example_out}/compare.log)
+  add_test(NAME "examples: compare (C++) with OMPL's PathSimplifier on (it used to segfault)"
+           COMMAND example_compare paper-3 0.5 1 ${example_out}/compare-simplified.log simplify)
   add_test(NAME "examples: custom-problem (C++) registers a problem and solves it"
            COMMAND example_custom_problem 2000)
   if(TARGET junction_python)

@@ -1,11 +1,14 @@
 #include "junction/planners/DrrtStar.h"
 
 #include "junction/planners/CentralizedProblem.h"
+#include "junction/planners/PrioritizedPlanner.h"
 #include "junction/planners/StateSpaces.h"
+#include "junction/planners/lattice/TimedPlanPath.h"
 #include "junction/planners/scenario/PlanningError.h"
 #include "junction/planners/scenario/Retiming.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <ompl/base/PlannerData.h>
@@ -62,6 +65,8 @@ namespace junction::planners
         p.declareChoice("objective", "length", Objective::names(),
                         "what a plan minimizes: sum of path lengths, or a time measure (docs/planning.md)");
         p.declareReal("w", 0.0, 0.0, 1000.0, "weight of the flowtime in objective=weighted (length + w * flowtime)");
+        p.declareChoice("seed", "none", {"none", "pp"},
+                        "first incumbent: none, or prioritized planning on the same lattices (never worse than it)");
         return p;
     }
 
@@ -87,6 +92,7 @@ namespace junction::planners
         fastWaiting_ = knobs.boolean("fast_waiting");
         setMaxStep(knobs.real("max_step"));
         objective_ = Objective::parse(knobs.choice("objective"), knobs.real("w"));
+        setSeedPlanner(knobs.choice("seed"));
         declareParam<unsigned int>("iterations", this, &DrrtStar::setIterations, &DrrtStar::getIterations,
                                    omplSuggestion(knob(knobs, "iterations")));
         declareParam<double>("goal_bias", this, &DrrtStar::setGoalBias, &DrrtStar::getGoalBias,
@@ -101,6 +107,10 @@ namespace junction::planners
         declareParam<std::string>("objective", this, &DrrtStar::setObjective, &DrrtStar::getObjective, objectives);
         // A suggestion with a decimal point: the planner registry then offers w as a real.
         declareParam<double>("w", this, &DrrtStar::setWeight, &DrrtStar::getWeight, "0.0:0.5:1000.0");
+        std::string seeds;
+        for (const std::string &name : knob(knobs, "seed").choices)
+            seeds += (seeds.empty() ? "" : ",") + name;
+        declareParam<std::string>("seed", this, &DrrtStar::setSeedPlanner, &DrrtStar::getSeedPlanner, seeds);
         addPlannerProgressProperty("best cost REAL",
                                    [this]
                                    {
@@ -144,6 +154,13 @@ namespace junction::planners
         objective_ = Objective::parse(objective_.name(), w);
     }
 
+    void DrrtStar::setSeedPlanner(const std::string &name)
+    {
+        if (name != "none" && name != "pp")
+            throw PlanningError("dRRT*: unknown seed '" + name + "', expected one of none|pp");
+        seedWithPp_ = name == "pp";
+    }
+
     const CompositeConflicts::Stats &DrrtStar::conflictStats() const
     {
         static const CompositeConflicts::Stats none;
@@ -179,6 +196,11 @@ namespace junction::planners
         firstSolutionIteration_ = 0;
         firstSolutionCost_ = std::numeric_limits<double>::infinity();
         solution_.clear();
+        executed_.clear();
+        executedCost_ = std::numeric_limits<double>::infinity();
+        candidateTreeCost_ = std::numeric_limits<double>::infinity();
+        bestIsSeedPlan_ = false;
+        seedOutcome_ = {};
         bestCost_ = std::numeric_limits<double>::infinity();
         iterationsDone_ = 0;
         progress_ = {};
@@ -589,6 +611,13 @@ namespace junction::planners
             rng_ = nullptr;
             return ob::PlannerStatus::ABORT; // some robot's lattice does not connect start and goal
         }
+        freeFlow_ = 0.0;
+        for (std::size_t i = 0; i < robotCount_; ++i)
+            freeFlow_ += graph(i).costToGo[graph(i).start] / graph(i).speed;
+        if (seedWithPp_)
+            seedWithPrioritized(ptc);
+        // The executed value of the incumbent in the terms of lowerBound_ (delay: flowtime).
+        const double boundOffset = objective_.kind == ObjectiveKind::Delay ? freeFlow_ : 0.0;
 
         std::vector<std::uint32_t> to(robotCount_);
         std::vector<Vec2> sample(robotCount_);
@@ -651,9 +680,12 @@ namespace junction::planners
             }
             if (goalNode_ >= 0)
                 bestCost_ = cost_[goalNode_];
+            if (goalNode_ >= 0 && objective_.timed() && cost_[goalNode_] < candidateTreeCost_ - costTolerance)
+                offerCandidate(pathTo(goalNode_));
             if (heuristic_[added] < heuristic_[source] - costTolerance)
                 continueFrom = added;
-            if (bestCost_.load() <= lowerBound_ + costTolerance)
+            if (bestCost_.load() <= lowerBound_ + costTolerance ||
+                executedCost_ + boundOffset <= lowerBound_ + costTolerance)
             {
                 ++it;
                 break; // the lower bound is reached: optimal on these roadmaps
@@ -661,22 +693,29 @@ namespace junction::planners
         }
         iterationsDone_ = it;
         rng_ = nullptr;
-        if (goalNode_ < 0)
+        // length: the tree's goal path is its best (its cost only falls), unless the seed's plan is
+        // shorter. Time objectives kept their best retimed candidate all along.
+        if (!objective_.timed() && goalNode_ >= 0 && cost_[goalNode_] < executedCost_ - costTolerance)
+        {
+            extractSolution();
+            executed_.clear();
+            executedCost_ = cost_[goalNode_];
+            bestIsSeedPlan_ = false;
+        }
+        if (solution_.empty() && executed_.empty())
             return ob::PlannerStatus::TIMEOUT;
 
-        extractSolution();
         CompositePoses steps;
-        for (const CompositeVertex &v : solution_)
-        {
-            std::vector<Pose> poses(robotCount_);
-            for (std::size_t i = 0; i < robotCount_; ++i)
-                poses[i] = roadmaps_[i]->vertex(v[i]).pose;
-            steps.push_back(std::move(poses));
-        }
-        // Time objectives are executed retimed (Retiming.h): each robot at its own speed within the
-        // plan's order; the path then has a state at every event time of any robot.
-        if (objective_.timed())
-            steps = compositePoses(retimeTrajectories(robots_, steps, maxStep_));
+        if (!executed_.empty())                // time objectives: retimed, each robot at its own speed within the
+            steps = compositePoses(executed_); // plan's order; a state at every event time of any robot
+        else
+            for (const CompositeVertex &v : solution_)
+            {
+                std::vector<Pose> poses(robotCount_);
+                for (std::size_t i = 0; i < robotCount_; ++i)
+                    poses[i] = roadmaps_[i]->vertex(v[i]).pose;
+                steps.push_back(std::move(poses));
+            }
         auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
         ob::State *state = si_->allocState();
         for (const auto &poses : steps)
@@ -692,10 +731,88 @@ namespace junction::planners
 
     void DrrtStar::extractSolution()
     {
-        solution_.clear();
-        for (int n = goalNode_; n >= 0; n = parent_[n])
-            solution_.emplace_back(node(n), node(n) + robotCount_);
-        std::reverse(solution_.begin(), solution_.end());
+        solution_ = pathTo(goalNode_);
+    }
+
+    std::vector<CompositeVertex> DrrtStar::pathTo(int n) const
+    {
+        std::vector<CompositeVertex> path;
+        for (; n >= 0; n = parent_[n])
+            path.emplace_back(node(n), node(n) + robotCount_);
+        std::reverse(path.begin(), path.end());
+        return path;
+    }
+
+    void DrrtStar::offerCandidate(std::vector<CompositeVertex> path)
+    {
+        candidateTreeCost_ = cost_[goalNode_];
+        CompositePoses steps;
+        for (const CompositeVertex &v : path)
+        {
+            std::vector<Pose> poses(robotCount_);
+            for (std::size_t i = 0; i < robotCount_; ++i)
+                poses[i] = roadmaps_[i]->vertex(v[i]).pose;
+            steps.push_back(std::move(poses));
+        }
+        std::vector<RobotTrajectory> executed = retimeTrajectories(robots_, steps, maxStep_);
+        const double cost = objective_.value(executed, freeFlow_);
+        if (!(cost < executedCost_ - costTolerance))
+            return;
+        solution_ = std::move(path);
+        executed_ = std::move(executed);
+        executedCost_ = cost;
+        bestIsSeedPlan_ = false;
+    }
+
+    void DrrtStar::seedWithPrioritized(const ob::PlannerTerminationCondition &ptc)
+    {
+        const auto started = std::chrono::steady_clock::now();
+        DrrtSeedOutcome &seed = seedOutcome_;
+        seed.ran = true;
+        auto finish = [&](std::string failure)
+        {
+            seed.failure = std::move(failure);
+            seed.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        };
+        // PP on these very lattices (its own parameters at their defaults, the same resolution),
+        // on a problem definition of its own so that its path does not count as dRRT*'s.
+        Scenario scenario;
+        scenario.name = "dRRT* seed";
+        scenario.robots = robots_;
+        PrioritizedPlanner pp(si_, std::move(scenario), roadmaps_);
+        pp.setMaxStep(maxStep_);
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
+        pdef->addStartState(pdef_->getStartState(0));
+        pdef->setGoal(pdef_->getGoal());
+        pp.setProblemDefinition(pdef);
+        pp.setup();
+        if (pp.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION)
+            return finish("PP: " + pp.failure());
+        seed.solved = true;
+        executed_ = pp.trajectories();
+        executedCost_ = objective_.value(executed_, freeFlow_);
+        seed.cost = executedCost_;
+        bestIsSeedPlan_ = true;
+
+        // Its composite path enters the tree as the first goal path: the search prunes against it
+        // and rewires around it.
+        TimedPlanPath path = timedPlanPath(*roadmap_, roadmaps_, executed_);
+        if (path.vertices.empty())
+            return finish("conversion: " + path.failure);
+        std::size_t at = 0;
+        for (std::size_t k = 1; k < path.vertices.size(); ++k)
+        {
+            const CompositeVertex &v = path.vertices[k];
+            const double cost = cost_[at] + roadmap_->stepCost(node(at), v.data(), motions_);
+            at = addNode(v.data(), static_cast<int>(at), cost);
+        }
+        goalNode_ = static_cast<int>(at);
+        bestCost_ = cost_[at];
+        seed.converted = true;
+        solution_ = path.vertices; // the fallback should PP's own plan ever be refused
+        if (objective_.timed())
+            offerCandidate(std::move(path.vertices));
+        finish("");
     }
 
     void DrrtStar::getPlannerData(ob::PlannerData &data) const

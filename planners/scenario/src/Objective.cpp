@@ -1,6 +1,7 @@
 #include "junction/planners/scenario/Objective.h"
 
 #include "junction/planners/scenario/PlanningError.h"
+#include "junction/planners/scenario/Trajectory.h"
 #include "junction/planners/scenario/Validator.h"
 
 #include <algorithm>
@@ -54,5 +55,17 @@ namespace junction::planners
             return report.totalLength + weight * report.flowtime;
         }
         return report.totalLength;
+    }
+
+    double Objective::value(const std::vector<RobotTrajectory> &trajectories, double freeFlow) const
+    {
+        ValidationReport measures;
+        for (const RobotTrajectory &t : trajectories)
+        {
+            measures.totalLength += t.pathLength();
+            measures.makespan = std::max(measures.makespan, t.arrival());
+            measures.flowtime += t.arrival();
+        }
+        return value(measures, freeFlow);
     }
 } // namespace junction::planners

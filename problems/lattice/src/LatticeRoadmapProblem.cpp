@@ -36,6 +36,7 @@ namespace junction::problems
         s.fastWaiting = params.boolean("fast_waiting");
         s.maxStep = params.real("max_step");
         s.objective = Objective::parse(params.choice("objective"), params.real("w"));
+        s.seed = params.choice("seed");
         return s;
     }
 
@@ -90,6 +91,7 @@ namespace junction::problems
         planner.setMaxStep(settings_.maxStep);
         planner.setObjective(settings_.objective.name());
         planner.setWeight(settings_.objective.weight);
+        planner.setSeedPlanner(settings_.seed);
         planner.setSeed(seed);
         planner.setProblemDefinition(problem_->newProblemDefinition());
         planner.setup();
@@ -102,6 +104,7 @@ namespace junction::problems
         // dRRT* minimizes the flowtime for delay: its bound less the free-flow times (0 up to rounding).
         out.lowerBound = planner.lowerBound() - (settings_.objective.kind == ObjectiveKind::Delay ? out.freeFlow : 0.0);
         out.progress = planner.progress();
+        out.seed = planner.seedOutcome();
         out.conflicts = planner.conflictStats();
         out.searchSeconds = since(searchStarted);
         if (status != ob::PlannerStatus::EXACT_SOLUTION)
@@ -115,16 +118,22 @@ namespace junction::problems
             out.steps.push_back(std::move(poses));
         }
         const auto validationStarted = Clock::now();
-        if (settings_.objective.timed())
+        if (!planner.executedTrajectories().empty())
         {
-            // Executed retimed; should the validator ever reject that, the synchronized steps stand.
-            out.trajectories = retimeTrajectories(scenario.robots, out.steps, settings_.maxStep);
+            // Executed retimed, or the seed planner's own plan; should the validator ever reject
+            // that, the synchronized steps stand (when there are any).
+            out.trajectories = planner.executedTrajectories();
             out.validation = validateTrajectories(scenario, out.trajectories);
-            out.retimed = out.validation.valid;
-            if (out.retimed)
+            if (out.validation.valid)
+            {
+                out.seedPlanWon = planner.bestIsSeedPlan();
+                out.retimed = !out.seedPlanWon;
                 out.steps = compositePoses(out.trajectories);
+            }
+            else if (!out.steps.empty())
+                out.trajectories.clear();
         }
-        if (!out.retimed)
+        if (out.trajectories.empty())
         {
             out.trajectories = buildTrajectories(scenario.robots, out.steps);
             out.validation = validateTrajectories(scenario, out.trajectories);
@@ -292,6 +301,12 @@ namespace junction::problems
             {"lattice_edges", static_cast<double>(edges)},
             {"narrow_checks", static_cast<double>(plan.conflicts.narrowChecks)},
             {"time", plan.seconds}};
+        if (plan.seed.ran) // seed=pp only, so that the default records keep their fields
+            e.metrics.insert({{"seed_solved", plan.seed.solved ? 1.0 : 0.0},
+                              {"seed_converted", plan.seed.converted ? 1.0 : 0.0},
+                              {"seed_cost", plan.seed.solved ? plan.seed.cost : 0.0},
+                              {"seed_plan_kept", plan.seedPlanWon ? 1.0 : 0.0},
+                              {"seed_time", plan.seed.seconds}});
         return e;
     }
 

@@ -10,11 +10,13 @@
 #include "junction/planners/lattice/CompositeConflicts.h"
 #include "junction/planners/lattice/CompositeRoadmap.h"
 #include "junction/planners/lattice/LatticeRoadmap.h"
+#include "junction/planners/scenario/Trajectory.h"
 
 #include <atomic>
 #include <cstdint>
 #include <memory>
 #include <ompl/base/Planner.h>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -32,13 +34,25 @@ namespace junction::planners
         std::vector<std::uint32_t> vertex; // that node's lattice vertex of each robot
     };
 
+    /** What seeding with prioritized planning gave (DrrtStar::setSeedPlanner("pp")). */
+    struct DrrtSeedOutcome
+    {
+        bool ran = false;       // the seed planner was run
+        bool solved = false;    // it returned a plan on the lattices
+        bool converted = false; // that plan became a composite path in the tree
+        double cost = 0.0;      // the objective's value of the plan as the seed planner timed it
+        double seconds = 0.0;
+        std::string failure; // why it did not solve or convert; empty when both succeeded
+    };
+
     class DrrtStar : public ompl::base::Planner, public planners::SeededPlanner
     {
     public:
         /** dRRT*'s knobs, the one declaration of their defaults, ranges and help: the planner's OMPL
             parameters and its initial values are made from it, the lattice problem offers it.
             iterations (default 2000), goal_bias (0.2), fast_waiting (true), max_step (defaultMaxStep),
-            objective (length) and w (0, the weight of `weighted`). */
+            objective (length), w (0, the weight of `weighted`) and seed (none: the paper's search;
+            pp: prioritized planning on the same lattices gives the first incumbent). */
         static ParamSet parameters();
 
         /** `si` is the composite space: a CompoundStateSpace whose component i is an SE2 space (or
@@ -100,6 +114,14 @@ namespace junction::planners
         {
             return objective_;
         }
+        /** The incumbent a solve starts from: "none" (the paper's search) or "pp" (prioritized
+            planning on the same lattices, docs/planning.md "Seeding with prioritized planning");
+            throws PlanningError naming the allowed names. */
+        void setSeedPlanner(const std::string &name);
+        std::string getSeedPlanner() const
+        {
+            return seedWithPp_ ? "pp" : "none";
+        }
         /** Seed of the planner's own random stream (OMPL's global generator is not used). */
         void setSeed(std::uint64_t seed) override
         {
@@ -110,7 +132,8 @@ namespace junction::planners
             return seed_;
         }
 
-        /** After solve: the composite vertices of the best solution, start to goal; empty if none. */
+        /** After solve: the composite vertices of the best solution, start to goal (with seed=pp,
+            when the seed's own plan is the best, its composite path); empty if none. */
         const std::vector<CompositeVertex> &solutionVertices() const
         {
             return solution_;
@@ -120,6 +143,27 @@ namespace junction::planners
         double bestCost() const
         {
             return bestCost_.load();
+        }
+        /** After solve: the best solution as it is executed when that is not the synchronized
+            steps of solutionVertices(): retimed for the time objectives, the seed planner's own
+            trajectories when they are the best; empty otherwise (length without a seed). */
+        const std::vector<RobotTrajectory> &executedTrajectories() const
+        {
+            return executed_;
+        }
+        /** The objective's value of that execution (+inf if none): what the candidates are ranked by. */
+        double executedCost() const
+        {
+            return executedCost_;
+        }
+        /** True when the best solution is the seed planner's own plan. */
+        bool bestIsSeedPlan() const
+        {
+            return bestIsSeedPlan_;
+        }
+        const DrrtSeedOutcome &seedOutcome() const
+        {
+            return seedOutcome_;
         }
         /** H of the start under the objective: no solution is cheaper. */
         double lowerBound() const
@@ -185,6 +229,13 @@ namespace junction::planners
         void reparent(std::size_t n, std::size_t parent, double cost);
         void updateProgress(std::size_t n);
         void extractSolution();
+        std::vector<CompositeVertex> pathTo(int n) const;
+        /** Runs prioritized planning on the lattices, takes its plan as the incumbent and its
+            composite path into the tree (seed=pp). */
+        void seedWithPrioritized(const ompl::base::PlannerTerminationCondition &ptc);
+        /** Time objectives: ranks the tree's current goal path by its retimed execution and keeps
+            it when it beats the incumbent. */
+        void offerCandidate(std::vector<CompositeVertex> path);
 
         Lattices roadmaps_;
         std::vector<RobotSpec> robots_;
@@ -197,6 +248,7 @@ namespace junction::planners
         double maxStep_ = 0.0;
         Objective objective_;
         std::uint64_t seed_ = 1;
+        bool seedWithPp_ = false;
 
         // The tree: node n's composite vertex is vertices_[n * N, (n + 1) * N).
         std::vector<std::uint32_t> vertices_;
@@ -218,6 +270,12 @@ namespace junction::planners
         int goalNode_ = -1;
 
         std::vector<CompositeVertex> solution_;
+        std::vector<RobotTrajectory> executed_;
+        double executedCost_ = 0.0;
+        double freeFlow_ = 0.0;          // sum_i free-flow time, the baseline of delay
+        double candidateTreeCost_ = 0.0; // tree cost of the last goal path offered
+        bool bestIsSeedPlan_ = false;
+        DrrtSeedOutcome seedOutcome_;
         std::atomic<double> bestCost_;
         std::atomic<unsigned int> iterationsDone_{0};
         double lowerBound_ = 0.0;

@@ -9,6 +9,7 @@
 namespace junction::planners
 {
     struct ValidationReport;
+    struct RobotTrajectory;
 
     enum class ObjectiveKind
     {
@@ -38,5 +39,8 @@ namespace junction::planners
         /** The cost of validated trajectories: `freeFlow` is sum_i (shortest lattice path of i) / v_i,
             the baseline of `delay`. */
         double value(const ValidationReport &report, double freeFlow) const;
+        /** The same value measured on trajectories that are not validated yet (a robot arrives at its
+            last waypoint, as for the validator): how dRRT* compares its candidate executions. */
+        double value(const std::vector<RobotTrajectory> &trajectories, double freeFlow) const;
     };
 } // namespace junction::planners

@@ -32,6 +32,8 @@ namespace junction::problems
         double maxStep = planners::DrrtStar::parameters().real("max_step");
         /** What f measures (objective, w); time objectives execute the plan retimed. */
         planners::Objective objective;
+        /** dRRT*'s first incumbent: "none" or "pp" (DrrtStar::setSeedPlanner). */
+        std::string seed = "none";
 
         /** From the values of DrrtStar::parameters() (or of a ParamSet that includes them). */
         static LatticePipelineSettings fromParams(const ParamSet &params);
@@ -55,6 +57,8 @@ namespace junction::problems
         unsigned int firstSolutionIteration = 0; // 0: no solution
         std::size_t treeSize = 0;
         double lowerBound = 0.0;
+        planners::DrrtSeedOutcome seed; // seed=pp: what prioritized planning gave
+        bool seedPlanWon = false;       // the trajectories are the seed planner's own plan
         planners::CompositeConflicts::Stats conflicts;
         double seconds = 0.0; // wall time of plan(), lattices included
         double latticeSeconds = 0.0;

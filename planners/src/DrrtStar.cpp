@@ -6,6 +6,7 @@
 #include "junction/planners/lattice/TimedPlanPath.h"
 #include "junction/planners/scenario/PlanningError.h"
 #include "junction/planners/scenario/Retiming.h"
+#include "junction/planners/scenario/Validator.h"
 
 #include <algorithm>
 #include <chrono>
@@ -709,13 +710,7 @@ namespace junction::planners
         if (!executed_.empty())                // time objectives: retimed, each robot at its own speed within the
             steps = compositePoses(executed_); // plan's order; a state at every event time of any robot
         else
-            for (const CompositeVertex &v : solution_)
-            {
-                std::vector<Pose> poses(robotCount_);
-                for (std::size_t i = 0; i < robotCount_; ++i)
-                    poses[i] = roadmaps_[i]->vertex(v[i]).pose;
-                steps.push_back(std::move(poses));
-            }
+            steps = posesOf(solution_);
         auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
         ob::State *state = si_->allocState();
         for (const auto &poses : steps)
@@ -743,9 +738,8 @@ namespace junction::planners
         return path;
     }
 
-    void DrrtStar::offerCandidate(std::vector<CompositeVertex> path)
+    CompositePoses DrrtStar::posesOf(const std::vector<CompositeVertex> &path) const
     {
-        candidateTreeCost_ = cost_[goalNode_];
         CompositePoses steps;
         for (const CompositeVertex &v : path)
         {
@@ -754,6 +748,27 @@ namespace junction::planners
                 poses[i] = roadmaps_[i]->vertex(v[i]).pose;
             steps.push_back(std::move(poses));
         }
+        return steps;
+    }
+
+    void DrrtStar::offerCandidate(std::vector<CompositeVertex> path)
+    {
+        candidateTreeCost_ = cost_[goalNode_];
+        // No execution beats every robot driving its own path at top speed without waiting: when
+        // even that cannot beat the incumbent, the retiming is not needed.
+        const CompositePoses steps = posesOf(path);
+        ValidationReport bound;
+        for (std::size_t i = 0; i < robotCount_; ++i)
+        {
+            double length = 0.0;
+            for (std::size_t k = 1; k < steps.size(); ++k)
+                length += std::hypot(steps[k][i].x - steps[k - 1][i].x, steps[k][i].y - steps[k - 1][i].y);
+            bound.totalLength += length;
+            bound.makespan = std::max(bound.makespan, length / robots_[i].maxSpeed);
+            bound.flowtime += length / robots_[i].maxSpeed;
+        }
+        if (!(objective_.value(bound, freeFlow_) < executedCost_ - costTolerance))
+            return;
         std::vector<RobotTrajectory> executed = retimeTrajectories(robots_, steps, maxStep_);
         const double cost = objective_.value(executed, freeFlow_);
         if (!(cost < executedCost_ - costTolerance))

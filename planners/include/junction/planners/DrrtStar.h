@@ -230,6 +230,7 @@ namespace junction::planners
         void updateProgress(std::size_t n);
         void extractSolution();
         std::vector<CompositeVertex> pathTo(int n) const;
+        CompositePoses posesOf(const std::vector<CompositeVertex> &path) const;
         /** Runs prioritized planning on the lattices, takes its plan as the incumbent and its
             composite path into the tree (seed=pp). */
         void seedWithPrioritized(const ompl::base::PlannerTerminationCondition &ptc);

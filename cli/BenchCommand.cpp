@@ -4,6 +4,7 @@
 
 #include "Commands.h"
 #include "Progress.h"
+#include "ScratchFolder.h"
 #include "junction/framework/AtomicFile.h"
 #include "junction/framework/Spec.h"
 #include "junction/framework/study/ResultsAnalysis.h"
@@ -56,24 +57,6 @@ namespace junction::cli
             return specs;
         }
 
-        std::string duration(double seconds)
-        {
-            char text[48];
-            if (seconds < 120)
-                std::snprintf(text, sizeof text, "%.1f s", seconds);
-            else
-                std::snprintf(text, sizeof text, "%.0f s (%.1f min)", seconds, seconds / 60);
-            return text;
-        }
-
-        std::string joined(const std::vector<std::size_t> &values)
-        {
-            std::string out;
-            for (std::size_t v : values)
-                out += (out.empty() ? "" : ",") + std::to_string(v);
-            return out;
-        }
-
         std::string number(double v)
         {
             char text[32];
@@ -115,33 +98,6 @@ namespace junction::cli
             return study;
         }
 
-        /** A folder for the records when --results is not given, removed with its records at the end. */
-        class ScratchFolder
-        {
-        public:
-            ScratchFolder()
-            {
-                std::string pattern = (std::filesystem::temp_directory_path() / "junction-bench-XXXXXX").string();
-                if (::mkdtemp(pattern.data()) == nullptr)
-                    throw std::runtime_error("cannot create a temporary folder for the bench records");
-                path_ = pattern;
-            }
-            ~ScratchFolder()
-            {
-                std::error_code ignored;
-                std::filesystem::remove_all(path_, ignored);
-            }
-            ScratchFolder(const ScratchFolder &) = delete;
-            ScratchFolder &operator=(const ScratchFolder &) = delete;
-            const std::string &path() const
-            {
-                return path_;
-            }
-
-        private:
-            std::string path_;
-        };
-
         /** The Markdown tables, computed from the records alone (a resumed bench gives the same). */
         class BenchTables
         {
@@ -159,7 +115,7 @@ namespace junction::cli
             {
                 std::ostringstream md;
                 md << "Command: `" << command() << "` (Junction " JUNCTION_VERSION ", wall time "
-                   << duration(summary_.seconds);
+                   << durationText(summary_.seconds);
                 if (summary_.skipped > 0)
                     md << "; " << summary_.skipped << " of the " << summary_.cells << " runs were already recorded";
                 md << ").\n\n"
@@ -283,7 +239,7 @@ namespace junction::cli
             std::string command() const
             {
                 std::string out =
-                    "junction bench optimizers --dims " + joined(o_.dims) + " --seeds " + std::to_string(o_.seeds);
+                    "junction bench optimizers --dims " + joinedNumbers(o_.dims) + " --seeds " + std::to_string(o_.seeds);
                 if (o_.fes != 0)
                     out += " --fes " + std::to_string(o_.fes);
                 if (!o_.optimizers.empty())
@@ -346,7 +302,7 @@ namespace junction::cli
                 return;
             }
             writeFileAtomically(o.out, md);
-            std::cout << "wrote " << o.out << " (" << summary.cells << " runs, " << duration(summary.seconds) << ")"
+            std::cout << "wrote " << o.out << " (" << summary.cells << " runs, " << durationText(summary.seconds) << ")"
                       << (o.results.empty() ? "" : "; records in " + o.results) << "\n";
         }
     } // namespace
@@ -379,10 +335,12 @@ namespace junction::cli
                         "keep the run records (results.jsonl, study.json) in this folder; run again to resume, and "
                         "`junction report` reads it (default: a temporary folder)")
             ->check(outputFolder());
-        return [cmd, o, &context]
+        const Command scale = addBenchScaleCommand(*bench, context);
+        return [cmd, o, &context, scale]
         {
             if (*cmd)
                 runBench(*o, context);
+            scale();
         };
     }
 } // namespace junction::cli

@@ -2,14 +2,9 @@
 // trajectories and validator included) on each scenario, on one core.
 
 #include "Commands.h"
-#include "Progress.h"
+#include "EvaluationTiming.h"
 #include "junction/framework/AtomicFile.h"
-#include "junction/framework/Rng.h"
-#include "junction/problems/lattice/LatticeRoadmapProblem.h"
 
-#include <algorithm>
-#include <chrono>
-#include <ctime>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -32,23 +27,6 @@ namespace junction::cli
             std::string json;
         };
 
-        /** CPU time of the calling thread: what "one core" measures on a shared machine. */
-        double threadSeconds()
-        {
-            timespec t{};
-            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-            return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-        }
-
-        double quantile(std::vector<double> v, double q)
-        {
-            std::sort(v.begin(), v.end());
-            const double pos = q * double(v.size() - 1);
-            const auto lo = static_cast<std::size_t>(pos);
-            const std::size_t hi = std::min(lo + 1, v.size() - 1);
-            return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
-        }
-
         void run(const EvaluationBenchOptions &o, Context &context)
         {
             if (o.points != "fixed" && o.points != "random")
@@ -64,40 +42,18 @@ namespace junction::cli
                       << "\n";
             for (const std::string &name : o.scenarios)
             {
-                const std::string spec =
-                    "lattice:scenario=\"" + name + "\"" + (o.problem.empty() ? "" : "," + o.problem);
-                const auto created = context.problems.create(spec);
-                auto *problem = dynamic_cast<problems::LatticeRoadmapProblem *>(created.get());
-                if (problem == nullptr)
-                    throw UsageError("bench-eval: " + spec + " is not a lattice problem");
-                problem->setRunSeed(o.seed);
-                const Bounds &bounds = problem->bounds();
-                Rng rng(deriveSeed(o.seed, {hashName(name)}));
-                std::vector<double> cpu, total, lattice, search, validation, iterations;
-                std::size_t feasible = 0, rejected = 0;
-                Progress progress("bench " + name, o.evaluations);
-                for (std::size_t k = 0; k < o.evaluations; ++k)
-                {
-                    std::vector<double> x(bounds.dimension());
-                    for (std::size_t d = 0; d < x.size(); ++d)
-                        x[d] = o.points == "random" ? rng.uniform(bounds.lower[d], bounds.upper[d])
-                                                    : (d % 2 == 0 ? o.base : o.height);
-                    const auto start = std::chrono::steady_clock::now();
-                    const double cpuStart = threadSeconds();
-                    const problems::LatticePlan plan = problem->plan(x);
-                    const Evaluation e = problem->grade(plan);
-                    cpu.push_back(threadSeconds() - cpuStart);
-                    total.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-                    lattice.push_back(plan.latticeSeconds);
-                    search.push_back(plan.searchSeconds);
-                    validation.push_back(plan.validationSeconds);
-                    iterations.push_back(plan.iterations);
-                    feasible += e.feasible ? 1 : 0;
-                    rejected += e.metrics.at("validator_rejected") > 0.0 ? 1 : 0;
-                    progress.update(k + 1);
-                }
-                progress.finish();
-                const std::size_t robots = bounds.dimension() / 2;
+                EvaluationPoints points;
+                points.points = o.points;
+                points.base = o.base;
+                points.height = o.height;
+                points.seed = o.seed;
+                const EvaluationTimes t =
+                    timeEvaluations(context, name, o.problem, o.evaluations, points, "bench " + name);
+                const auto quantile = [](const std::vector<double> &v, double q) { return quantileOf(v, q); };
+                const std::vector<double> &cpu = t.cpu, &total = t.wall, &lattice = t.lattice, &search = t.search,
+                                          &validation = t.validation, &iterations = t.iterations;
+                const std::size_t feasible = t.feasible, rejected = t.rejected;
+                const std::size_t robots = t.robots;
                 auto ms = [](double s) { return 1e3 * s; };
                 std::cout << std::left << std::setw(14) << name << std::right << std::setw(7) << robots << std::fixed
                           << std::setprecision(2) << std::setw(11) << ms(quantile(cpu, 0.5)) << std::setw(9)

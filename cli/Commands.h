@@ -36,6 +36,8 @@ namespace junction::cli
     Command addListCommand(CLI::App &app, Context &context);
     Command addOptimizeCommand(CLI::App &app, Context &context);
     Command addBenchCommand(CLI::App &app, Context &context);
+    /** `bench scale`, under the `bench` command. */
+    Command addBenchScaleCommand(CLI::App &bench, Context &context);
     Command addStudyCommand(CLI::App &app, Context &context);
     Command addReportCommand(CLI::App &app, Context &context);
     Command addSolveCommand(CLI::App &app, Context &context);

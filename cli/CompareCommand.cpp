@@ -5,13 +5,10 @@
 #include "junction/planners/PlannerRegistry.h"
 #include "junction/planners/ReferencePlanner.h"
 
-#include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <ompl/util/Console.h>
 #include <sstream>
-#include <thread>
 
 namespace junction::cli
 {
@@ -33,18 +30,6 @@ namespace junction::cli
             std::size_t jobs = 1;
             double timeLimit = 0.0; // seconds of the whole comparison; 0 is none
         };
-
-        std::string loadAverage()
-        {
-            std::ifstream in("/proc/loadavg");
-            double load = 0.0;
-            if (!(in >> load))
-                return {};
-            std::ostringstream out;
-            out << "load average " << std::fixed << std::setprecision(1) << load << " at the start on "
-                << std::thread::hardware_concurrency() << " cores";
-            return out.str();
-        }
 
         std::string formatted(double seconds)
         {
@@ -110,7 +95,7 @@ namespace junction::cli
             planners::ComparisonRunOptions options;
             options.jobs = o.jobs;
             options.command = commandLine(o);
-            options.machine = loadAverage();
+            options.machine = loadAverageText();
             options.timeLimit = o.timeLimit;
             Progress progress("compare", cells.size());
             options.progress = [&](std::size_t done, std::size_t, const std::string &current)

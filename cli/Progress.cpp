@@ -5,11 +5,45 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iomanip>
 #include <memory>
+#include <sstream>
+#include <thread>
 #include <unistd.h>
 
 namespace junction::cli
 {
+    std::string durationText(double seconds)
+    {
+        char text[48];
+        if (seconds < 120)
+            std::snprintf(text, sizeof text, "%.1f s", seconds);
+        else
+            std::snprintf(text, sizeof text, "%.0f s (%.1f min)", seconds, seconds / 60);
+        return text;
+    }
+
+    std::string joinedNumbers(const std::vector<std::size_t> &values)
+    {
+        std::string out;
+        for (std::size_t v : values)
+            out += (out.empty() ? "" : ",") + std::to_string(v);
+        return out;
+    }
+
+    std::string loadAverageText()
+    {
+        std::ifstream in("/proc/loadavg");
+        double load = 0.0;
+        if (!(in >> load))
+            return {};
+        std::ostringstream out;
+        out << "load average " << std::fixed << std::setprecision(1) << load << " at the start on "
+            << std::thread::hardware_concurrency() << " cores";
+        return out.str();
+    }
+
     Progress::Progress(std::string label, std::size_t total)
       : label_(std::move(label))
       , total_(total)

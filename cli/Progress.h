@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace junction::cli
 {
@@ -29,6 +30,15 @@ namespace junction::cli
         std::chrono::steady_clock::time_point start_;
         std::chrono::steady_clock::time_point lastDraw_;
     };
+
+    /** "12.3 s", or "754 s (12.6 min)" from two minutes on. */
+    std::string durationText(double seconds);
+    /** "10,30". */
+    std::string joinedNumbers(const std::vector<std::size_t> &values);
+
+    /** "load average 1.2 at the start on 2 cores" (/proc/loadavg), or empty where unknown: how loaded
+        the machine was when timed work began. */
+    std::string loadAverageText();
 
     /** runStudy with `options` (jobs, folder, runner, isolate, time limit) and a progress line named
         `label` (counting evaluations, showing runs done; none for an empty label); Ctrl-C stops it

@@ -1,6 +1,7 @@
 #include "junction/planners/Comparison.h"
 
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/PeakMemory.h"
 #include "junction/framework/Rng.h"
 #include "junction/framework/study/CellRunner.h"
 #include "junction/framework/study/JsonLines.h"
@@ -378,10 +379,12 @@ namespace junction::planners
             current_ = describe(cell);
         }
         const auto started = std::chrono::steady_clock::now();
+        const bool peakReset = resetPeakMemory();
         std::vector<RobotTrajectory> plan;
         RunRecord r = runCell(scenarios_[c.scenario], settings_.planners[c.planner], recordOf(c), settings_, planners_,
                               optimizers_, plan);
         r.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        r.peakMemory = peakReset ? peakMemoryMegabytes() : std::numeric_limits<double>::quiet_NaN();
         // The plan before the record: a record always has its plan (a kill in between re-runs the cell).
         const std::string planPath = comparisonPlanPath(folder_, r.scenario, r.planner, r.run);
         if (r.validated && !plan.empty())

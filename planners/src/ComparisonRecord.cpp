@@ -80,6 +80,7 @@ namespace junction::planners
                         {"waits", r.waits},
                         {"note", r.note},
                         {"wall_time", r.wallTime},
+                        {"peak_memory_mb", number(r.peakMemory)},
                         {"ompl", toJson(r.ompl)}};
         // Strict UTF-8 would throw on a planner message with stray bytes; replace them instead.
         return j.dump(-1, ' ', false, json::error_handler_t::replace);
@@ -115,6 +116,7 @@ namespace junction::planners
             r.waits = field<std::size_t>(j, "waits", where);
             r.note = j.at("note").get<std::string>();
             r.wallTime = j.at("wall_time").get<double>();
+            r.peakMemory = numberOr(j, "peak_memory_mb", nan);
             r.ompl = benchmarkRunFrom(j.at("ompl"), where + ": field 'ompl'");
             return r;
         }

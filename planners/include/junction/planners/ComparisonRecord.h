@@ -62,6 +62,9 @@ namespace junction::planners
         std::string note;
         /** Seconds the whole cell took: problem, planner, benchmark and validation. */
         double wallTime = 0.0;
+        /** Peak resident memory (MB) of the process while the cell ran (PeakMemory.h; with several
+            jobs, of all the cells running then); NaN where unknown and in older records. */
+        double peakMemory = 0.0;
         BenchmarkRun ompl;
     };
 

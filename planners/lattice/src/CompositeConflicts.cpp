@@ -11,13 +11,6 @@
 
 namespace junction::planners
 {
-    namespace
-    {
-        // Boxes must be this far apart (metres) to be told apart: far above the rounding of
-        // closestCentreOffset at map scale, so "apart" here always means centresStayApart too.
-        constexpr double boxMargin = 1e-6;
-    } // namespace
-
     CompositeConflicts::CompositeConflicts(std::vector<RobotMotionTable> robots, double maxStep)
       : robots_(std::move(robots))
       , maxStep_(maxStep)
@@ -140,65 +133,81 @@ namespace junction::planners
         stats_.pairsSkipped += n * (n - 1) / 2 - pairs.size();
     }
 
-    void CompositeConflicts::pairsOf(std::size_t r, const std::uint32_t *motions, std::vector<RobotPair> &pairs)
-    {
-        const SweptBox &br = boxes_[r][motions[r]];
-        for (std::size_t s = 0; s < robots_.size(); ++s)
-            if (s != r && !apart(br, boxes_[s][motions[s]]))
-                pairs.push_back(s < r ? (RobotPair(s) << 32) | r : (RobotPair(r) << 32) | s);
-    }
-
     StepPairs::StepPairs(CompositeConflicts &conflicts, const std::uint32_t *motions)
       : conflicts_(conflicts)
       , motions_(motions)
     {
-        conflicts_.candidatePairs(motions_, pairs_);
-        free_.assign(pairs_.size(), 0);
+        const std::size_t n = conflicts_.robotCount();
+        words_ = (n + 63) / 64;
+        open_.assign(n * words_, 0);
+        loX_.resize(n);
+        loY_.resize(n);
+        hiX_.resize(n);
+        hiY_.resize(n);
+        near_.resize(n);
+        for (std::size_t r = 0; r < n; ++r)
+            setBox(r);
+        std::vector<CompositeConflicts::RobotPair> pairs;
+        conflicts_.candidatePairs(motions_, pairs);
+        for (const CompositeConflicts::RobotPair p : pairs)
+        {
+            const std::size_t j = CompositeConflicts::second(p);
+            open_[CompositeConflicts::first(p) * words_ + j / 64] |= std::uint64_t(1) << (j % 64);
+        }
+    }
+
+    void StepPairs::setBox(std::size_t r)
+    {
+        const CompositeConflicts::SweptBox &b = conflicts_.box(r, motions_[r]);
+        loX_[r] = b.loX;
+        loY_[r] = b.loY;
+        hiX_[r] = b.hiX;
+        hiY_[r] = b.hiY;
     }
 
     bool StepPairs::firstConflict(std::size_t &i, std::size_t &j)
     {
-        for (std::size_t k = 0; k < pairs_.size(); ++k)
-        {
-            if (free_[k])
-                continue;
-            const std::size_t a = CompositeConflicts::first(pairs_[k]), b = CompositeConflicts::second(pairs_[k]);
-            if (conflicts_.conflict(a, motions_[a], b, motions_[b]))
+        const std::size_t n = near_.size();
+        for (std::size_t a = 0; a < n; ++a)
+            for (std::size_t w = 0; w < words_; ++w)
             {
-                i = a;
-                j = b;
-                return true;
+                std::uint64_t &word = open_[a * words_ + w];
+                while (word != 0)
+                {
+                    const std::size_t b = 64 * w + static_cast<std::size_t>(std::countr_zero(word));
+                    if (conflicts_.conflict(a, motions_[a], b, motions_[b]))
+                    {
+                        i = a;
+                        j = b;
+                        return true;
+                    }
+                    word &= word - 1; // found free: closed until a or b changes
+                }
             }
-            free_[k] = 1;
-        }
         return false;
     }
 
     void StepPairs::changed(std::size_t r)
     {
-        // Drop r's pairs, then merge its new ones in (pairsOf gives them in order).
-        fresh_.clear();
-        conflicts_.pairsOf(r, motions_, fresh_);
-        merged_.clear();
-        mergedFree_.clear();
-        std::size_t f = 0;
-        for (std::size_t k = 0; k <= pairs_.size(); ++k)
+        // Every pair of r is open again unless the boxes are apart (CompositeConflicts::apart with
+        // r's box first, term for term, so the answers are the same).
+        setBox(r);
+        const std::size_t n = near_.size();
+        const double loX = loX_[r], loY = loY_[r], hiX = hiX_[r], hiY = hiY_[r];
+        constexpr double m = CompositeConflicts::boxMargin;
+        for (std::size_t s = 0; s < n; ++s)
+            near_[s] = !(loX_[s] - hiX > m || loX - hiX_[s] > m || loY_[s] - hiY > m || loY - hiY_[s] > m);
+        near_[r] = 0;
+        const std::uint64_t bit = std::uint64_t(1) << (r % 64);
+        for (std::size_t s = 0; s < r; ++s) // column r of the rows above
         {
-            const bool end = k == pairs_.size();
-            while (f < fresh_.size() && (end || fresh_[f] < pairs_[k]))
-            {
-                merged_.push_back(fresh_[f++]);
-                mergedFree_.push_back(0);
-            }
-            if (end)
-                break;
-            if (CompositeConflicts::first(pairs_[k]) == r || CompositeConflicts::second(pairs_[k]) == r)
-                continue;
-            merged_.push_back(pairs_[k]);
-            mergedFree_.push_back(free_[k]);
+            std::uint64_t &word = open_[s * words_ + r / 64];
+            word = near_[s] ? word | bit : word & ~bit;
         }
-        pairs_.swap(merged_);
-        free_.swap(mergedFree_);
+        std::uint64_t *row = &open_[r * words_];
+        std::fill(row, row + words_, 0);
+        for (std::size_t s = r + 1; s < n; ++s)
+            row[s / 64] |= std::uint64_t(near_[s]) << (s % 64);
     }
 
     std::uint64_t CompositeConflicts::key(std::size_t i, std::uint32_t a, std::size_t j, std::uint32_t b) const

@@ -81,7 +81,7 @@ namespace junction::planners
         }
     } // namespace
 
-    std::array<Vec2, 4> corners(const OrientedBox &box)
+    BoxCorners corners(const OrientedBox &box)
     {
         const double c = std::cos(box.pose.theta);
         const double s = std::sin(box.pose.theta);
@@ -104,6 +104,11 @@ namespace junction::planners
         return convexOverlap(corners(box), convex);
     }
 
+    bool overlaps(const BoxCorners &box, const Polygon &convex)
+    {
+        return convexOverlap(box, convex);
+    }
+
     double distance(const OrientedBox &a, const OrientedBox &b)
     {
         return convexDistance(corners(a), corners(b));
@@ -114,8 +119,17 @@ namespace junction::planners
         return convexDistance(corners(box), convex);
     }
 
+    double distance(const BoxCorners &box, const Polygon &convex)
+    {
+        return convexDistance(box, convex);
+    }
+
     double normalizeAngle(double a)
     {
+        // Already in range: remainder would give a itself (its quotient rounds to 0, the ties at
+        // +-pi to even), and it is slow; most angles here are differences of nearby headings.
+        if (a > -std::numbers::pi && a <= std::numbers::pi)
+            return a;
         a = std::remainder(a, 2.0 * std::numbers::pi); // in [-pi, pi]
         return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
     }

@@ -50,34 +50,49 @@ namespace junction::planners
 
     ObstacleMap::~ObstacleMap() = default;
 
+    namespace
+    {
+        bool cornersInside(const BoxCorners &c, const MapSpec &map)
+        {
+            for (const Vec2 &p : c)
+                if (p.x < 0.0 || p.y < 0.0 || p.x > map.width || p.y > map.height)
+                    return false;
+            return true;
+        }
+    } // namespace
+
     bool ObstacleMap::insideMap(const OrientedBox &box) const
     {
-        for (const Vec2 &c : corners(box))
-            if (c.x < 0.0 || c.y < 0.0 || c.x > map_.width || c.y > map_.height)
-                return false;
-        return true;
+        return cornersInside(corners(box), map_);
     }
 
     int ObstacleMap::overlappingObstacle(const OrientedBox &box) const
     {
-        const auto c = corners(box);
+        return overlappingObstacle(corners(box));
+    }
+
+    // The footprint's corners are computed once per query (their sin and cos dominated the
+    // lattices' edge checks when every test made its own).
+    int ObstacleMap::overlappingObstacle(const BoxCorners &c) const
+    {
         const BgBox query = boundingBox(c);
         for (auto it = index_->tree.qbegin(bgi::intersects(query)); it != index_->tree.qend(); ++it)
-            if (overlaps(box, map_.obstacles[it->second]))
+            if (overlaps(c, map_.obstacles[it->second]))
                 return static_cast<int>(it->second);
         return -1;
     }
 
     bool ObstacleMap::isValid(const OrientedBox &box) const
     {
-        return insideMap(box) && overlappingObstacle(box) < 0;
+        const BoxCorners c = corners(box);
+        return cornersInside(c, map_) && overlappingObstacle(c) < 0;
     }
 
     double ObstacleMap::clearance(const OrientedBox &box) const
     {
-        if (!isValid(box))
+        const BoxCorners c = corners(box);
+        if (!cornersInside(c, map_) || overlappingObstacle(c) >= 0)
             return 0.0;
-        const auto c = corners(box);
         double best = std::numeric_limits<double>::infinity();
         for (const Vec2 &p : c) // the box is convex, so its corners are nearest to the border
             best = std::min({best, p.x, p.y, map_.width - p.x, map_.height - p.y});
@@ -91,7 +106,7 @@ namespace junction::planners
         {
             if (bg::distance(query, it->first) >= best)
                 break;
-            best = std::min(best, distance(box, map_.obstacles[it->second]));
+            best = std::min(best, distance(c, map_.obstacles[it->second]));
         }
         return best;
     }

@@ -69,23 +69,27 @@ namespace junction::planners
             narrow check: checking the pairs returned in this order asks the same narrow checks as
             all N(N-1)/2 pairs in order. O(N + cells + pairs log pairs/N). */
         void candidatePairs(const std::uint32_t *motions, std::vector<RobotPair> &pairs);
-        /** The pairs of robot r against every other robot whose box is not apart from r's, appended
-            in lexicographic order (O(N)). */
-        void pairsOf(std::size_t r, const std::uint32_t *motions, std::vector<RobotPair> &pairs);
-
         const Stats &stats() const
         {
             return stats_;
         }
 
-    private:
         /** Axis-aligned box of the disc of radius reach around the centre over a motion. */
         struct SweptBox
         {
             double loX, loY, hiX, hiY;
         };
+        const SweptBox &box(std::size_t robot, std::uint32_t motion) const
+        {
+            return boxes_[robot][motion];
+        }
+        /** Boxes must be this far apart (metres) to be told apart: far above the rounding of
+            closestCentreOffset at map scale, so "apart" here always means centresStayApart too. */
+        static constexpr double boxMargin = 1e-6;
+        /** Boxes more than the margin apart: the robots' centres stay apart, so no conflict. */
         static bool apart(const SweptBox &a, const SweptBox &b);
 
+    private:
         std::uint64_t key(std::size_t i, std::uint32_t a, std::size_t j, std::uint32_t b) const;
         /** Open addressing with linear probing; a slot holds key + 1 (0 marks it empty). */
         int lookup(std::uint64_t key) const;
@@ -115,7 +119,9 @@ namespace junction::planners
         (dRRT*'s conflict resolution): firstConflict() is the first conflicting pair in (i, j) order,
         as a scan over all pairs would find it; changed(r) refreshes robot r's pairs after its motion
         changed. A pair found free stays known free until one of its robots changes (the answer
-        depends on the two motions alone), so a rescan only asks the pairs still open. */
+        depends on the two motions alone), so a rescan only asks the pairs still open. The open pairs
+        are a bit matrix (row i, bit j > i) and each robot's current box is kept in one array, so a
+        change costs N box tests and no list merge. */
     class StepPairs
     {
     public:
@@ -127,9 +133,15 @@ namespace junction::planners
         void changed(std::size_t r);
 
     private:
+        void setBox(std::size_t r);
+
         CompositeConflicts &conflicts_;
         const std::uint32_t *motions_;
-        std::vector<CompositeConflicts::RobotPair> pairs_, fresh_, merged_;
-        std::vector<std::uint8_t> free_, mergedFree_;
+        std::size_t words_ = 1;           // 64-bit words of a row
+        std::vector<std::uint64_t> open_; // may conflict and not known free
+        // Each robot's box for its current motion, one array per side (a vectorizable scan), and
+        // the scan's answers.
+        std::vector<double> loX_, loY_, hiX_, hiY_;
+        std::vector<std::uint8_t> near_;
     };
 } // namespace junction::planners

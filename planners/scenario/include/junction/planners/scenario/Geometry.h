@@ -31,15 +31,19 @@ namespace junction::planners
     };
 
     /** Corners counter-clockwise. */
-    std::array<Vec2, 4> corners(const OrientedBox &box);
+    using BoxCorners = std::array<Vec2, 4>;
+    BoxCorners corners(const OrientedBox &box);
 
     /** Exact SAT: true when the interiors overlap (touching boundaries do not collide). */
     bool overlaps(const OrientedBox &a, const OrientedBox &b);
     bool overlaps(const OrientedBox &box, const Polygon &convex);
+    /** The same for a box given by its corners (computed once for several obstacles). */
+    bool overlaps(const BoxCorners &box, const Polygon &convex);
 
     /** Euclidean distance between the two shapes; 0 when they overlap. */
     double distance(const OrientedBox &a, const OrientedBox &b);
     double distance(const OrientedBox &box, const Polygon &convex);
+    double distance(const BoxCorners &box, const Polygon &convex);
 
     /** Shortest signed angle from a to b, in (-pi, pi]. */
     double angleDifference(double a, double b);

@@ -36,6 +36,8 @@ namespace junction::planners
         double clearance(const OrientedBox &box) const;
 
     private:
+        int overlappingObstacle(const BoxCorners &corners) const;
+
         struct Index;
         MapSpec map_;
         std::unique_ptr<Index> index_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
 #include <limits>
 #include <vector>
 
@@ -82,16 +83,31 @@ namespace junction::planners
         return -1;
     }
 
+    bool ObstacleMap::overlapsObstacle(const BoxCorners &c) const
+    {
+        // The tree's plain query: the incremental iterator of overlappingObstacle allocates its
+        // stack on every call, and the edge checks of the lattices ask this hundreds of thousands
+        // of times per evaluation.
+        bool hit = false;
+        index_->tree.query(bgi::intersects(boundingBox(c)), boost::make_function_output_iterator(
+                                                                [&](const Entry &e)
+                                                                {
+                                                                    if (!hit && overlaps(c, map_.obstacles[e.second]))
+                                                                        hit = true;
+                                                                }));
+        return hit;
+    }
+
     bool ObstacleMap::isValid(const OrientedBox &box) const
     {
         const BoxCorners c = corners(box);
-        return cornersInside(c, map_) && overlappingObstacle(c) < 0;
+        return cornersInside(c, map_) && !overlapsObstacle(c);
     }
 
     double ObstacleMap::clearance(const OrientedBox &box) const
     {
         const BoxCorners c = corners(box);
-        if (!cornersInside(c, map_) || overlappingObstacle(c) >= 0)
+        if (!cornersInside(c, map_) || overlapsObstacle(c))
             return 0.0;
         double best = std::numeric_limits<double>::infinity();
         for (const Vec2 &p : c) // the box is convex, so its corners are nearest to the border

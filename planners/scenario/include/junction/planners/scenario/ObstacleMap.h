@@ -37,6 +37,7 @@ namespace junction::planners
 
     private:
         int overlappingObstacle(const BoxCorners &corners) const;
+        bool overlapsObstacle(const BoxCorners &corners) const;
 
         struct Index;
         MapSpec map_;

@@ -13,7 +13,8 @@ function(junction_add_tests part)
   target_compile_definitions(test_${part} PRIVATE JUNCTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                   JUNCTION_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set_target_properties(test_${part} PROPERTIES UNITY_BUILD ${JUNCTION_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE ${JUNCTION_UNITY_BATCH})
-  catch_discover_tests(test_${part} TEST_PREFIX "${part}: ")
+  # -w NoTests: a name that Catch2 cannot match back (a ";" cuts it in CMake) fails instead of passing empty.
+  catch_discover_tests(test_${part} TEST_PREFIX "${part}: " EXTRA_ARGS -w NoTests)
 endfunction()
 
 # Plugins for the loader tests (see plugins/TestPlugins.cpp).

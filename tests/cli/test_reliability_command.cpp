@@ -54,7 +54,7 @@ TEST_CASE("reliability: an optimizer that segfaults or aborts is named with the 
     }
 }
 
-TEST_CASE("reliability: a planner that throws inside compare is a crashed run with the message; compare goes on",
+TEST_CASE("reliability: a planner that throws inside compare is a crashed run with the message, compare goes on",
           "[cli]")
 {
     // Before: "terminate called without an active exception" (the exception left solve() inside

@@ -42,7 +42,7 @@ TEST_CASE("study reliability: --isolate records a segfaulting optimizer's runs a
                                "optimizer 'bad.segv', run 0"));
 }
 
-TEST_CASE("study reliability: --repair moves unreadable and unfit lines aside; report leaves them out", "[cli]")
+TEST_CASE("study reliability: --repair moves unreadable and unfit lines aside, report leaves them out", "[cli]")
 {
     const std::string dir = scratchFolder("cli-repair");
     const std::string study = writeStudy(dir, "random-search");

@@ -131,7 +131,7 @@ TEST_CASE("betacode: the jump uses far opposites while diverse and near ones onc
     }
 }
 
-TEST_CASE("betacode: same seed, same run; converges on a shifted sphere", "[betacode]")
+TEST_CASE("betacode: same seed, same run, converges on a shifted sphere", "[betacode]")
 {
     const test::ScriptedProblem problem = test::sphereProblem(5, 1.3);
     CHECK(test::sameRunTwice("betacode", problem, 1000, 5));

@@ -92,7 +92,7 @@ TEST_CASE("drawDistinct returns distinct indices that avoid the excluded ones", 
         CHECK(seen[k] > 0);
 }
 
-TEST_CASE("sorting is stable and carries a permutation; keepBest truncates the union", "[de]")
+TEST_CASE("sorting is stable and carries a permutation, keepBest truncates the union", "[de]")
 {
     de::Population pop{{{0.0}, {1.0}, {2.0}, {3.0}}, {3.0, 1.0, test::inf, 1.0}};
     const auto order = de::sortByCost(pop);

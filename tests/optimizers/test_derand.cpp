@@ -31,7 +31,7 @@ TEST_CASE("derand: NP must leave three donors besides the target", "[derand]")
     CHECK_NOTHROW(test::optimizers().create("derand:NP=4"));
 }
 
-TEST_CASE("derand: same seed, same run; converges on a sphere", "[derand]")
+TEST_CASE("derand: same seed, same run, converges on a sphere", "[derand]")
 {
     const test::ScriptedProblem problem = test::sphereProblem(5);
     CHECK(test::sameRunTwice("derand", problem, 1000, 8));

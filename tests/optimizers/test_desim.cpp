@@ -58,7 +58,7 @@ TEST_CASE("desim: early trials draw far donors and late trials near ones", "[des
         }
 }
 
-TEST_CASE("desim: same seed, same run; converges on a shifted sphere", "[desim]")
+TEST_CASE("desim: same seed, same run, converges on a shifted sphere", "[desim]")
 {
     const test::ScriptedProblem problem = test::sphereProblem(5, 1.3);
     CHECK_THROWS_AS(test::optimizers().create("desim:NP=3"), ParamError);

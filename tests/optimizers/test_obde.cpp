@@ -61,7 +61,7 @@ TEST_CASE("obde: a generation jump evaluates the dynamic opposites of the popula
     }
 }
 
-TEST_CASE("obde: same seed, same run; converges on a shifted sphere", "[obde]")
+TEST_CASE("obde: same seed, same run, converges on a shifted sphere", "[obde]")
 {
     const test::ScriptedProblem problem = test::sphereProblem(5, 1.3);
     CHECK_THROWS_AS(test::optimizers().create("obde:NP=3"), ParamError);

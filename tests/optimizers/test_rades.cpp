@@ -130,7 +130,7 @@ TEST_CASE("rades: an empty archive keeps stagnated targets on the population unt
         CHECK(test::referenceExceptOne(points[k], points[np - 1 - k % np], points[np - 1]));
 }
 
-TEST_CASE("rades: the archive holds the successful trials; stagnated targets use A_best", "[rades]")
+TEST_CASE("rades: the archive holds the successful trials, stagnated targets use A_best", "[rades]")
 {
     // An initially empty archive receives generation 1's two successes: targets 5 and 6 beat their
     // parents (costs 6 and 7) with 5.5 and 6.5, worse than x_best (cost 1), so A_best != x_best.
@@ -157,7 +157,7 @@ TEST_CASE("rades: the archive holds the successful trials; stagnated targets use
     }
 }
 
-TEST_CASE("rades: same seed, same run; finds the optimum region of a sphere", "[rades]")
+TEST_CASE("rades: same seed, same run, finds the optimum region of a sphere", "[rades]")
 {
     const test::ScriptedProblem problem = test::sphereProblem(5);
     CHECK(test::sameRunTwice("rades", problem, 2000, 4));

@@ -65,7 +65,7 @@ TEST_CASE("rbde: parameters are validated", "[rbde]")
     CHECK_THROWS_AS(test::optimizers().create("rbde:NP=3"), ParamError);
 }
 
-TEST_CASE("rbde: same seed, same run; converges on a sphere", "[rbde]")
+TEST_CASE("rbde: same seed, same run, converges on a sphere", "[rbde]")
 {
     const test::ScriptedProblem problem = test::sphereProblem(5);
     CHECK(test::sameRunTwice("rbde", problem, 1000, 8));

@@ -192,7 +192,7 @@ TEST_CASE("planners by name, with parameters through OMPL's ParamSet", "[compare
     CHECK(splitSpecList("dRRT*") == std::vector<std::string>{"dRRT*"});
 }
 
-TEST_CASE("OMPL's planners on the composite problem, informed and projection-based ones included; every "
+TEST_CASE("OMPL's planners on the composite problem, informed and projection-based ones included, every "
           "exact solution passes the validator",
           "[compare]")
 {

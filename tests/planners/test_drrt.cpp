@@ -111,7 +111,7 @@ TEST_CASE("composite conflicts never miss a collision the validator finds", "[dr
     CHECK(conservativeOnly < collisions / 10);
 }
 
-TEST_CASE("dRRT* solves a four-way crossing; the validator accepts the trajectories", "[drrt]")
+TEST_CASE("dRRT* solves a four-way crossing, the validator accepts the trajectories", "[drrt]")
 {
     for (std::size_t n : {1, 2, 4})
     {
@@ -140,7 +140,7 @@ TEST_CASE("dRRT* solves a four-way crossing; the validator accepts the trajector
     }
 }
 
-TEST_CASE("dRRT*: same seed and x give the same path; the seed changes the search", "[drrt]")
+TEST_CASE("dRRT*: same seed and x give the same path, the seed changes the search", "[drrt]")
 {
     const Scenario s = crossScenario(4);
     const LatticePipeline planner(s, {});

@@ -140,7 +140,7 @@ TEST_CASE("dRRT* with seed=pp is never worse than PP on the same lattices, for e
     }
 }
 
-TEST_CASE("seed is declared once with none as the default; unknown seeds are refused", "[drrt][seed]")
+TEST_CASE("seed is declared once with none as the default, unknown seeds are refused", "[drrt][seed]")
 {
     const ParamSet knobs = DrrtStar::parameters();
     CHECK(knobs.choice("seed") == "none");

@@ -48,7 +48,7 @@ namespace
     }
 } // namespace
 
-TEST_CASE("prioritized planning coordinates four robots through a cross; its trajectories and its composite "
+TEST_CASE("prioritized planning coordinates four robots through a cross, its trajectories and its composite "
           "path pass the validator",
           "[prioritized]")
 {

@@ -58,7 +58,7 @@ TEST_CASE("lattice problem: registry, name, the paper's bounds", "[problem]")
     CHECK_THROWS_AS(problem->evaluate(std::vector<double>{3.0, 1.5}), std::invalid_argument);
 }
 
-TEST_CASE("lattice problem: deterministic in (run seed, x); feasible costs below every penalty", "[problem]")
+TEST_CASE("lattice problem: deterministic in (run seed, x), feasible costs below every penalty", "[problem]")
 {
     LatticeRoadmapProblem problem(crossScenario(4), defaults());
     problem.setRunSeed(7);
@@ -142,7 +142,7 @@ TEST_CASE("lattice problem: concurrent evaluations equal sequential ones", "[pro
         CHECK(futures[k].get() == sequential[k]);
 }
 
-TEST_CASE("lattice problem: time objectives, retimed, every measure; bad objective and w refused",
+TEST_CASE("lattice problem: time objectives, retimed, every measure, bad objective and w refused",
           "[problem][objective]")
 {
     const std::vector<double> x{2.5, 1.0, 3.5, 2.0, 2.0, 1.5, 4.0, 0.8};

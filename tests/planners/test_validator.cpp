@@ -61,7 +61,7 @@ namespace
     }
 } // namespace
 
-TEST_CASE("validator accepts a planned solution; so does the Python validator", "[validator]")
+TEST_CASE("validator accepts a planned solution, so does the Python validator", "[validator]")
 {
     const Scenario s = crossScenario(4);
     const LatticePipeline planner(s, {});

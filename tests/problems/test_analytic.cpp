@@ -63,7 +63,7 @@ TEST_CASE("rotation preserves distances to the optimum of the sphere", "[analyti
     CHECK(at(*rosen, x) != Approx(at(*registry.create("rosenbrock:dim=5"), x)));
 }
 
-TEST_CASE("instances are reproducible and distinct; bounds follow the bound parameter", "[analytic]")
+TEST_CASE("instances are reproducible and distinct, bounds follow the bound parameter", "[analytic]")
 {
     const auto registry = builtins();
     const auto a = registry.create("rastrigin:dim=4,shift=true,instance=2");

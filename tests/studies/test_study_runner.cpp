@@ -83,7 +83,7 @@ TEST_CASE("a study writes one complete record per cell", "[studies][runner]")
     CHECK(m.runs == 4);
 }
 
-TEST_CASE("results do not depend on the number of jobs; problems are never shared across threads", "[studies][runner]")
+TEST_CASE("results do not depend on the number of jobs, problems are never shared across threads", "[studies][runner]")
 {
     Registries r;
     ScratchDir dir("jobs");
@@ -129,7 +129,7 @@ TEST_CASE("a restarted study skips finished runs and repairs a cut last line", "
     CHECK(junction::test::fileLines(path).size() == 24);
 }
 
-TEST_CASE("more runs extend a study; a changed study is refused", "[studies][runner]")
+TEST_CASE("more runs extend a study, a changed study is refused", "[studies][runner]")
 {
     Registries r;
     ScratchDir dir("extend");

@@ -201,6 +201,7 @@ namespace junction::planners
         executed_.clear();
         executedCost_ = std::numeric_limits<double>::infinity();
         candidateTreeCost_ = std::numeric_limits<double>::infinity();
+        retimingMemo_ = RetimingMemo(); // its tables grow with the solve; not kept across solves
         bestIsSeedPlan_ = false;
         seedOutcome_ = {};
         bestCost_ = std::numeric_limits<double>::infinity();
@@ -792,7 +793,7 @@ namespace junction::planners
         }
         if (!(objective_.value(bound, freeFlow_) < executedCost_ - costTolerance))
             return;
-        std::vector<RobotTrajectory> executed = retimeTrajectories(robots_, steps, maxStep_);
+        std::vector<RobotTrajectory> executed = retimeTrajectories(robots_, steps, maxStep_, &retimingMemo_);
         const double cost = objective_.value(executed, freeFlow_);
         if (!(cost < executedCost_ - costTolerance))
             return;

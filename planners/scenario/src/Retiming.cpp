@@ -6,13 +6,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <deque>
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <unordered_map>
 
 namespace junction::planners
 {
-    namespace
+    namespace retiming_detail // named: RetimingMemo::Tables holds its types (an anonymous one warns)
     {
         constexpr double never = std::numeric_limits<double>::infinity();
 
@@ -39,6 +42,7 @@ namespace junction::planners
             Vec2 a, b;     // the centre's segment (a == b when standing)
             Pose from, to; // the poses (from == to when standing)
             long lo = 0, hi = 0;
+            std::uint32_t sweep = 0; // its sweep in the memo
         };
 
         /** Squared distance between the segments pq and rs. */
@@ -60,13 +64,35 @@ namespace junction::planners
             return std::min({pointSeg(p, r, s), pointSeg(q, r, s), pointSeg(r, p, q), pointSeg(s, p, q)});
         }
 
-        /** An item's sweep as the grown footprints of SweepSamples (corners and centres, made once):
-            every footprint of the item at any instant lies inside one of them. */
+        /** An item's sweep as the grown footprints of SweepSamples: every footprint of the item at
+            any instant lies inside one of them. The centres move on the segment from -> to; the
+            corners (which need the heading) are made on first use, as most samples of a sweep are
+            too far from the other sweep to need them. */
         struct Sweep
         {
-            std::vector<std::array<Vec2, 4>> corners;
-            std::vector<Vec2> centres;
+            FootprintMotion motion;
+            unsigned steps = 0;
+            double grow = 0.0;
             double reach = 0.0; // half diagonal of the grown footprints
+            double turn = 0.0;  // heading change along the shorter arc
+            std::vector<Vec2> centres;
+            std::array<Vec2, 4> hull; // a rectangle around every grown footprint, along the centre segment
+            mutable std::vector<std::array<Vec2, 4>> corners;
+            mutable std::vector<char> made;
+
+            const std::array<Vec2, 4> &cornersAt(std::size_t k) const
+            {
+                if (!made[k])
+                {
+                    const double t = static_cast<double>(k) / steps;
+                    // poseOnMotion, with the turn computed once
+                    const Pose pose{centres[k].x, centres[k].y, normalizeAngle(motion.from.theta + t * turn)};
+                    corners[k] =
+                        junction::planners::corners({pose, motion.length + 2.0 * grow, motion.width + 2.0 * grow});
+                    made[k] = 1;
+                }
+                return corners[k];
+            }
         };
 
         Sweep sweepOf(const FootprintMotion &motion, double maxStep)
@@ -74,15 +100,43 @@ namespace junction::planners
             const std::vector<FootprintMotion> motions{motion};
             const SweepSamples samples(motions, maxStep);
             Sweep out;
+            out.motion = motion;
+            out.steps = samples.steps();
+            out.grow = samples.inflation(0);
             out.reach = samples.grownReach(0);
             const bool still =
                 motion.from.x == motion.to.x && motion.from.y == motion.to.y && motion.from.theta == motion.to.theta;
-            for (unsigned k = 0; k <= (still ? 0u : samples.steps()); ++k)
+            const std::size_t count = still ? 1 : samples.steps() + 1;
+            for (std::size_t k = 0; k < count; ++k)
             {
-                const OrientedBox box = samples.footprint(0, k);
-                out.corners.push_back(corners(box));
-                out.centres.push_back({box.pose.x, box.pose.y});
+                const double t = static_cast<double>(k) / out.steps; // poseOnMotion's centre, without the heading
+                out.centres.push_back({motion.from.x + t * (motion.to.x - motion.from.x),
+                                       motion.from.y + t * (motion.to.y - motion.from.y)});
             }
+            out.corners.resize(count);
+            out.made.assign(count, 0);
+
+            // The hull, in the frame of the centre segment (u along it, n across): a footprint at
+            // heading phi + alpha reaches hl |sin alpha| + hw |cos alpha| across and hl |cos alpha| +
+            // hw |sin alpha| along; both change by at most the half diagonal per radian, so over the
+            // turn they stay within their larger end value plus half the turn times that.
+            const double dx = motion.to.x - motion.from.x, dy = motion.to.y - motion.from.y;
+            const double along = std::hypot(dx, dy);
+            const double phi = along > 0.0 ? std::atan2(dy, dx) : motion.from.theta;
+            const double turn = out.turn = angleDifference(motion.from.theta, motion.to.theta);
+            const double hl = 0.5 * motion.length + out.grow, hw = 0.5 * motion.width + out.grow;
+            const double a0 = motion.from.theta - phi, a1 = a0 + turn;
+            const double slack = 0.5 * std::abs(turn) * std::hypot(hl, hw) + 1e-9; // and rounding
+            auto across = [&](double a) { return hl * std::abs(std::sin(a)) + hw * std::abs(std::cos(a)); };
+            auto lengthwise = [&](double a) { return hl * std::abs(std::cos(a)) + hw * std::abs(std::sin(a)); };
+            const double en = std::max(across(a0), across(a1)) + slack;
+            const double eu = std::max(lengthwise(a0), lengthwise(a1)) + slack;
+            const Vec2 u{std::cos(phi), std::sin(phi)}, nrm{-u.y, u.x};
+            const Vec2 o{motion.from.x, motion.from.y};
+            auto at = [&](double su, double sn) {
+                return Vec2{o.x + su * u.x + sn * nrm.x, o.y + su * u.y + sn * nrm.y};
+            };
+            out.hull = {at(-eu, -en), at(along + eu, -en), at(along + eu, en), at(-eu, en)};
             return out;
         }
 
@@ -108,16 +162,93 @@ namespace junction::planners
             return true;
         }
 
+        /** The samples of `a` whose centre may come within `reach` of a centre of `b`: those within
+            it of b's centre segment (every centre of b lies on it; the margin covers rounding). */
+        void nearSamples(const Sweep &a, const Sweep &b, double reach, std::vector<std::uint32_t> &out)
+        {
+            out.clear();
+            const Vec2 from{b.motion.from.x, b.motion.from.y};
+            const double dx = b.motion.to.x - from.x, dy = b.motion.to.y - from.y, l2 = dx * dx + dy * dy;
+            const double limit = reach * reach * (1.0 + 1e-9) + 1e-9;
+            for (std::size_t k = 0; k < a.centres.size(); ++k)
+            {
+                const Vec2 x = a.centres[k];
+                const double t =
+                    l2 > 0.0 ? std::clamp(((x.x - from.x) * dx + (x.y - from.y) * dy) / l2, 0.0, 1.0) : 0.0;
+                const double ex = x.x - from.x - t * dx, ey = x.y - from.y - t * dy;
+                if (ex * ex + ey * ey < limit)
+                    out.push_back(static_cast<std::uint32_t>(k));
+            }
+        }
+
+        /** The axes that usually part two sweeps: the normals of their centre segments, or of a
+            standing footprint's sides. */
+        void partingAxes(const Sweep &s, std::vector<Vec2> &axes)
+        {
+            const double dx = s.motion.to.x - s.motion.from.x, dy = s.motion.to.y - s.motion.from.y;
+            if (dx != 0.0 || dy != 0.0)
+                axes.push_back({-dy, dx});
+            else
+            {
+                const std::array<Vec2, 4> &q = s.cornersAt(0);
+                axes.push_back({q[1].x - q[0].x, q[1].y - q[0].y});
+                axes.push_back({q[2].x - q[1].x, q[2].y - q[1].y});
+            }
+        }
+
+        /** True when one axis parts every footprint of a's samples `nearA` from every one of b's
+            `nearB` by a clear margin: then no pair of them overlaps (the pairwise separating-axis
+            test would find a side of its own apart), so the sweeps do not meet. */
+        bool separated(const Sweep &a, const std::vector<std::uint32_t> &nearA, const Sweep &b,
+                       const std::vector<std::uint32_t> &nearB)
+        {
+            thread_local std::vector<Vec2> axes;
+            axes.clear();
+            partingAxes(a, axes);
+            partingAxes(b, axes);
+            for (const Vec2 axis : axes)
+            {
+                const double norm = std::sqrt(axis.x * axis.x + axis.y * axis.y);
+                auto range = [&](const Sweep &s, const std::vector<std::uint32_t> &near)
+                {
+                    double lo = INFINITY, hi = -INFINITY;
+                    for (const std::uint32_t k : near)
+                        for (const Vec2 &c : s.cornersAt(k))
+                        {
+                            const double u = (c.x * axis.x + c.y * axis.y) / norm;
+                            lo = std::min(lo, u), hi = std::max(hi, u);
+                        }
+                    return std::pair{lo, hi};
+                };
+                const auto [aLo, aHi] = range(a, nearA);
+                const auto [bLo, bHi] = range(b, nearB);
+                constexpr double margin = 1e-9;
+                if (aHi < bLo - margin || bHi < aLo - margin)
+                    return true;
+            }
+            return false;
+        }
+
         /** Conservative: false only when no footprint of one sweep at any instant overlaps one of
-            the other at any instant. */
+            the other at any instant. Only sample pairs whose centres are within the two reaches can
+            overlap; they are found from each sample's distance to the other centre segment first. */
         bool sweepsMeet(const Sweep &a, const Sweep &b)
         {
+            if (!quadsOverlap(a.hull, b.hull))
+                return false; // every footprint lies inside its hull
             const double reach = a.reach + b.reach;
-            for (std::size_t k = 0; k < a.centres.size(); ++k)
-                for (std::size_t l = 0; l < b.centres.size(); ++l)
+            thread_local std::vector<std::uint32_t> nearA, nearB;
+            nearSamples(a, b, reach, nearA);
+            if (nearA.empty())
+                return false;
+            nearSamples(b, a, reach, nearB);
+            if (nearB.empty() || separated(a, nearA, b, nearB))
+                return false;
+            for (const std::uint32_t k : nearA)
+                for (const std::uint32_t l : nearB)
                 {
                     const double dx = a.centres[k].x - b.centres[l].x, dy = a.centres[k].y - b.centres[l].y;
-                    if (dx * dx + dy * dy < reach * reach && quadsOverlap(a.corners[k], b.corners[l]))
+                    if (dx * dx + dy * dy < reach * reach && quadsOverlap(a.cornersAt(k), b.cornersAt(l)))
                         return true;
                 }
             return false;
@@ -138,13 +269,105 @@ namespace junction::planners
             bool sourceEnd;
             bool targetEnd;
         };
-    } // namespace
+        /** A robot's item by its exact poses. */
+        struct MotionKey
+        {
+            std::size_t robot;
+            std::array<double, 6> poses;
+            bool operator==(const MotionKey &o) const
+            {
+                return robot == o.robot && poses == o.poses;
+            }
+        };
 
-    std::vector<RobotTrajectory> retimeTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps,
-                                                    double maxStep)
+        struct MotionKeyHash
+        {
+            std::size_t operator()(const MotionKey &k) const
+            {
+                std::uint64_t h = 0xcbf29ce484222325ULL ^ k.robot;
+                for (const double v : k.poses)
+                {
+                    std::uint64_t bits;
+                    std::memcpy(&bits, &v, sizeof bits);
+                    h = (h ^ bits) * 0x100000001b3ULL;
+                    h ^= h >> 29;
+                }
+                return static_cast<std::size_t>(h);
+            }
+        };
+    } // namespace retiming_detail
+
+    using namespace retiming_detail;
+
+    struct RetimingMemo::Tables
+    {
+        std::vector<std::pair<double, double>> robots; // length and width of each robot
+        double maxStep = 0.0;
+        std::unordered_map<MotionKey, std::uint32_t, MotionKeyHash> ids; // item poses -> sweep
+        std::vector<FootprintMotion> motions;                            // by id
+        std::deque<std::optional<Sweep>> sweeps;                         // by id, made on first use
+        std::unordered_map<std::uint64_t, bool> meet;                    // (lower id, higher id) -> sweeps meet
+
+        std::uint32_t id(std::size_t robot, const Pose &from, const Pose &to)
+        {
+            const MotionKey key{robot, {from.x, from.y, from.theta, to.x, to.y, to.theta}};
+            const auto [it, added] = ids.try_emplace(key, static_cast<std::uint32_t>(motions.size()));
+            if (added)
+            {
+                motions.push_back({from, to, robots[robot].first, robots[robot].second});
+                sweeps.emplace_back();
+            }
+            return it->second;
+        }
+
+        const Sweep &sweep(std::uint32_t id)
+        {
+            if (!sweeps[id])
+                sweeps[id] = sweepOf(motions[id], maxStep);
+            return *sweeps[id];
+        }
+
+        bool meets(std::uint32_t a, std::uint32_t b)
+        {
+            const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+            const auto found = meet.find(key);
+            if (found != meet.end())
+                return found->second;
+            return meet[key] = sweepsMeet(sweep(a), sweep(b));
+        }
+    };
+
+    RetimingMemo::RetimingMemo() = default;
+    RetimingMemo::~RetimingMemo() = default;
+    RetimingMemo::RetimingMemo(RetimingMemo &&) noexcept = default;
+    RetimingMemo &RetimingMemo::operator=(RetimingMemo &&) noexcept = default;
+
+    bool sweepsMayMeet(const FootprintMotion &a, const FootprintMotion &b, double maxStep)
     {
         if (!(maxStep > 0.0))
             throw PlanningError("retiming: max_step must be positive");
+        return sweepsMeet(sweepOf(a, maxStep), sweepOf(b, maxStep));
+    }
+
+    std::vector<RobotTrajectory> retimeTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps,
+                                                    double maxStep, RetimingMemo *memo)
+    {
+        if (!(maxStep > 0.0))
+            throw PlanningError("retiming: max_step must be positive");
+        RetimingMemo local;
+        RetimingMemo &m = memo ? *memo : local;
+        {
+            std::vector<std::pair<double, double>> sizes;
+            for (const RobotSpec &r : robots)
+                sizes.emplace_back(r.length, r.width);
+            if (!m.tables_ || m.tables_->maxStep != maxStep || m.tables_->robots != sizes)
+            {
+                m.tables_ = std::make_unique<RetimingMemo::Tables>();
+                m.tables_->robots = std::move(sizes);
+                m.tables_->maxStep = maxStep;
+            }
+        }
+        RetimingMemo::Tables &memoTables = *m.tables_;
         const std::size_t n = robots.size();
         std::vector<RobotTrajectory> out = startTrajectories(robots, steps, "retiming");
 
@@ -206,16 +429,25 @@ namespace junction::planners
         std::vector<Box2> boxes;
         for (std::size_t i = 0; i < n; ++i)
             boxes.push_back(box(i));
-        // The sampled sweeps, made on first use: most pairs of items are told apart by their discs.
-        std::vector<std::vector<std::optional<Sweep>>> sweeps(n);
+        // The sampled sweeps, made once per item poses (the memo); most pairs of items are told
+        // apart by their discs before the sweeps are compared.
         for (std::size_t i = 0; i < n; ++i)
-            sweeps[i].resize(items[i].size());
-        auto sweep = [&](std::size_t i, const Item &item) -> const Sweep &
+            for (Item &item : items[i])
+                item.sweep = memoTables.id(i, item.from, item.to);
+        auto merge = [&](std::size_t x, std::size_t y)
         {
-            auto &slot = sweeps[i][static_cast<std::size_t>(&item - items[i].data())];
-            if (!slot)
-                slot = sweepOf({item.from, item.to, robots[i].length, robots[i].width}, maxStep);
-            return *slot;
+            const std::size_t a = findRoot(group, x), b = findRoot(group, y);
+            group[std::max(a, b)] = std::min(a, b);
+        };
+        auto meet = [&](const Item &x, const Item &y, double apart)
+        {
+            // Boxes of the two capsules first: most pairs are far apart.
+            return !(std::min(x.a.x, x.b.x) - apart > std::max(y.a.x, y.b.x) ||
+                     std::max(x.a.x, x.b.x) + apart < std::min(y.a.x, y.b.x) ||
+                     std::min(x.a.y, x.b.y) - apart > std::max(y.a.y, y.b.y) ||
+                     std::max(x.a.y, x.b.y) + apart < std::min(y.a.y, y.b.y) ||
+                     segmentDistance2(x.a, x.b, y.a, y.b) > apart * apart) &&
+                   memoTables.meets(x.sweep, y.sweep);
         };
         for (std::size_t i = 0; i < n; ++i)
             for (std::size_t j = i + 1; j < n; ++j)
@@ -224,47 +456,46 @@ namespace junction::planners
                 if (bi.xhi < bj.xlo || bj.xhi < bi.xlo || bi.yhi < bj.ylo || bj.yhi < bi.ylo)
                     continue;
                 const double apart = reach[i] + reach[j];
-                for (const Item &x : items[i])
-                    for (const Item &y : items[j])
+                for (const auto &[p, q] : {std::pair{i, j}, std::pair{j, i}})
+                {
+                    const std::vector<Item> &others = items[q];
+                    std::size_t later = 0; // others[later..] lie after x in step index (both in step order)
+                    for (const Item &x : items[p])
                     {
-                        // Boxes of the two capsules first: most pairs are far apart.
-                        if (std::min(x.a.x, x.b.x) - apart > std::max(y.a.x, y.b.x) ||
-                            std::max(x.a.x, x.b.x) + apart < std::min(y.a.x, y.b.x) ||
-                            std::min(x.a.y, x.b.y) - apart > std::max(y.a.y, y.b.y) ||
-                            std::max(x.a.y, x.b.y) + apart < std::min(y.a.y, y.b.y) ||
-                            segmentDistance2(x.a, x.b, y.a, y.b) > apart * apart ||
-                            !sweepsMeet(sweep(i, x), sweep(j, y)))
-                            continue;
-                        if (x.lo <= y.hi && y.lo <= x.hi) // overlapping in step index
+                        while (later < others.size() && others[later].lo <= x.hi)
+                            ++later;
+                        // Overlapping in step index: two drives of one step whose sweeps meet move
+                        // synchronized; a standing robot is apart for any timing (the planner's
+                        // synchronized checks).
+                        if (p == i && x.drive >= 0)
+                            for (std::size_t k = later; k-- > 0 && others[k].hi >= x.lo;)
+                                if (others[k].drive >= 0 && meet(x, others[k], apart))
+                                    merge(static_cast<std::size_t>(x.drive), static_cast<std::size_t>(others[k].drive));
+                        // After x: the first item whose sweep meets x's waits for x. Every later one
+                        // starts after that one, so its order against x holds already.
+                        for (std::size_t k = later; k < others.size(); ++k)
                         {
-                            if (x.drive >= 0 && y.drive >= 0) // two drives of one step
+                            const Item &y = others[k];
+                            if (!meet(x, y, apart))
+                                continue;
+                            // x ends: its drive's end, or (standing) the start of the drive after it;
+                            // y starts: its drive's start, or (standing) the end of the drive before it.
+                            // Standing forever has nothing after it, standing from time zero nothing before.
+                            const long source = x.drive >= 0 ? x.drive : x.after;
+                            const long target = y.drive >= 0 ? y.drive : y.before;
+                            if (source >= 0 && target >= 0)
                             {
-                                const std::size_t a = findRoot(group, static_cast<std::size_t>(x.drive));
-                                const std::size_t b = findRoot(group, static_cast<std::size_t>(y.drive));
-                                group[std::max(a, b)] = std::min(a, b);
+                                const Precedence pr{static_cast<std::size_t>(source), x.drive >= 0, y.drive < 0};
+                                if (drives[pr.source].step == drives[static_cast<std::size_t>(target)].step)
+                                    merge(pr.source, static_cast<std::size_t>(target));
+                                else
+                                    into[static_cast<std::size_t>(target)].push_back(pr);
                             }
-                            continue; // a standing robot: apart for any timing (synchronized checks)
+                            break;
                         }
-                        const Item &first = x.hi < y.lo ? x : y;
-                        const Item &second = x.hi < y.lo ? y : x;
-                        // first ends: its drive's end, or (standing) the start of the drive after it;
-                        // second starts: its drive's start, or (standing) the end of the drive before it.
-                        const long source = first.drive >= 0 ? first.drive : first.after;
-                        const long target = second.drive >= 0 ? second.drive : second.before;
-                        if (source < 0 || target < 0)
-                            continue; // standing forever is never first, standing from time zero never second
-                        const Precedence p{static_cast<std::size_t>(source), first.drive >= 0, second.drive < 0};
-                        if (drives[p.source].step == drives[static_cast<std::size_t>(target)].step)
-                        {
-                            const std::size_t a = findRoot(group, p.source);
-                            const std::size_t b = findRoot(group, static_cast<std::size_t>(target));
-                            group[std::max(a, b)] = std::min(a, b);
-                        }
-                        else
-                            into[static_cast<std::size_t>(target)].push_back(p);
                     }
+                }
             }
-
         // Earliest events, step by step: precedences only come from earlier steps.
         std::vector<long> previous(drives.size(), -1); // the robot's drive before
         {

@@ -11,6 +11,7 @@
 #include "junction/planners/lattice/CompositeConflicts.h"
 #include "junction/planners/lattice/CompositeRoadmap.h"
 #include "junction/planners/lattice/LatticeRoadmap.h"
+#include "junction/planners/scenario/Retiming.h"
 #include "junction/planners/scenario/Trajectory.h"
 
 #include <atomic>
@@ -287,6 +288,7 @@ namespace junction::planners
         double executedCost_ = 0.0;
         double freeFlow_ = 0.0;          // sum_i free-flow time, the baseline of delay
         double candidateTreeCost_ = 0.0; // tree cost of the last goal path offered
+        RetimingMemo retimingMemo_;      // sweep tests shared by the candidates of one solve
         bool bestIsSeedPlan_ = false;
         DrrtSeedOutcome seedOutcome_;
         std::atomic<double> bestCost_;

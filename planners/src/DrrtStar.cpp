@@ -67,8 +67,9 @@ namespace junction::planners
         p.declareChoice("objective", "length", Objective::names(),
                         "what a plan minimizes: sum of path lengths, or a time measure (docs/planning.md)");
         p.declareReal("w", 0.0, 0.0, 1000.0, "weight of the flowtime in objective=weighted (length + w * flowtime)");
-        p.declareChoice("seed", "none", {"none", "pp"},
-                        "first incumbent: none, or prioritized planning on the same lattices (never worse than it)");
+        p.declareChoice("seed", "auto", {"auto", "none", "pp"},
+                        "first incumbent: prioritized planning on the same lattices (pp, never worse than it), none, "
+                        "or auto: pp for the time objectives, none for length (the paper's protocol)");
         return p;
     }
 
@@ -158,9 +159,14 @@ namespace junction::planners
 
     void DrrtStar::setSeedPlanner(const std::string &name)
     {
-        if (name != "none" && name != "pp")
-            throw PlanningError("dRRT*: unknown seed '" + name + "', expected one of none|pp");
-        seedWithPp_ = name == "pp";
+        if (name != "auto" && name != "none" && name != "pp")
+            throw PlanningError("dRRT*: unknown seed '" + name + "', expected one of auto|none|pp");
+        seedPlanner_ = name;
+    }
+
+    bool DrrtStar::seedsWithPrioritized() const
+    {
+        return seedPlanner_ == "pp" || (seedPlanner_ == "auto" && objective_.timed());
     }
 
     const CompositeConflicts::Stats &DrrtStar::conflictStats() const
@@ -625,7 +631,7 @@ namespace junction::planners
         freeFlow_ = 0.0;
         for (std::size_t i = 0; i < robotCount_; ++i)
             freeFlow_ += graph(i).costToGo[graph(i).start] / graph(i).speed;
-        if (seedWithPp_)
+        if (seedsWithPrioritized())
             seedWithPrioritized(ptc);
         // The executed value of the incumbent in the terms of lowerBound_ (delay: flowtime).
         const double boundOffset = objective_.kind == ObjectiveKind::Delay ? freeFlow_ : 0.0;

@@ -94,10 +94,7 @@ TEST_CASE("a PP plan becomes a composite path of free steps that the validator a
         const ValidationReport report = validateTrajectories(s, execution);
         INFO(report.reason);
         CHECK(report.valid);
-        double ppLength = 0.0;
-        for (const RobotTrajectory &t : plan)
-            ppLength += t.pathLength();
-        CHECK(report.totalLength == Approx(ppLength));
+        CHECK(report.totalLength == Approx(test::sumLength(plan)));
     }
 
     // A plan that leaves the lattice is refused with the robot and the time.
@@ -140,15 +137,15 @@ TEST_CASE("dRRT* with seed=pp is never worse than PP on the same lattices, for e
     }
 }
 
-TEST_CASE("seed is declared once with none as the default; unknown seeds are refused", "[drrt][seed]")
+TEST_CASE("seed is declared once with auto as the default; unknown seeds are refused", "[drrt][seed]")
 {
     const ParamSet knobs = DrrtStar::parameters();
-    CHECK(knobs.choice("seed") == "none");
+    CHECK(knobs.choice("seed") == "auto");
     ParamSet p = LatticeRoadmapProblem::parameters();
-    CHECK(p.choice("seed") == "none");
-    CHECK(LatticePipelineSettings::fromParams(p).seed == "none");
-    CHECK_THROWS_WITH(p.set("seed", "cbs"),
-                      Catch::Contains("seed") && Catch::Contains("none") && Catch::Contains("pp"));
+    CHECK(p.choice("seed") == "auto");
+    CHECK(LatticePipelineSettings::fromParams(p).seed == "auto");
+    CHECK_THROWS_WITH(p.set("seed", "cbs"), Catch::Contains("seed") && Catch::Contains("auto") &&
+                                                Catch::Contains("none") && Catch::Contains("pp"));
     p.set("seed", "pp");
     CHECK(LatticePipelineSettings::fromParams(p).seed == "pp");
 
@@ -156,11 +153,22 @@ TEST_CASE("seed is declared once with none as the default; unknown seeds are ref
     const CentralizedProblem problem(s);
     DrrtStar planner(problem.spaceInformation(),
                      buildLattices(s, *problem.map(), defaultLatticeBase, defaultLatticeHeight, 0.1), s.robots);
-    CHECK(planner.getSeedPlanner() == "none");
+    // auto seeds the time objectives only: length keeps the paper's search.
+    CHECK(planner.getSeedPlanner() == "auto");
+    CHECK_FALSE(planner.seedsWithPrioritized());
+    for (const std::string &name : Objective::names())
+    {
+        planner.setObjective(name);
+        CHECK(planner.seedsWithPrioritized() == (name != "length"));
+    }
     CHECK(planner.params().hasParam("seed"));
+    CHECK(planner.params().setParam("seed", "none"));
+    CHECK_FALSE(planner.seedsWithPrioritized());
     CHECK(planner.params().setParam("seed", "pp"));
     CHECK(planner.getSeedPlanner() == "pp");
-    CHECK_THROWS_WITH(planner.setSeedPlanner("cbs"), Catch::Contains("none|pp"));
+    planner.setObjective("length");
+    CHECK(planner.seedsWithPrioritized());
+    CHECK_THROWS_WITH(planner.setSeedPlanner("cbs"), Catch::Contains("auto|none|pp"));
 
     Registry<Problem> registry("problem");
     registerPlanningProblems(registry);

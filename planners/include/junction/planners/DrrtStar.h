@@ -116,14 +116,17 @@ namespace junction::planners
         {
             return objective_;
         }
-        /** The incumbent a solve starts from: "none" (the paper's search) or "pp" (prioritized
-            planning on the same lattices, docs/planning.md "Seeding with prioritized planning");
-            throws PlanningError naming the allowed names. */
+        /** The incumbent a solve starts from: "none" (the paper's search), "pp" (prioritized
+            planning on the same lattices, docs/planning.md "Seeding with prioritized planning") or
+            "auto" (the default: pp for the time objectives, none for length); throws PlanningError
+            naming the allowed names. */
         void setSeedPlanner(const std::string &name);
         std::string getSeedPlanner() const
         {
-            return seedWithPp_ ? "pp" : "none";
+            return seedPlanner_;
         }
+        /** Whether solve() seeds with prioritized planning: seed pp, or auto with a time objective. */
+        bool seedsWithPrioritized() const;
         /** Seed of the planner's own random stream (OMPL's global generator is not used). */
         void setSeed(std::uint64_t seed) override
         {
@@ -261,7 +264,7 @@ namespace junction::planners
         Objective objective_;
         std::uint64_t seed_ = 1;
         std::size_t nodeBound_ = 0;
-        bool seedWithPp_ = false;
+        std::string seedPlanner_ = "auto";
 
         // The tree: node n's composite vertex is vertices_[n * N, (n + 1) * N).
         std::vector<std::uint32_t> vertices_;

@@ -32,8 +32,8 @@ namespace junction::problems
         double maxStep = planners::DrrtStar::parameters().real("max_step");
         /** What f measures (objective, w); time objectives execute the plan retimed. */
         planners::Objective objective;
-        /** dRRT*'s first incumbent: "none" or "pp" (DrrtStar::setSeedPlanner). */
-        std::string seed = "none";
+        /** dRRT*'s first incumbent: "auto", "none" or "pp" (DrrtStar::setSeedPlanner). */
+        std::string seed = "auto";
 
         /** From the values of DrrtStar::parameters() (or of a ParamSet that includes them). */
         static LatticePipelineSettings fromParams(const ParamSet &params);

@@ -74,10 +74,7 @@ TEST_CASE("prioritized planning coordinates four robots through a cross; its tra
     const PathCheck check = checkCompositePath(problem, *pdef->getSolutionPath()->as<og::PathGeometric>());
     INFO(check.reason);
     CHECK(check.validated);
-    double total = 0.0;
-    for (const RobotTrajectory &t : trajectories)
-        total += t.pathLength();
-    CHECK(check.sumLength == Approx(total));
+    CHECK(check.sumLength == Approx(test::sumLength(trajectories)));
 
     // Deterministic.
     const Run again = plan(problem);

@@ -2,6 +2,7 @@
 // Small scenarios built in code for the lattice, dRRT*, validator and problem tests.
 
 #include "junction/planners/scenario/Scenario.h"
+#include "junction/planners/scenario/Trajectory.h"
 
 #include <cmath>
 #include <numbers>
@@ -9,6 +10,15 @@
 namespace junction::test
 {
     using namespace planners;
+
+    /** Sum of the trajectories' path lengths: the paper's cost of a plan. */
+    inline double sumLength(const std::vector<RobotTrajectory> &trajectories)
+    {
+        double total = 0.0;
+        for (const RobotTrajectory &t : trajectories)
+            total += t.pathLength();
+        return total;
+    }
 
     inline RobotSpec straightRobot(const std::string &id, Vec2 from, Vec2 to)
     {

@@ -161,6 +161,7 @@ TEST_CASE("lattice problem: time objectives, retimed, every measure, bad objecti
         ParamSet p = defaults();
         p.set("objective", name);
         p.set("w", "0.5");
+        p.set("seed", "none"); // dRRT*'s own plan, retimed (auto would seed it with PP's)
         LatticeRoadmapProblem problem(crossScenario(4), p);
         problem.setRunSeed(7);
         const Evaluation e = problem.evaluate(x);

@@ -1,7 +1,8 @@
 # The time-aware objectives on the paper's nine instances (docs/planning.md, "Objectives"): every
 # instance with objective=length (the paper's sum of path lengths, spelled as the paper's study does,
 # so its cells are the paper's), makespan, flowtime, delay and weighted (length + 0.5 * flowtime), each
-# optimized by RADES and by DERAND. Every record holds every measure (sum_length, makespan, flowtime,
+# optimized by RADES and by DERAND (the time objectives seeded with PP by the default seed=auto).
+# Every record holds every measure (sum_length, makespan, flowtime,
 # delay, waits, min_clearance), so the report can rank by any of them:
 #
 #   junction study examples/time-aware/study.yaml --jobs 2

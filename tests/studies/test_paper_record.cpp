@@ -11,19 +11,31 @@
 using namespace junction;
 using namespace junction::problems;
 
+namespace
+{
+    /** RADES, seed 1, on the lattice problem of a built-in scenario with the given parameters. */
+    SolveResult radesOn(const std::string &scenario, const std::vector<std::pair<std::string, std::string>> &set,
+                        std::size_t budget)
+    {
+        ParamSet params = LatticeRoadmapProblem::parameters();
+        params.set("scenario", scenario);
+        for (const auto &[key, value] : set)
+            params.set(key, value);
+        LatticeRoadmapProblem problem(planners::resolveScenario(scenario, planners::referencePlanner()), params);
+        Registry<Optimizer> optimizers("optimizer");
+        registerBuiltinOptimizers(optimizers);
+        SolveSettings settings;
+        settings.budget = budget;
+        settings.seed = 1;
+        return solve(problem, *optimizers.create("rades"), settings);
+    }
+} // namespace
+
 TEST_CASE("the default lattice problem (length, no seed) keeps the paper's record: paper-6, RADES, 300 "
           "evaluations, seed 1",
           "[paper][seed]")
 {
-    ParamSet params = LatticeRoadmapProblem::parameters();
-    params.set("scenario", "paper-6");
-    LatticeRoadmapProblem problem(planners::resolveScenario("paper-6", planners::referencePlanner()), params);
-    Registry<Optimizer> optimizers("optimizer");
-    registerBuiltinOptimizers(optimizers);
-    SolveSettings settings;
-    settings.budget = 300;
-    settings.seed = 1;
-    const SolveResult result = solve(problem, *optimizers.create("rades"), settings);
+    const SolveResult result = radesOn("paper-6", {}, 300);
     REQUIRE(result.feasible);
     CHECK(result.optimization.cost == 235.06512076685175); // docs/results/time-aware/README.md
     CHECK(result.metrics.count("seed_solved") == 0);       // a default record has no seed fields
@@ -34,17 +46,7 @@ TEST_CASE("the retiming's fast paths keep the delay objective's records: paper-5
 {
     // The figures before the retiming memo and its sweep shortcuts (issue 11): the same candidates
     // are retimed to the same executions, so the best cost and the measures are bit-equal.
-    ParamSet params = LatticeRoadmapProblem::parameters();
-    params.set("scenario", "paper-5");
-    params.set("objective", "delay");
-    params.set("seed", "none");
-    LatticeRoadmapProblem problem(planners::resolveScenario("paper-5", planners::referencePlanner()), params);
-    Registry<Optimizer> optimizers("optimizer");
-    registerBuiltinOptimizers(optimizers);
-    SolveSettings settings;
-    settings.budget = 40;
-    settings.seed = 1;
-    const SolveResult result = solve(problem, *optimizers.create("rades"), settings);
+    const SolveResult result = radesOn("paper-5", {{"objective", "delay"}, {"seed", "none"}}, 40);
     REQUIRE(result.feasible);
     CHECK(result.optimization.cost == 23.296559915914656);
     CHECK(result.metrics.at("sum_length") == 208.7909733427806);

@@ -79,9 +79,29 @@ namespace junction::planners
             std::array<Vec2, 4> hull; // a rectangle around every grown footprint, along the centre segment
             mutable std::vector<std::array<Vec2, 4>> corners;
             mutable std::vector<char> made;
+            mutable bool extents = false; // halfU, halfV made (turn 0 only)
+            mutable Vec2 halfU, halfV;
 
             const std::array<Vec2, 4> &cornersAt(std::size_t k) const
             {
+                if (!made[k] && turn == 0.0)
+                {
+                    // Every sample has the first one's heading: its half extents, made once, in the
+                    // very expressions of corners(), give the same corners without the trigonometry.
+                    if (!extents)
+                    {
+                        const double theta = normalizeAngle(motion.from.theta + 0.0 * turn);
+                        const double c = std::cos(theta), s = std::sin(theta);
+                        const double hl = 0.5 * (motion.length + 2.0 * grow), hw = 0.5 * (motion.width + 2.0 * grow);
+                        halfU = {c * hl, s * hl};
+                        halfV = {-s * hw, c * hw};
+                        extents = true;
+                    }
+                    const Vec2 o = centres[k], u = halfU, v = halfV;
+                    corners[k] = {Vec2{o.x - u.x - v.x, o.y - u.y - v.y}, Vec2{o.x + u.x - v.x, o.y + u.y - v.y},
+                                  Vec2{o.x + u.x + v.x, o.y + u.y + v.y}, Vec2{o.x - u.x + v.x, o.y - u.y + v.y}};
+                    made[k] = 1;
+                }
                 if (!made[k])
                 {
                     const double t = static_cast<double>(k) / steps;

@@ -428,9 +428,8 @@ namespace junction::planners
 
     std::size_t DrrtStar::maxNodes(std::size_t robots)
     {
-        // Per node: its vertex, positions and per-robot index entries (24 bytes a robot), parent,
-        // costs, children and hash entry (about 100 bytes); twice that for the vectors' growth.
-        return std::max<std::size_t>(1, maxTreeBytes / (2 * (24 * robots + 100)));
+        // Twice the bytes of a node for the vectors' growth.
+        return std::max<std::size_t>(1, maxTreeBytes / (2 * (nodeBytesPerRobot * robots + nodeBytesFixed)));
     }
 
     std::size_t DrrtStar::addNode(const std::uint32_t *v, int parent, double cost)

@@ -267,7 +267,9 @@ TEST_CASE("dRRT*: the tree's memory bound ends the search with what was found, a
 {
     // The bound follows the robots (bytes per node), not the iteration budget.
     CHECK(DrrtStar::maxNodes(100) < DrrtStar::maxNodes(2));
-    CHECK(DrrtStar::maxNodes(100) * 2 * (24 * 100 + 100) <= DrrtStar::maxTreeBytes);
+    CHECK(DrrtStar::maxNodes(100) * 2 * (DrrtStar::nodeBytesPerRobot * 100 + DrrtStar::nodeBytesFixed) <=
+          DrrtStar::maxTreeBytes);
+    CHECK(DrrtStar::maxNodes(100) == 55347); // 1 GiB at about 19 KB a node: the 100-robot tree measured
     const Scenario s = crossScenario(2);
     auto si = makeCompositeSpaceInformation(s, std::make_shared<ObstacleMap>(s.map), 0.05);
     DrrtStar planner(si, latticesOf(s), s.robots);

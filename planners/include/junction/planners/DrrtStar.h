@@ -182,6 +182,11 @@ namespace junction::planners
         /** Memory bound of the search tree: at maxNodes(robots) nodes (about maxTreeBytes) the
             search ends as its iteration budget would, with what it found; failure() says so. */
         static constexpr std::size_t maxTreeBytes = std::size_t(1) << 30;
+        /** Bytes of one node: per robot its vertex, position and index entries and the OMPL state
+            that getPlannerData() makes of it for benchmarks; fixed: parent, costs, children, hash
+            entry. Calibrated on grid-3x3-100 (docs/reliability.md): about 19 KB a node there. */
+        static constexpr std::size_t nodeBytesPerRobot = 96;
+        static constexpr std::size_t nodeBytesFixed = 100;
         static std::size_t maxNodes(std::size_t robots);
         /** A smaller node bound than maxNodes(robots) (0: that one). */
         void setNodeBound(std::size_t nodes)

@@ -5,11 +5,13 @@
 
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -119,4 +121,21 @@ TEST_CASE("junction compare resumes from a records file cut inside a record, and
     CHECK(dropped.exitCode == 1);
     CHECK(dropped.err.find("is not a cell of this comparison") != std::string::npos);
     CHECK(fileLines(cut + "/runs.csv").size() == 10);
+}
+
+TEST_CASE("junction compare on a folder another process writes to is refused, naming the folder", "[cli][compare]")
+{
+    const std::string dir = std::string(JUNCTION_BINARY_DIR) + "/test-output/compare-locked";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    // This process holds the runner's lock as a running compare would.
+    const int fd = ::open((dir + "/.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    REQUIRE(fd >= 0);
+    REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+    const auto r = runJunction("compare --scenario paper-1 --planners PP --runs 1 --out " + dir);
+    ::close(fd);
+    CHECK(r.exitCode == 1);
+    CHECK(r.err.find("another junction process (study, compare or bench) is writing to '" + dir + "'") !=
+          std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir + "/results.jsonl"));
 }

@@ -39,7 +39,8 @@ namespace junction
                 if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
                 {
                     ::close(fd_);
-                    throw RunnerError("another junction study is writing to '" + folder + "'");
+                    throw RunnerError("another junction process (study, compare or bench) is writing to '" + folder +
+                                      "'; wait for it or use another folder");
                 }
             }
             ~FolderLock()

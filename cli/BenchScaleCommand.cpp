@@ -89,15 +89,6 @@ namespace junction::cli
             return text;
         }
 
-        /** A scenario name as a folder name: [A-Za-z0-9._+=-] kept, the rest '_'. */
-        std::string folderName(std::string name)
-        {
-            for (char &ch : name)
-                if (!std::isalnum(static_cast<unsigned char>(ch)) && std::string("._+=-").find(ch) == std::string::npos)
-                    ch = '_';
-            return name;
-        }
-
         /** The given specs with --fes added to each optimizer planner's (a spec must not set fes itself). */
         std::vector<ScalePlanner> scalePlanners(const ScaleOptions &o, const Context &context)
         {
@@ -355,7 +346,8 @@ namespace junction::cli
             settings.timeLimit = o.time;
             settings.runs = o.runs;
             settings.seed = o.seed;
-            const std::string out = (std::filesystem::path(folder) / folderName(loaded.name)).string();
+            const std::string out =
+                (std::filesystem::path(folder) / planners::comparisonFolderName(loaded.name)).string();
             std::vector<planners::Scenario> scenarios;
             scenarios.push_back(std::move(loaded));
             planners::ComparisonCells cells(std::move(scenarios), settings, context.planners, &context.optimizers, out);

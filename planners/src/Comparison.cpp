@@ -250,19 +250,20 @@ namespace junction::planners
         }
     } // namespace
 
+    std::string comparisonFolderName(std::string name)
+    {
+        for (char &ch : name)
+            if (!std::isalnum(static_cast<unsigned char>(ch)) &&
+                std::string_view("._+=-").find(ch) == std::string_view::npos)
+                ch = '_';
+        return name;
+    }
+
     std::string comparisonPlanPath(const std::string &folder, const std::string &scenario, const std::string &planner,
                                    unsigned int run)
     {
-        const auto safe = [](std::string name)
-        {
-            for (char &ch : name)
-                if (!std::isalnum(static_cast<unsigned char>(ch)) &&
-                    std::string_view("._+=-").find(ch) == std::string_view::npos)
-                    ch = '_';
-            return name;
-        };
-        return (std::filesystem::path(folder) / "plans" / safe(scenario) / safe(planner) /
-                ("run-" + std::to_string(run)) / "solution.json")
+        return (std::filesystem::path(folder) / "plans" / comparisonFolderName(scenario) /
+                comparisonFolderName(planner) / ("run-" + std::to_string(run)) / "solution.json")
             .string();
     }
 

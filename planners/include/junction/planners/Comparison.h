@@ -57,9 +57,12 @@ namespace junction::planners
     std::uint32_t omplCellSeed(std::uint64_t seed, const std::string &scenario, const std::string &planner,
                                unsigned int run);
 
+    /** A scenario or planner name as a folder name: every character outside [A-Za-z0-9._+=-]
+        written '_' (dRRT* -> dRRT_). */
+    std::string comparisonFolderName(std::string name);
     /** Where a validated run's plan is written (solution.json format, docs/file-formats.md):
-        <folder>/plans/<scenario>/<planner>/run-<run>/solution.json, every character of the two names
-        outside [A-Za-z0-9._+=-] written '_' (dRRT* -> dRRT_). `junction view` shows them. */
+        <folder>/plans/<scenario>/<planner>/run-<run>/solution.json, both names as
+        comparisonFolderName writes them. `junction view` shows them. */
     std::string comparisonPlanPath(const std::string &folder, const std::string &scenario, const std::string &planner,
                                    unsigned int run);
 

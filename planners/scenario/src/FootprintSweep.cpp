@@ -47,6 +47,27 @@ namespace junction::planners
             const double t = vv > 0.0 ? std::clamp(-(d0x * vx + d0y * vy) / vv, 0.0, 1.0) : 0.0;
             return {d0x + t * vx, d0y + t * vy};
         }
+
+        /** sampleSteps for the largest displacement bound of the motions. */
+        unsigned stepsFor(double largest, double maxStep)
+        {
+            // Clamped before the cast (a cast of an out-of-range double is undefined).
+            const double steps = std::min(std::ceil(largest / maxStep), 4e9);
+            return steps >= 1.0 ? static_cast<unsigned>(steps) : 1u;
+        }
+
+        /** std::hypot(x, y) >= r, the same decision, from the squares unless they are within a
+            relative 1e-9 of each other (far above their rounding, a few 1e-16), where hypot
+            decides: hypot was most of prioritized planning's time. */
+        bool hypotAtLeast(double x, double y, double r)
+        {
+            const double d2 = x * x + y * y, r2 = r * r;
+            if (d2 > r2 * (1.0 + 1e-9))
+                return true;
+            if (d2 < r2 * (1.0 - 1e-9))
+                return false;
+            return std::hypot(x, y) >= r;
+        }
     } // namespace
 
     unsigned sampleSteps(const std::vector<FootprintMotion> &motions, double maxStep)
@@ -54,9 +75,7 @@ namespace junction::planners
         double largest = 0.0;
         for (const FootprintMotion &m : motions)
             largest = std::max(largest, bound(m));
-        // Clamped before the cast (a cast of an out-of-range double is undefined).
-        const double steps = std::min(std::ceil(largest / maxStep), 4e9);
-        return steps >= 1.0 ? static_cast<unsigned>(steps) : 1u;
+        return stepsFor(largest, maxStep);
     }
 
     SweepSamples::SweepSamples(const std::vector<FootprintMotion> &motions, double maxStep)
@@ -103,18 +122,27 @@ namespace junction::planners
 
     bool motionsMayCollide(const FootprintMotion &a, const FootprintMotion &b, double maxStep)
     {
-        if (closestCentreApproach(a, b) >= halfDiagonal(a.length, a.width) + halfDiagonal(b.length, b.width))
+        const double reachA = halfDiagonal(a.length, a.width), reachB = halfDiagonal(b.length, b.width);
+        const Vec2 e = closestCentreOffset(a, b);
+        if (hypotAtLeast(e.x, e.y, reachA + reachB))
             return false; // the bounding circles never meet
-        const std::vector<FootprintMotion> motions{a, b};
-        const SweepSamples samples(motions, maxStep);
-        const double reach = samples.grownReach(0) + samples.grownReach(1);
-        return samples.firstRejected(
-                   [&](unsigned, const std::vector<OrientedBox> &boxes)
-                   {
-                       const OrientedBox &boxA = boxes[0], &boxB = boxes[1];
-                       if (std::hypot(boxA.pose.x - boxB.pose.x, boxA.pose.y - boxB.pose.y) >= reach)
-                           return true; // bounding circles apart
-                       return !overlaps(boxA, boxB);
-                   }) <= samples.steps();
+        // SweepSamples of {a, b}, the same arithmetic without its allocations (this runs in every
+        // robot-robot check of prioritized planning and dRRT*).
+        const double boundA = displacementBound(a.from, a.to, reachA), boundB = displacementBound(b.from, b.to, reachB);
+        const unsigned steps = stepsFor(std::max(std::max(0.0, boundA), boundB), maxStep);
+        const double growA = 0.5 * boundA / steps, growB = 0.5 * boundB / steps;
+        const double reach = halfDiagonal(a.length + 2.0 * growA, a.width + 2.0 * growA) +
+                             halfDiagonal(b.length + 2.0 * growB, b.width + 2.0 * growB);
+        for (unsigned k = 0; k <= steps; ++k)
+        {
+            const double t = static_cast<double>(k) / steps;
+            const double ax = a.from.x + t * (a.to.x - a.from.x), ay = a.from.y + t * (a.to.y - a.from.y);
+            const double bx = b.from.x + t * (b.to.x - b.from.x), by = b.from.y + t * (b.to.y - b.from.y);
+            if (hypotAtLeast(ax - bx, ay - by, reach))
+                continue; // bounding circles apart
+            if (overlaps(grownBox(a, t, growA), grownBox(b, t, growB)))
+                return true;
+        }
+        return false;
     }
 } // namespace junction::planners

@@ -10,6 +10,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <queue>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
@@ -35,10 +36,84 @@ namespace junction::planners
         double bucket = 1.0;
 
         Reservation(RobotTrajectory t, double l, double w, std::size_t r, double bucketWidth);
-        /** True when the footprint doing `motion` over [t0, t1] stays more than a rounding margin
-            away from this robot's boxes: every piece collides() would check then has its bounding
-            circles apart, so motionsMayCollide answers false for each (exact: skips no collision). */
-        bool apartOver(const FootprintMotion &motion, double t0, double t1) const;
+        /** The box of the centre of `motion` grown by `reach`, its half diagonal. */
+        static Box sweptBox(const FootprintMotion &motion, double reach);
+        /** True when the boxes are more than a rounding margin apart on an axis. */
+        static bool apart(const Box &a, const Box &b);
+        /** The bucket of time t (clamped at 0, not at this robot's last bucket). */
+        std::size_t bucketOf(double t) const
+        {
+            return static_cast<std::size_t>(std::max(0.0, t) / bucket);
+        }
+        /** True when the footprint doing a motion with swept box `swept` over [t0, t1] stays more
+            than a rounding margin away from this robot's boxes: every piece collides() would check
+            then has its bounding circles apart, so motionsMayCollide answers false for each (exact:
+            skips no collision). */
+        bool apartOver(const Box &swept, double t0, double t1) const;
+    };
+
+    /** The reservations of one solve: the robots planned so far (moving) and every robot's start
+        (standing, by rank), with a broad phase over the moving ones that finds, for a motion over
+        a time window, exactly the robots whose apartOver is false, without visiting the others. */
+    struct PrioritizedPlanner::Reserved
+    {
+        using Box = Reservation::Box;
+        std::vector<Reservation> moving;   // by rank
+        std::vector<Reservation> standing; // by rank
+        /** Per bucket, the boxes of the robots that are still moving in it (each robot's buckets
+            before its last one); each robot's last box holds from its last bucket on. */
+        struct Entry
+        {
+            Box box;
+            std::size_t who; // index into moving
+        };
+        struct Parked
+        {
+            Box box;
+            std::size_t from; // the robot's last bucket
+            std::size_t who;
+        };
+        std::vector<std::vector<Entry>> perBucket;
+        std::vector<Parked> parked;
+        std::vector<std::size_t> seenAt; // per moving robot: the query that listed it last
+        std::size_t query = 0;
+
+        void addMoving(Reservation r)
+        {
+            const std::size_t who = moving.size(), last = r.buckets.size() - 1;
+            if (perBucket.size() < last)
+                perBucket.resize(last);
+            for (std::size_t k = 0; k < last; ++k)
+                perBucket[k].push_back({r.buckets[k], who});
+            parked.push_back({r.buckets[last], last, who});
+            seenAt.push_back(0);
+            moving.push_back(std::move(r));
+        }
+
+        /** Calls near(j) for every moving robot j whose apartOver(swept, t0, t1) is false, once each,
+            until one returns true; returns whether one did. */
+        template <class Near> bool anyNear(const Box &swept, double t0, double t1, Near near)
+        {
+            if (moving.empty())
+                return false;
+            ++query;
+            const std::size_t k0 = moving.front().bucketOf(t0), k1 = moving.front().bucketOf(t1);
+            auto visit = [&](const Box &box, std::size_t who)
+            {
+                if (Reservation::apart(box, swept) || seenAt[who] == query)
+                    return false;
+                seenAt[who] = query;
+                return near(who);
+            };
+            for (std::size_t k = k0; k <= k1 && k < perBucket.size(); ++k)
+                for (const Entry &e : perBucket[k])
+                    if (visit(e.box, e.who))
+                        return true;
+            for (const Parked &p : parked)
+                if (p.from <= k1 && visit(p.box, p.who))
+                    return true;
+            return false;
+        }
     };
 
     namespace
@@ -56,15 +131,14 @@ namespace junction::planners
     {
         const auto &p = trajectory.waypoints;
         const double reach = halfDiagonal(length, width);
-        auto index = [&](double time) { return static_cast<std::size_t>(std::max(0.0, time) / bucket); };
-        buckets.assign(index(p.back().t) + 1,
+        buckets.assign(bucketOf(p.back().t) + 1,
                        {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                         -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
         // Each segment's box in every bucket it spans (the robot moves linearly along it); before the
         // first waypoint the robot stands at it.
         auto add = [&](const Pose &a, const Pose &b, double from, double to)
         {
-            for (std::size_t k = index(from), last = index(to); k <= last; ++k)
+            for (std::size_t k = bucketOf(from), last = bucketOf(to); k <= last; ++k)
             {
                 Box &box = buckets[k];
                 box.loX = std::min({box.loX, a.x - reach, b.x - reach});
@@ -79,23 +153,25 @@ namespace junction::planners
         add(p.back().pose, p.back().pose, p.back().t, p.back().t);
     }
 
-    bool PrioritizedPlanner::Reservation::apartOver(const FootprintMotion &motion, double t0, double t1) const
+    PrioritizedPlanner::Reservation::Box PrioritizedPlanner::Reservation::sweptBox(const FootprintMotion &motion,
+                                                                                   double reach)
     {
-        const double reach = halfDiagonal(motion.length, motion.width);
-        const double loX = std::min(motion.from.x, motion.to.x) - reach,
-                     hiX = std::max(motion.from.x, motion.to.x) + reach;
-        const double loY = std::min(motion.from.y, motion.to.y) - reach,
-                     hiY = std::max(motion.from.y, motion.to.y) + reach;
+        return {std::min(motion.from.x, motion.to.x) - reach, std::min(motion.from.y, motion.to.y) - reach,
+                std::max(motion.from.x, motion.to.x) + reach, std::max(motion.from.y, motion.to.y) + reach};
+    }
+
+    bool PrioritizedPlanner::Reservation::apart(const Box &a, const Box &b)
+    {
+        return a.loX - b.hiX > boxMargin || b.loX - a.hiX > boxMargin || a.loY - b.hiY > boxMargin ||
+               b.loY - a.hiY > boxMargin;
+    }
+
+    bool PrioritizedPlanner::Reservation::apartOver(const Box &swept, double t0, double t1) const
+    {
         const std::size_t last = buckets.size() - 1;
-        for (std::size_t k = std::min(last, static_cast<std::size_t>(std::max(0.0, t0) / bucket)),
-                         end = std::min(last, static_cast<std::size_t>(std::max(0.0, t1) / bucket));
-             k <= end; ++k)
-        {
-            const Box &b = buckets[k];
-            if (!(b.loX - hiX > boxMargin || loX - b.hiX > boxMargin || b.loY - hiY > boxMargin ||
-                  loY - b.hiY > boxMargin))
+        for (std::size_t k = std::min(last, bucketOf(t0)), end = std::min(last, bucketOf(t1)); k <= end; ++k)
+            if (!apart(buckets[k], swept))
                 return false;
-        }
         return true;
     }
 
@@ -219,8 +295,13 @@ namespace junction::planners
     bool PrioritizedPlanner::collides(const FootprintMotion &motion, double t0, double t1,
                                       const Reservation &other) const
     {
-        if (other.apartOver(motion, t0, t1))
-            return false;
+        return !other.apartOver(Reservation::sweptBox(motion, halfDiagonal(motion.length, motion.width)), t0, t1) &&
+               collidesNarrow(motion, t0, t1, other);
+    }
+
+    bool PrioritizedPlanner::collidesNarrow(const FootprintMotion &motion, double t0, double t1,
+                                            const Reservation &other) const
+    {
         const auto &w = other.trajectory.waypoints;
         const double span = t1 - t0;
         auto next = std::upper_bound(w.begin(), w.end(), t0, [](double t, const Waypoint &p) { return t < p.t; });
@@ -246,14 +327,13 @@ namespace junction::planners
         }
     }
 
-    bool PrioritizedPlanner::planRobot(std::size_t r, const std::vector<std::size_t> &before,
-                                       const std::vector<std::size_t> &after,
-                                       const ob::PlannerTerminationCondition &ptc)
+    bool PrioritizedPlanner::planRobot(std::size_t rank, Reserved &reserved, const ob::PlannerTerminationCondition &ptc)
     {
+        const std::size_t r = priorities_[rank];
         const RobotSpec &robot = scenario_.robots[r];
         const LatticeRoadmap &lattice = *lattices_[r];
         const LatticeGraph &g = lattice.graph();
-        const std::string who = describe(robot, before.size(), scenario_.robots.size());
+        const std::string who = describe(robot, rank, scenario_.robots.size());
         const std::size_t nv = lattice.numVertices();
         const auto start = static_cast<std::size_t>(lattice.start());
         const auto goal = static_cast<std::size_t>(lattice.goal());
@@ -265,24 +345,12 @@ namespace junction::planners
         }
 
         // Dynamic reservations: the robots planned before; static ones: the starts of those after.
-        // Their broad phase buckets time by 8 steps (a few edges of a robot).
-        const double bucketWidth = 8.0 * timeStep_;
-        std::vector<Reservation> moving, standing;
+        const std::vector<Reservation> &moving = reserved.moving;
+        const auto standing = std::span(reserved.standing).subspan(rank + 1);
         double lastArrival = 0.0;
-        for (std::size_t j : before)
-        {
-            const RobotSpec &o = scenario_.robots[j];
-            moving.emplace_back(trajectories_[j], o.length, o.width, j, bucketWidth);
-            lastArrival = std::max(lastArrival, trajectories_[j].arrival());
-        }
-        for (std::size_t j : after)
-        {
-            const RobotSpec &o = scenario_.robots[j];
-            RobotTrajectory parked;
-            parked.id = o.id;
-            parked.waypoints = {{0.0, o.start}};
-            standing.emplace_back(std::move(parked), o.length, o.width, j, bucketWidth);
-        }
+        for (const Reservation &o : moving)
+            lastArrival = std::max(lastArrival, o.trajectory.arrival());
+        const double reach = halfDiagonal(robot.length, robot.width);
 
         // The goal must be free for good from the arrival on: after the last moment a robot before
         // this one passes over it, and never under a parked robot or a waiting start.
@@ -335,8 +403,9 @@ namespace junction::planners
             if (cached < 0)
             {
                 cached = 1;
+                const Reservation::Box swept = Reservation::sweptBox(m, reach);
                 for (const Reservation &o : standing)
-                    if (collides(m, 0.0, 1.0, o))
+                    if (!o.apartOver(swept, 0.0, 1.0) && collidesNarrow(m, 0.0, 1.0, o))
                     {
                         cached = 0;
                         break;
@@ -344,12 +413,13 @@ namespace junction::planners
             }
             return cached == 1;
         };
+        // Only the robots the broad phase lists near the motion (the others are apart: collides()
+        // would answer false for them).
         auto dynamicFree = [&](const FootprintMotion &m, long k0, long k1)
         {
-            for (const Reservation &o : moving)
-                if (collides(m, static_cast<double>(k0) * timeStep_, static_cast<double>(k1) * timeStep_, o))
-                    return false;
-            return true;
+            const double t0 = static_cast<double>(k0) * timeStep_, t1 = static_cast<double>(k1) * timeStep_;
+            return !reserved.anyNear(Reservation::sweptBox(m, reach), t0, t1,
+                                     [&](std::size_t j) { return collidesNarrow(m, t0, t1, moving[j]); });
         };
         auto heuristic = [&](std::size_t v, long k)
         {
@@ -454,17 +524,29 @@ namespace junction::planners
         failure_.clear();
         planned_ = 0;
         failedRobot_ = -1;
+        // The broad phase buckets time by 8 steps (a few edges of a robot).
+        const double bucketWidth = 8.0 * timeStep_;
+        Reserved reserved;
+        for (std::size_t j : priorities_)
+        {
+            const RobotSpec &o = scenario_.robots[j];
+            RobotTrajectory parked;
+            parked.id = o.id;
+            parked.waypoints = {{0.0, o.start}};
+            reserved.standing.emplace_back(std::move(parked), o.length, o.width, j, bucketWidth);
+        }
         for (std::size_t rank = 0; rank < n; ++rank)
         {
-            const std::vector<std::size_t> before(priorities_.begin(), priorities_.begin() + static_cast<long>(rank));
-            const std::vector<std::size_t> after(priorities_.begin() + static_cast<long>(rank) + 1, priorities_.end());
-            if (!planRobot(priorities_[rank], before, after, ptc))
+            if (!planRobot(rank, reserved, ptc))
             {
                 failedRobot_ = static_cast<long>(priorities_[rank]);
                 OMPL_INFORM("%s: %s", getName().c_str(), failure_.c_str());
                 return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
             }
             ++planned_;
+            const std::size_t j = priorities_[rank];
+            reserved.addMoving(
+                {trajectories_[j], scenario_.robots[j].length, scenario_.robots[j].width, j, bucketWidth});
         }
 
         // The composite path: every robot's pose at every waypoint time of any robot. Within two

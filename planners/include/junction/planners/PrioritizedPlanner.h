@@ -88,14 +88,17 @@ namespace junction::planners
 
     private:
         struct Reservation;
+        struct Reserved;
 
         std::vector<std::size_t> priorityOrder() const;
-        /** Plans robot r against the robots planned before it and the starts of those after it;
-            fills trajectories_[r] or failure_. */
-        bool planRobot(std::size_t r, const std::vector<std::size_t> &before, const std::vector<std::size_t> &after,
-                       const ompl::base::PlannerTerminationCondition &ptc);
+        /** Plans the robot of priority `rank` against the robots planned before it (reserved.moving)
+            and the starts of those after it (reserved.standing); fills its trajectories_ entry or
+            failure_. */
+        bool planRobot(std::size_t rank, Reserved &reserved, const ompl::base::PlannerTerminationCondition &ptc);
         /** True when the motion over [t0, t1] may touch the reserved robot. */
         bool collides(const FootprintMotion &motion, double t0, double t1, const Reservation &other) const;
+        /** collides() past its broad phase (the boxes over [t0, t1] are not apart). */
+        bool collidesNarrow(const FootprintMotion &motion, double t0, double t1, const Reservation &other) const;
 
         Scenario scenario_;
         Lattices lattices_;

@@ -190,16 +190,33 @@ namespace junction::planners
         return std::nullopt;
     }
 
+    namespace
+    {
+        void appendCompositePoses(og::PathGeometric &path, const ob::SpaceInformationPtr &si,
+                                  const CompositePoses &steps)
+        {
+            ob::State *state = si->allocState();
+            for (const auto &poses : steps)
+            {
+                setCompositePoses(state, poses);
+                path.append(state);
+            }
+            si->freeState(state);
+        }
+    } // namespace
+
     og::PathGeometric compositePath(const ob::SpaceInformationPtr &si, const CompositePoses &steps)
     {
         og::PathGeometric path(si);
-        ob::State *state = si->allocState();
-        for (const auto &poses : steps)
-        {
-            setCompositePoses(state, poses);
-            path.append(state);
-        }
-        si->freeState(state);
+        appendCompositePoses(path, si, steps);
+        return path;
+    }
+
+    std::shared_ptr<og::PathGeometric> sharedCompositePath(const ob::SpaceInformationPtr &si,
+                                                           const CompositePoses &steps)
+    {
+        auto path = std::make_shared<og::PathGeometric>(si);
+        appendCompositePoses(*path, si, steps);
         return path;
     }
 

@@ -830,7 +830,7 @@ namespace junction::planners
         pdef->setGoal(pdef_->getGoal());
         pp.setProblemDefinition(pdef);
         pp.setup();
-        if (pp.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION)
+        if (pp.solveTrajectories(ptc) != ob::PlannerStatus::EXACT_SOLUTION)
             return finish("PP: " + pp.failure());
         seed.solved = true;
         executed_ = pp.trajectories();

@@ -510,7 +510,7 @@ namespace junction::planners
         return true;
     }
 
-    ob::PlannerStatus PrioritizedPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    ob::PlannerStatus PrioritizedPlanner::solveTrajectories(const ob::PlannerTerminationCondition &ptc)
     try
     {
         checkValidity();
@@ -548,11 +548,23 @@ namespace junction::planners
             reserved.addMoving(
                 {trajectories_[j], scenario_.robots[j].length, scenario_.robots[j].width, j, bucketWidth});
         }
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+    catch (...) // an exception must not leave solve() (PlannerFailure.h)
+    {
+        return crashed(getName());
+    }
+
+    ob::PlannerStatus PrioritizedPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    try
+    {
+        if (const ob::PlannerStatus status = solveTrajectories(ptc); status != ob::PlannerStatus::EXACT_SOLUTION)
+            return status;
 
         // The composite path: every robot's pose at every waypoint time of any robot. Within two
         // consecutive times every robot moves linearly, so the composite steps are the same motion.
         const CompositePoses steps = compositePoses(trajectories_);
-        auto path = std::make_shared<ompl::geometric::PathGeometric>(compositePath(si_, steps));
+        auto path = sharedCompositePath(si_, steps);
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }

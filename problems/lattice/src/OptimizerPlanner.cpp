@@ -91,7 +91,7 @@ namespace junction::problems
         if (!solved.feasible)
             return ptc() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
         bestX_ = solved.optimization.x;
-        auto path = std::make_shared<ompl::geometric::PathGeometric>(compositePath(si_, solved.plan.steps));
+        auto path = sharedCompositePath(si_, solved.plan.steps);
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }

@@ -167,6 +167,10 @@ namespace junction::planners
     /** The composite path through the given poses. */
     ompl::geometric::PathGeometric compositePath(const ompl::base::SpaceInformationPtr &si,
                                                  const CompositePoses &steps);
+    /** The same, built in place for ProblemDefinition::addSolutionPath: PathGeometric has no move
+        constructor, so make_shared of a returned path copies every state again. */
+    std::shared_ptr<ompl::geometric::PathGeometric> sharedCompositePath(const ompl::base::SpaceInformationPtr &si,
+                                                                        const CompositePoses &steps);
 
     /** What the independent validator says about a composite path. */
     struct PathCheck

@@ -36,6 +36,9 @@ namespace junction::planners
         ~PrioritizedPlanner() override;
 
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        /** solve() without the composite path: only trajectories() (dRRT*'s seed, which needs no
+            OMPL path; building it was an eighth of PP's time at 48 robots). */
+        ompl::base::PlannerStatus solveTrajectories(const ompl::base::PlannerTerminationCondition &ptc);
         void clear() override;
         void getPlannerData(ompl::base::PlannerData &data) const override;
 

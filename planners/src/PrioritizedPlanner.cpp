@@ -18,6 +18,11 @@ namespace junction::planners
 {
     namespace ob = ompl::base;
 
+    namespace
+    {
+        constexpr double boxMargin = 1e-6; // metres, far above the rounding of the centre distances
+    }
+
     /** Another robot the planned one must avoid: a timed trajectory (a single waypoint for a robot
         standing at its start). */
     struct PrioritizedPlanner::Reservation
@@ -39,7 +44,11 @@ namespace junction::planners
         /** The box of the centre of `motion` grown by `reach`, its half diagonal. */
         static Box sweptBox(const FootprintMotion &motion, double reach);
         /** True when the boxes are more than a rounding margin apart on an axis. */
-        static bool apart(const Box &a, const Box &b);
+        static bool apart(const Box &a, const Box &b)
+        {
+            return a.loX - b.hiX > boxMargin || b.loX - a.hiX > boxMargin || a.loY - b.hiY > boxMargin ||
+                   b.loY - a.hiY > boxMargin;
+        }
         /** The bucket of time t (clamped at 0, not at this robot's last bucket). */
         std::size_t bucketOf(double t) const
         {
@@ -54,38 +63,85 @@ namespace junction::planners
 
     /** The reservations of one solve: the robots planned so far (moving) and every robot's start
         (standing, by rank), with a broad phase over the moving ones that finds, for a motion over
-        a time window, exactly the robots whose apartOver is false, without visiting the others. */
+        a time window, exactly the robots whose apartOver is false, visiting few of the others. */
     struct PrioritizedPlanner::Reserved
     {
         using Box = Reservation::Box;
         std::vector<Reservation> moving;   // by rank
         std::vector<Reservation> standing; // by rank
-        /** Per bucket, the boxes of the robots that are still moving in it (each robot's buckets
-            before its last one); each robot's last box holds from its last bucket on. */
-        struct Entry
+
+        /** The boxes of every moving robot's buckets before its last one, per bucket in a hashed
+            grid of cells (a box in every cell it touches, a slot per cell, cells that share a slot
+            share its list); each robot's last box, which holds from its last bucket on, in one
+            more such grid. A box the grid cannot hold in few cells goes to its layer's wide list,
+            which every query visits. Every list is a chain of nodes. */
+        static constexpr double cellSize = 8.0;   // metres: about a bucket box of a robot
+        static constexpr std::size_t slots = 256; // per layer, a power of two
+        static constexpr long wideCells = 16;     // a box over more cells than this per axis is wide
+        struct Node
         {
             Box box;
-            std::size_t who; // index into moving
+            std::uint32_t who; // index into moving
+            std::int32_t next; // the next node of the chain, or -1
         };
-        struct Parked
-        {
-            Box box;
-            std::size_t from; // the robot's last bucket
-            std::size_t who;
-        };
-        std::vector<std::vector<Entry>> perBucket;
-        std::vector<Parked> parked;
-        std::vector<std::size_t> seenAt; // per moving robot: the query that listed it last
+        std::vector<Node> nodes;
+        std::vector<std::int32_t> heads;       // layer (bucket) x (slots + 1): the last is the wide list
+        std::vector<std::int32_t> parkedHeads; // the same, one layer
+        std::vector<std::size_t> parkedFrom;   // per moving robot: its last bucket
+        std::vector<std::size_t> seenAt;       // per moving robot: the query that visited it last
         std::size_t query = 0;
+
+        Reserved()
+          : parkedHeads(slots + 1, -1)
+        {
+        }
+
+        static long cell(double v)
+        {
+            return static_cast<long>(std::floor(v / cellSize));
+        }
+        static std::size_t slot(long cx, long cy)
+        {
+            return (static_cast<std::size_t>(cx) * 73856093u ^ static_cast<std::size_t>(cy) * 19349663u) & (slots - 1);
+        }
+        /** The cells of [lo, hi] per axis, or false when the box is wide (or not finite). */
+        static bool cells(double loX, double loY, double hiX, double hiY, long &x0, long &y0, long &x1, long &y1)
+        {
+            if (!(hiX - loX < wideCells * cellSize && hiY - loY < wideCells * cellSize))
+                return false;
+            x0 = cell(loX), y0 = cell(loY), x1 = cell(hiX), y1 = cell(hiY);
+            return true;
+        }
+
+        void insert(std::int32_t *layer, const Box &b, std::uint32_t who)
+        {
+            auto push = [&](std::int32_t &head)
+            {
+                nodes.push_back({b, who, head});
+                head = static_cast<std::int32_t>(nodes.size() - 1);
+            };
+            if (!(b.loX <= b.hiX && b.loY <= b.hiY))
+                return; // empty: apart from everything
+            // Grown by twice the test's margin: a box within the margin of a query box shares a cell.
+            constexpr double grow = 2.0 * boxMargin;
+            long x0, y0, x1, y1;
+            if (!cells(b.loX - grow, b.loY - grow, b.hiX + grow, b.hiY + grow, x0, y0, x1, y1))
+                return push(layer[slots]);
+            for (long cx = x0; cx <= x1; ++cx)
+                for (long cy = y0; cy <= y1; ++cy)
+                    push(layer[slot(cx, cy)]);
+        }
 
         void addMoving(Reservation r)
         {
-            const std::size_t who = moving.size(), last = r.buckets.size() - 1;
-            if (perBucket.size() < last)
-                perBucket.resize(last);
+            const auto who = static_cast<std::uint32_t>(moving.size());
+            const std::size_t last = r.buckets.size() - 1;
+            if (heads.size() < last * (slots + 1))
+                heads.resize(last * (slots + 1), -1);
             for (std::size_t k = 0; k < last; ++k)
-                perBucket[k].push_back({r.buckets[k], who});
-            parked.push_back({r.buckets[last], last, who});
+                insert(&heads[k * (slots + 1)], r.buckets[k], who);
+            insert(parkedHeads.data(), r.buckets[last], who);
+            parkedFrom.push_back(last);
             seenAt.push_back(0);
             moving.push_back(std::move(r));
         }
@@ -98,28 +154,47 @@ namespace junction::planners
                 return false;
             ++query;
             const std::size_t k0 = moving.front().bucketOf(t0), k1 = moving.front().bucketOf(t1);
-            auto visit = [&](const Box &box, std::size_t who)
+            long x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+            const bool narrow = cells(swept.loX, swept.loY, swept.hiX, swept.hiY, x0, y0, x1, y1);
+            // Moving robots in k0..k1, each from its bucket's boxes; parked ones from k1 on.
+            auto chain = [&](const std::int32_t *layer, std::size_t at, bool parked)
             {
-                if (Reservation::apart(box, swept) || seenAt[who] == query)
-                    return false;
-                seenAt[who] = query;
-                return near(who);
-            };
-            for (std::size_t k = k0; k <= k1 && k < perBucket.size(); ++k)
-                for (const Entry &e : perBucket[k])
-                    if (visit(e.box, e.who))
+                for (std::int32_t n = layer[at]; n >= 0; n = nodes[static_cast<std::size_t>(n)].next)
+                {
+                    const Node &node = nodes[static_cast<std::size_t>(n)];
+                    if (Reservation::apart(node.box, swept) || seenAt[node.who] == query ||
+                        (parked && parkedFrom[node.who] > k1))
+                        continue;
+                    seenAt[node.who] = query;
+                    if (near(node.who))
                         return true;
-            for (const Parked &p : parked)
-                if (p.from <= k1 && visit(p.box, p.who))
+                }
+                return false;
+            };
+            auto layer = [&](const std::int32_t *heads, bool parked)
+            {
+                if (chain(heads, slots, parked))
                     return true;
-            return false;
+                if (!narrow)
+                {
+                    for (std::size_t at = 0; at < slots; ++at)
+                        if (chain(heads, at, parked))
+                            return true;
+                    return false;
+                }
+                for (long cx = x0; cx <= x1; ++cx)
+                    for (long cy = y0; cy <= y1; ++cy)
+                        if (chain(heads, slot(cx, cy), parked))
+                            return true;
+                return false;
+            };
+            const std::size_t layers = heads.size() / (slots + 1);
+            for (std::size_t k = k0; k <= k1 && k < layers; ++k)
+                if (layer(&heads[k * (slots + 1)], false))
+                    return true;
+            return layer(parkedHeads.data(), true);
         }
     };
-
-    namespace
-    {
-        constexpr double boxMargin = 1e-6; // metres, far above the rounding of the centre distances
-    }
 
     PrioritizedPlanner::Reservation::Reservation(RobotTrajectory t, double l, double w, std::size_t r,
                                                  double bucketWidth)
@@ -158,12 +233,6 @@ namespace junction::planners
     {
         return {std::min(motion.from.x, motion.to.x) - reach, std::min(motion.from.y, motion.to.y) - reach,
                 std::max(motion.from.x, motion.to.x) + reach, std::max(motion.from.y, motion.to.y) + reach};
-    }
-
-    bool PrioritizedPlanner::Reservation::apart(const Box &a, const Box &b)
-    {
-        return a.loX - b.hiX > boxMargin || b.loX - a.hiX > boxMargin || a.loY - b.hiY > boxMargin ||
-               b.loY - a.hiY > boxMargin;
     }
 
     bool PrioritizedPlanner::Reservation::apartOver(const Box &swept, double t0, double t1) const

@@ -68,6 +68,46 @@ namespace junction::planners
                 return false;
             return std::hypot(x, y) >= r;
         }
+
+        /** The corners of grownBox(m, t, grow), with what does not change over the samples kept:
+            the heading's cosine and sine when the motion does not turn (its heading at every t is
+            the one at t = 0: normalizeAngle(from.theta + t * 0)), the corners too when it is a
+            wait. The same corners as corners(grownBox(m, t, grow)). */
+        class SampledFootprint
+        {
+        public:
+            SampledFootprint(const FootprintMotion &m, double grow)
+              : m_(m)
+              , grow_(grow)
+              , turns_(angleDifference(m.from.theta, m.to.theta) != 0.0)
+              , waits_(!turns_ && m.from.x == m.to.x && m.from.y == m.to.y)
+            {
+            }
+
+            const BoxCorners &at(double t)
+            {
+                if (waits_ && ready_)
+                    return corners_;
+                const OrientedBox box = grownBox(m_, t, grow_);
+                if (turns_)
+                    corners_ = corners(box);
+                else
+                {
+                    if (!ready_)
+                        heading_ = heading(box.pose.theta);
+                    corners_ = corners(box, heading_);
+                }
+                ready_ = true;
+                return corners_;
+            }
+
+        private:
+            const FootprintMotion &m_;
+            double grow_;
+            bool turns_, waits_, ready_ = false;
+            Heading heading_{};
+            BoxCorners corners_{};
+        };
     } // namespace
 
     unsigned sampleSteps(const std::vector<FootprintMotion> &motions, double maxStep)
@@ -133,6 +173,7 @@ namespace junction::planners
         const double growA = 0.5 * boundA / steps, growB = 0.5 * boundB / steps;
         const double reach = halfDiagonal(a.length + 2.0 * growA, a.width + 2.0 * growA) +
                              halfDiagonal(b.length + 2.0 * growB, b.width + 2.0 * growB);
+        SampledFootprint boxA(a, growA), boxB(b, growB);
         for (unsigned k = 0; k <= steps; ++k)
         {
             const double t = static_cast<double>(k) / steps;
@@ -140,7 +181,7 @@ namespace junction::planners
             const double bx = b.from.x + t * (b.to.x - b.from.x), by = b.from.y + t * (b.to.y - b.from.y);
             if (hypotAtLeast(ax - bx, ay - by, reach))
                 continue; // bounding circles apart
-            if (overlaps(grownBox(a, t, growA), grownBox(b, t, growB)))
+            if (overlaps(boxA.at(t), boxB.at(t)))
                 return true;
         }
         return false;

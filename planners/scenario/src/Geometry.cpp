@@ -81,10 +81,20 @@ namespace junction::planners
         }
     } // namespace
 
+    Heading heading(double theta)
+    {
+        return {std::cos(theta), std::sin(theta)};
+    }
+
     BoxCorners corners(const OrientedBox &box)
     {
-        const double c = std::cos(box.pose.theta);
-        const double s = std::sin(box.pose.theta);
+        return corners(box, heading(box.pose.theta));
+    }
+
+    BoxCorners corners(const OrientedBox &box, Heading h)
+    {
+        const double c = h.c;
+        const double s = h.s;
         const double hl = 0.5 * box.length;
         const double hw = 0.5 * box.width;
         const Vec2 u{c * hl, s * hl};  // half extent along the heading
@@ -107,6 +117,11 @@ namespace junction::planners
     bool overlaps(const BoxCorners &box, const Polygon &convex)
     {
         return convexOverlap(box, convex);
+    }
+
+    bool overlaps(const BoxCorners &a, const BoxCorners &b)
+    {
+        return convexOverlap(a, b);
     }
 
     double distance(const OrientedBox &a, const OrientedBox &b)

@@ -33,12 +33,22 @@ namespace junction::planners
     /** Corners counter-clockwise. */
     using BoxCorners = std::array<Vec2, 4>;
     BoxCorners corners(const OrientedBox &box);
+    /** The cosine and sine of a heading, as corners() computes them. */
+    struct Heading
+    {
+        double c, s;
+    };
+    Heading heading(double theta);
+    /** corners(box) with heading(box.pose.theta) given: computed once for many boxes of one
+        heading (the samples of a straight motion); the same corners. */
+    BoxCorners corners(const OrientedBox &box, Heading h);
 
     /** Exact SAT: true when the interiors overlap (touching boundaries do not collide). */
     bool overlaps(const OrientedBox &a, const OrientedBox &b);
     bool overlaps(const OrientedBox &box, const Polygon &convex);
     /** The same for a box given by its corners (computed once for several obstacles). */
     bool overlaps(const BoxCorners &box, const Polygon &convex);
+    bool overlaps(const BoxCorners &a, const BoxCorners &b);
 
     /** Euclidean distance between the two shapes; 0 when they overlap. */
     double distance(const OrientedBox &a, const OrientedBox &b);

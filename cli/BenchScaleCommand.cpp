@@ -35,9 +35,11 @@ namespace junction::cli
         struct ScaleOptions
         {
             std::vector<std::string> scenarios{"grid-2x2-16", "grid-2x2-48", "grid-3x3-100", "cross-24"};
-            // dRRT* alone gets the iterations of 300 evaluations of 500 iterations each.
+            // dRRT* alone gets the iterations of 300 evaluations of 500 iterations each. The time
+            // objectives are seeded by seed=auto already (objective=delay,seed=pp is objective=delay).
             std::string planners =
-                "PP,dRRT*:iterations=150000,RADES+dRRT*,RADES+dRRT*:seed=pp,RADES+dRRT*:objective=delay,seed=pp";
+                "PP,dRRT*:iterations=150000,RADES+dRRT*,RADES+dRRT*:seed=pp,RADES+dRRT*:objective=delay,"
+                "RADES+dRRT*:objective=makespan";
             unsigned int runs = 5;
             std::size_t fes = 300;
             double time = 600.0;

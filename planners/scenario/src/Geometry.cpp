@@ -54,30 +54,71 @@ namespace junction::planners
             return !separatedByEdgesOf(a, a, b) && !separatedByEdgesOf(b, a, b);
         }
 
-        double pointSegmentDistance(Vec2 p, Vec2 a, Vec2 b)
+        /** p less the closest point to p of the segment ab. */
+        Vec2 pointSegmentOffset(Vec2 p, Vec2 a, Vec2 b)
         {
             const Vec2 ab = sub(b, a);
             const double len2 = dot(ab, ab);
             const double t = len2 > 0.0 ? std::clamp(dot(sub(p, a), ab) / len2, 0.0, 1.0) : 0.0;
             const Vec2 q{a.x + t * ab.x, a.y + t * ab.y};
-            return std::hypot(p.x - q.x, p.y - q.y);
+            return {p.x - q.x, p.y - q.y};
         }
 
-        /** Distance between disjoint convex polygons: the minimum over vertex-edge pairs. */
+        /** Distance between disjoint convex polygons: the minimum over vertex-edge pairs of the
+            offsets' hypot. hypot is slow, so the squared lengths find the minimum first; hypot is
+            taken only of the offsets whose squares are within a relative 1e-6 of it (rounding
+            moves a square by a few 1e-16), which hold the smallest hypot: the same value as the
+            minimum of every hypot. */
+        double disjointDistance(std::span<const Vec2> a, std::span<const Vec2> b)
+        {
+            auto visit = [&](auto &&f)
+            {
+                for (int pass = 0; pass < 2; ++pass)
+                {
+                    const auto &p = pass == 0 ? a : b;
+                    const auto &q = pass == 0 ? b : a;
+                    for (std::size_t i = 0; i < q.size(); ++i)
+                    {
+                        const Vec2 from = q[i], to = q[(i + 1) % q.size()];
+                        for (const Vec2 &v : p)
+                            f(pointSegmentOffset(v, from, to));
+                    }
+                }
+            };
+            // The offsets are kept on the stack for small shapes (two boxes: 32), else made twice.
+            std::array<Vec2, 64> kept;
+            const bool keep = 2 * a.size() * b.size() <= kept.size();
+            std::size_t count = 0;
+            double smallest = std::numeric_limits<double>::infinity();
+            visit(
+                [&](Vec2 e)
+                {
+                    smallest = std::min(smallest, e.x * e.x + e.y * e.y);
+                    if (keep)
+                        kept[count++] = e;
+                });
+            const double limit = smallest * (1.0 + 1e-6) + 1e-300; // and squares lost to underflow
+            double best = std::numeric_limits<double>::infinity();
+            auto take = [&](Vec2 e)
+            {
+                if (e.x * e.x + e.y * e.y <= limit || !std::isfinite(limit))
+                    best = std::min(best, std::hypot(e.x, e.y));
+            };
+            if (keep)
+                std::for_each(kept.begin(), kept.begin() + static_cast<std::ptrdiff_t>(count), take);
+            else
+                visit(take);
+            return best;
+        }
+
         double convexDistance(std::span<const Vec2> a, std::span<const Vec2> b)
         {
-            if (convexOverlap(a, b))
-                return 0.0;
-            double best = std::numeric_limits<double>::infinity();
-            for (int pass = 0; pass < 2; ++pass)
-            {
-                const auto &p = pass == 0 ? a : b;
-                const auto &q = pass == 0 ? b : a;
-                for (const Vec2 &v : p)
-                    for (std::size_t i = 0; i < q.size(); ++i)
-                        best = std::min(best, pointSegmentDistance(v, q[i], q[(i + 1) % q.size()]));
-            }
-            return best;
+            return convexOverlap(a, b) ? 0.0 : disjointDistance(a, b);
+        }
+
+        double convexGap(std::span<const Vec2> a, std::span<const Vec2> b)
+        {
+            return convexOverlap(a, b) ? -1.0 : disjointDistance(a, b);
         }
     } // namespace
 
@@ -122,6 +163,16 @@ namespace junction::planners
     double distance(const BoxCorners &box, const Polygon &convex)
     {
         return convexDistance(box, convex);
+    }
+
+    double gap(const BoxCorners &a, const BoxCorners &b)
+    {
+        return convexGap(a, b);
+    }
+
+    double gap(const BoxCorners &box, const Polygon &convex)
+    {
+        return convexGap(box, convex);
     }
 
     double normalizeAngle(double a)

@@ -5,19 +5,23 @@
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <type_traits>
 
 namespace junction::planners
 {
     namespace
     {
         /** The exact gap between two shapes, -1 when they overlap; the smallest gap seen is kept. */
-        template <class A, class B> double gapOrContact(const A &a, const B &b, double &smallest)
+        template <class B> double gapOrContact(const OrientedBox &a, const B &b, double &smallest)
         {
-            if (overlaps(a, b))
-                return -1.0;
-            const double gap = distance(a, b);
-            smallest = std::min(smallest, gap);
-            return gap;
+            double g;
+            if constexpr (std::is_same_v<B, OrientedBox>)
+                g = gap(corners(a), corners(b));
+            else
+                g = gap(corners(a), b);
+            if (g >= 0.0)
+                smallest = std::min(smallest, g);
+            return g;
         }
 
         constexpr double contactTolerance = 1e-9;

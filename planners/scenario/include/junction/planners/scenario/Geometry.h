@@ -44,6 +44,9 @@ namespace junction::planners
     double distance(const OrientedBox &a, const OrientedBox &b);
     double distance(const OrientedBox &box, const Polygon &convex);
     double distance(const BoxCorners &box, const Polygon &convex);
+    /** distance(), or -1 when the interiors overlap: overlaps() and distance() in one test. */
+    double gap(const BoxCorners &a, const BoxCorners &b);
+    double gap(const BoxCorners &box, const Polygon &convex);
 
     /** Shortest signed angle from a to b, in (-pi, pi]. */
     double angleDifference(double a, double b);

@@ -183,13 +183,16 @@ namespace junction::planners
         }
 
         /** The samples of `a` whose centre may come within `reach` of a centre of `b`: those within
-            it of b's centre segment (every centre of b lies on it; the margin covers rounding). */
-        void nearSamples(const Sweep &a, const Sweep &b, double reach, std::vector<std::uint32_t> &out)
+            it of b's centre segment (every centre of b lies on it; the margin covers rounding).
+            Returns the one nearest to that segment (any, when none is near). */
+        std::uint32_t nearSamples(const Sweep &a, const Sweep &b, double reach, std::vector<std::uint32_t> &out)
         {
             out.clear();
             const Vec2 from{b.motion.from.x, b.motion.from.y};
             const double dx = b.motion.to.x - from.x, dy = b.motion.to.y - from.y, l2 = dx * dx + dy * dy;
             const double limit = reach * reach * (1.0 + 1e-9) + 1e-9;
+            double nearest = limit;
+            std::uint32_t best = 0;
             for (std::size_t k = 0; k < a.centres.size(); ++k)
             {
                 const Vec2 x = a.centres[k];
@@ -197,8 +200,16 @@ namespace junction::planners
                     l2 > 0.0 ? std::clamp(((x.x - from.x) * dx + (x.y - from.y) * dy) / l2, 0.0, 1.0) : 0.0;
                 const double ex = x.x - from.x - t * dx, ey = x.y - from.y - t * dy;
                 if (ex * ex + ey * ey < limit)
+                {
                     out.push_back(static_cast<std::uint32_t>(k));
+                    if (ex * ex + ey * ey < nearest)
+                    {
+                        nearest = ex * ex + ey * ey;
+                        best = static_cast<std::uint32_t>(k);
+                    }
+                }
             }
+            return best;
         }
 
         /** The axes that usually part two sweeps: the normals of their centre segments, or of a
@@ -229,16 +240,17 @@ namespace junction::planners
             for (const Vec2 axis : axes)
             {
                 const double norm = std::sqrt(axis.x * axis.x + axis.y * axis.y);
+                // Dividing by norm > 0 keeps the order of the projections: the extremes are divided once.
                 auto range = [&](const Sweep &s, const std::vector<std::uint32_t> &near)
                 {
                     double lo = INFINITY, hi = -INFINITY;
                     for (const std::uint32_t k : near)
                         for (const Vec2 &c : s.cornersAt(k))
                         {
-                            const double u = (c.x * axis.x + c.y * axis.y) / norm;
+                            const double u = c.x * axis.x + c.y * axis.y;
                             lo = std::min(lo, u), hi = std::max(hi, u);
                         }
-                    return std::pair{lo, hi};
+                    return std::pair{lo / norm, hi / norm};
                 };
                 const auto [aLo, aHi] = range(a, nearA);
                 const auto [bLo, bHi] = range(b, nearB);
@@ -251,26 +263,47 @@ namespace junction::planners
 
         /** Conservative: false only when no footprint of one sweep at any instant overlaps one of
             the other at any instant. Only sample pairs whose centres are within the two reaches can
-            overlap; they are found from each sample's distance to the other centre segment first. */
+            overlap; they are found from each sample's distance to the other centre segment first.
+            The answer is whether any such pair overlaps, whatever the order they are tried in. One
+            pair goes first, as it decides most sweeps that meet: a's sample nearest to b's
+            segment, and b's sample nearest to it. When those overlap, no axis parts the sweeps, so
+            `separated` is not needed. */
         bool sweepsMeet(const Sweep &a, const Sweep &b)
         {
             if (!quadsOverlap(a.hull, b.hull))
                 return false; // every footprint lies inside its hull
             const double reach = a.reach + b.reach;
             thread_local std::vector<std::uint32_t> nearA, nearB;
-            nearSamples(a, b, reach, nearA);
+            const std::uint32_t firstK = nearSamples(a, b, reach, nearA);
             if (nearA.empty())
                 return false;
             nearSamples(b, a, reach, nearB);
-            if (nearB.empty() || separated(a, nearA, b, nearB))
+            if (nearB.empty())
+                return false;
+            auto within = [&](std::uint32_t k, std::uint32_t l, double &d2)
+            {
+                const double dx = a.centres[k].x - b.centres[l].x, dy = a.centres[k].y - b.centres[l].y;
+                d2 = dx * dx + dy * dy;
+                return d2 < reach * reach;
+            };
+            double closest = INFINITY, d2;
+            std::uint32_t firstL = nearB.front();
+            for (const std::uint32_t l : nearB)
+                if (within(firstK, l, d2) && d2 < closest)
+                {
+                    closest = d2;
+                    firstL = l;
+                }
+            const bool tried = closest < INFINITY;
+            if (tried && quadsOverlap(a.cornersAt(firstK), b.cornersAt(firstL)))
+                return true;
+            if (separated(a, nearA, b, nearB))
                 return false;
             for (const std::uint32_t k : nearA)
                 for (const std::uint32_t l : nearB)
-                {
-                    const double dx = a.centres[k].x - b.centres[l].x, dy = a.centres[k].y - b.centres[l].y;
-                    if (dx * dx + dy * dy < reach * reach && quadsOverlap(a.cornersAt(k), b.cornersAt(l)))
+                    if (within(k, l, d2) && !(tried && k == firstK && l == firstL) &&
+                        quadsOverlap(a.cornersAt(k), b.cornersAt(l)))
                         return true;
-                }
             return false;
         }
 

@@ -25,6 +25,8 @@ namespace junction::planners
         }
 
         constexpr double contactTolerance = 1e-9;
+        /** Far above the rounding of the gaps, distances and bounds compared with it. */
+        constexpr double boundMargin = 1e-9;
 
         std::string at(double t)
         {
@@ -75,10 +77,12 @@ namespace junction::planners
             at s, or a negative value on a violation; the next instant is gap / rate later. Returns the
             violation's local time, NaN when there is none, or -1 when maxSteps probes could not
             certify the interval (a motion that grazes a shape for long). A zero rate means nothing
-            moves: one probe decides. */
+            moves: one probe decides. The gap falls by at most rate per time unit, so once it cannot
+            fall to `smallest` (the smallest gap seen, which the probes keep) before the interval
+            ends, the rest can neither touch nor change that clearance, and is not probed. */
         template <class Probe>
         double advance(double span, double rate, double minStep, std::size_t maxSteps, std::size_t &samples,
-                       Probe probe)
+                       const double &smallest, Probe probe)
         {
             double s = 0.0;
             for (std::size_t steps = 0; steps < maxSteps; ++steps)
@@ -87,7 +91,7 @@ namespace junction::planners
                 const double gap = probe(s);
                 if (gap < 0.0)
                     return s;
-                if (s >= span || rate <= 0.0)
+                if (s >= span || rate <= 0.0 || gap - rate * (span - s) - boundMargin > smallest)
                     return std::nan("");
                 s = std::min(span, s + std::max(gap / rate, minStep));
             }
@@ -113,6 +117,14 @@ namespace junction::planners
         bool apart(const Box2 &a, const Box2 &b)
         {
             return a.xhi < b.xlo || b.xhi < a.xlo || a.yhi < b.ylo || b.yhi < a.ylo;
+        }
+
+        /** A lower bound on the distance between any point of a and any point of b. */
+        double boxGap(const Box2 &a, const Box2 &b)
+        {
+            const double dx = std::max({0.0, b.xlo - a.xhi, a.xlo - b.xhi});
+            const double dy = std::max({0.0, b.ylo - a.yhi, a.ylo - b.yhi});
+            return std::sqrt(dx * dx + dy * dy);
         }
     } // namespace
 
@@ -199,6 +211,23 @@ namespace junction::planners
         const double height = scenario.map.height;
         const double horizon = settings.clearanceHorizon;
         const std::size_t n = robots.size();
+        // The pairs of robots whose centres ever come within their reaches and the horizon: the
+        // boxes of their whole trajectories' centres (every pose between waypoints is inside) are
+        // not apart. The others are never measured in any interval.
+        std::vector<Box2> whole(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            Box2 b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+            for (const Waypoint &p : robots[i].trajectory->waypoints)
+                b = {std::min(b.xlo, p.pose.x), std::min(b.ylo, p.pose.y), std::max(b.xhi, p.pose.x),
+                     std::max(b.yhi, p.pose.y)};
+            whole[i] = b;
+        }
+        std::vector<std::pair<std::size_t, std::size_t>> pairs;
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = i + 1; j < n; ++j)
+                if (boxGap(whole[i], whole[j]) < robots[i].reach + robots[j].reach + horizon + boundMargin)
+                    pairs.emplace_back(i, j);
         std::vector<Leg> legs(n);
         for (std::size_t k = 0; k + 1 < times.size(); ++k)
         {
@@ -234,27 +263,35 @@ namespace junction::planners
                                  std::max(leg.from.x, leg.to.x) + r, std::max(leg.from.y, leg.to.y) + r};
                 if (swept.xlo < 0.0 || swept.ylo < 0.0 || swept.xhi > width || swept.yhi > height)
                 {
-                    const double bad =
-                        advance(span, leg.rate, settings.minTimeStep, settings.maxStepsPerCheck, report.samples,
-                                [&](double t)
-                                {
-                                    double gap = INFINITY;
-                                    for (const Vec2 &c : corners(spec.footprint(poseAtTime(i, t))))
-                                        gap = std::min({gap, c.x, c.y, width - c.x, height - c.y});
-                                    report.minMapClearance = std::min(report.minMapClearance, std::max(gap, 0.0));
-                                    return gap < -contactTolerance ? -1.0 : std::max(gap, 0.0);
-                                });
+                    const double bad = advance(span, leg.rate, settings.minTimeStep, settings.maxStepsPerCheck,
+                                               report.samples, report.minMapClearance,
+                                               [&](double t)
+                                               {
+                                                   double gap = INFINITY;
+                                                   for (const Vec2 &c : corners(spec.footprint(poseAtTime(i, t))))
+                                                       gap = std::min({gap, c.x, c.y, width - c.x, height - c.y});
+                                                   report.minMapClearance =
+                                                       std::min(report.minMapClearance, std::max(gap, 0.0));
+                                                   return gap < -contactTolerance ? -1.0 : std::max(gap, 0.0);
+                                               });
                     if (!std::isnan(bad))
                         return verdict(bad, bad < 0.0 ? "robot " + spec.id + " grazes the map border"
                                                       : "robot " + spec.id + " leaves the map");
                 }
+                const Box2 centres{std::min(leg.from.x, leg.to.x), std::min(leg.from.y, leg.to.y),
+                                   std::max(leg.from.x, leg.to.x), std::max(leg.from.y, leg.to.y)};
                 for (std::size_t o = 0; o < obstacleBoxes.size(); ++o)
                 {
                     if (apart(swept, obstacleBoxes[o]))
                         continue;
+                    // Every gap of this check is at least the bound: above the smallest gap seen, it
+                    // can neither be a contact nor change the clearance, so it is not measured.
+                    if (boxGap(centres, obstacleBoxes[o]) - robots[i].reach - boundMargin > report.minMapClearance)
+                        continue;
                     const Polygon &poly = scenario.map.obstacles[o];
                     const double bad =
                         advance(span, leg.rate, settings.minTimeStep, settings.maxStepsPerCheck, report.samples,
+                                report.minMapClearance,
                                 [&](double t) {
                                     return gapOrContact(spec.footprint(poseAtTime(i, t)), poly, report.minMapClearance);
                                 });
@@ -263,23 +300,27 @@ namespace junction::planners
                                                 std::to_string(o));
                 }
             }
-            for (std::size_t i = 0; i < n; ++i)
-                for (std::size_t j = i + 1; j < n; ++j)
-                {
-                    if (closestApproach(legs[i], legs[j]) >= robots[i].reach + robots[j].reach + horizon)
-                        continue;
-                    const RobotSpec &a = *robots[i].spec;
-                    const RobotSpec &b = *robots[j].spec;
-                    const double bad =
-                        advance(span, legs[i].rate + legs[j].rate, settings.minTimeStep, settings.maxStepsPerCheck,
-                                report.samples,
-                                [&](double t) {
-                                    return gapOrContact(a.footprint(poseAtTime(i, t)), b.footprint(poseAtTime(j, t)),
-                                                        report.minClearance);
-                                });
-                    if (!std::isnan(bad))
-                        return verdict(bad, "robots " + a.id + " and " + b.id + (bad < 0.0 ? " graze" : " overlap"));
-                }
+            for (const auto &[i, j] : pairs)
+            {
+                const double approach = closestApproach(legs[i], legs[j]);
+                const double reaches = robots[i].reach + robots[j].reach;
+                if (approach >= reaches + horizon)
+                    continue;
+                // The footprints lie within their reaches of their centres: every gap of this
+                // check is at least approach - reaches (as for the obstacles above).
+                if (approach - reaches - boundMargin > report.minClearance)
+                    continue;
+                const RobotSpec &a = *robots[i].spec;
+                const RobotSpec &b = *robots[j].spec;
+                const double bad = advance(span, legs[i].rate + legs[j].rate, settings.minTimeStep,
+                                           settings.maxStepsPerCheck, report.samples, report.minClearance,
+                                           [&](double t) {
+                                               return gapOrContact(a.footprint(poseAtTime(i, t)),
+                                                                   b.footprint(poseAtTime(j, t)), report.minClearance);
+                                           });
+                if (!std::isnan(bad))
+                    return verdict(bad, "robots " + a.id + " and " + b.id + (bad < 0.0 ? " graze" : " overlap"));
+            }
         }
         return report;
     }

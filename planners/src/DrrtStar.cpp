@@ -159,8 +159,9 @@ namespace junction::planners
 
     void DrrtStar::setSeedPlanner(const std::string &name)
     {
-        if (name != "auto" && name != "none" && name != "pp")
-            throw PlanningError("dRRT*: unknown seed '" + name + "', expected one of auto|none|pp");
+        static const ParamSpec seed = knob(parameters(), "seed"); // the choices declared once
+        if (std::find(seed.choices.begin(), seed.choices.end(), name) == seed.choices.end())
+            throw PlanningError("dRRT*: unknown seed '" + name + "', expected " + seed.allowed());
         seedPlanner_ = name;
     }
 

@@ -178,11 +178,14 @@ TEST_CASE("lattice problem: time objectives, retimed, every measure, bad objecti
             CHECK(e.cost == e.metrics.at("flowtime"));
         if (name == "delay")
         {
-            // Against the shortest lattice paths: never below 0 and at least the measured delay's
-            // share of waiting (the rest is the detours' time).
-            CHECK(e.cost == Approx(e.metrics.at("flowtime") - plan.freeFlow));
-            CHECK(e.cost >= e.metrics.at("delay") - 1e-9);
-            CHECK(e.metrics.at("lower_bound") == Approx(0.0).margin(1e-9));
+            // Against the reference routes driven at top speed (the next test: whatever the lattices).
+            const auto &robots = problem.planner().scenario().robots;
+            double routes = 0.0;
+            for (std::size_t i = 0; i < robots.size(); ++i)
+                routes += problem.planner().references()[i].length() / robots[i].maxSpeed;
+            CHECK(plan.freeFlow == Approx(routes));
+            CHECK(e.cost == Approx(e.metrics.at("flowtime") - routes));
+            CHECK(e.metrics.at("lower_bound") <= e.cost + 1e-9);
         }
         if (name == "weighted")
             CHECK(e.cost == Approx(e.metrics.at("sum_length") + 0.5 * e.metrics.at("flowtime")));
@@ -198,4 +201,35 @@ TEST_CASE("lattice problem: time objectives, retimed, every measure, bad objecti
     CHECK_THROWS_AS(p.set("w", "-1"), ParamError);
     CHECK_THROWS_WITH(p.set("w", "-1"), Catch::Contains("w") && Catch::Contains("[0, 1000]"));
     CHECK_THROWS_AS(registry().create("lattice:scenario=paper-1,objective=fastest"), ParamError);
+}
+
+TEST_CASE("lattice problem: delay's free-flow baseline does not depend on x", "[lattice][objective]")
+{
+    // paper-5's routes turn, so lattices of other b, h have shortest paths of other lengths; a
+    // baseline taken from them would pay RADES for choosing long lattices.
+    ParamSet p = defaults();
+    p.set("scenario", "paper-5");
+    p.set("objective", "delay");
+    p.set("seed", "none");
+    p.set("iterations", "50");
+    const LatticeRoadmapProblem problem(p);
+    const auto &robots = problem.planner().scenario().robots;
+    double routes = 0.0;
+    for (std::size_t i = 0; i < robots.size(); ++i)
+        routes += problem.planner().references()[i].length() / robots[i].maxSpeed;
+    auto shortest = [&](const LatticePlan &q)
+    {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < robots.size(); ++i)
+            sum += q.roadmaps[i]->costToGo()[q.roadmaps[i]->start()] / robots[i].maxSpeed;
+        return sum;
+    };
+    const LatticePlan narrow = problem.plan(uniformX(robots.size(), 1.5, 0.8));
+    const LatticePlan wide = problem.plan(uniformX(robots.size(), 5.0, 4.0));
+    REQUIRE(shortest(narrow) != Approx(shortest(wide)));
+    CHECK(narrow.freeFlow == Approx(routes));
+    CHECK(wide.freeFlow == narrow.freeFlow);
+    for (const LatticePlan *q : {&narrow, &wide})
+        if (q->solved)
+            CHECK(q->cost == Approx(q->validation.flowtime - routes));
 }

@@ -46,7 +46,10 @@ namespace junction::problems
         if (scenario.robots.empty())
             throw PlanningError("lattice planner: scenario " + scenario.name + " has no robots");
         for (const RobotSpec &robot : scenario.robots)
+        {
             references_.emplace_back(referenceOf(robot));
+            freeFlow_ += references_.back().length() / robot.maxSpeed;
+        }
         CentralizedSettings problem;
         problem.maxStep = settings_.maxStep;
         problem_ = std::make_unique<CentralizedProblem>(std::move(scenario), problem);
@@ -99,9 +102,8 @@ namespace junction::problems
         out.iterations = planner.iterationsDone();
         out.firstSolutionIteration = planner.firstSolutionIteration();
         out.treeSize = planner.treeSize();
-        for (std::size_t i = 0; i < n; ++i)
-            out.freeFlow += out.roadmaps[i]->costToGo()[out.roadmaps[i]->start()] / scenario.robots[i].maxSpeed;
-        // dRRT* minimizes the flowtime for delay: its bound less the free-flow times (0 up to rounding).
+        out.freeFlow = freeFlow_;
+        // dRRT* minimizes the flowtime for delay: its bound less the free-flow times.
         out.lowerBound = planner.lowerBound() - (settings_.objective.kind == ObjectiveKind::Delay ? out.freeFlow : 0.0);
         out.progress = planner.progress();
         out.seed = planner.seedOutcome();

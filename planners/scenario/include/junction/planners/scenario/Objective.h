@@ -16,7 +16,7 @@ namespace junction::planners
         Length,   // sum_i L(P_i), Eq. 1
         Makespan, // max_i arrival_i
         Flowtime, // sum_i arrival_i
-        Delay,    // sum_i (arrival_i - free-flow time of robot i along its shortest lattice path)
+        Delay,    // sum_i (arrival_i - free-flow time of robot i), the baseline given (freeFlow)
         Weighted  // length + w * flowtime
     };
 
@@ -36,8 +36,8 @@ namespace junction::planners
         {
             return kind != ObjectiveKind::Length;
         }
-        /** The cost of validated trajectories: `freeFlow` is sum_i (shortest lattice path of i) / v_i,
-            the baseline of `delay`. */
+        /** The cost of validated trajectories: `freeFlow` is sum_i d_i / v_i, the baseline of `delay`
+            (dRRT*: the shortest lattice paths; the lattice problem: the reference routes). */
         double value(const ValidationReport &report, double freeFlow) const;
         /** The same value measured on trajectories that are not validated yet (a robot arrives at its
             last waypoint, as for the validator): how dRRT* compares its candidate executions. */

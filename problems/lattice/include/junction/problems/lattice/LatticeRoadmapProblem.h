@@ -47,7 +47,7 @@ namespace junction::problems
         bool connected = true;
         bool solved = false;            // dRRT* returned a path and the validator accepted it
         double cost = 0.0;              // the objective's value when solved (length: sum of path lengths)
-        double freeFlow = 0.0;          // sum_i (shortest lattice path of i) / v_i, the baseline of delay
+        double freeFlow = 0.0;          // sum_i (reference route of i) / v_i, the baseline of delay
         bool retimed = false;           // the trajectories are the retimed execution (time objectives)
         planners::CompositePoses steps; // composite poses of the path, start to goal
         std::vector<planners::RobotTrajectory> trajectories;
@@ -90,12 +90,20 @@ namespace junction::problems
         {
             return references_;
         }
+        /** sum_i (length of robot i's reference route) / v_i: the baseline of `delay`. It does not
+            depend on x, so that the optimizer cannot lower the delay by choosing lattices whose
+            shortest paths are long (docs/planning.md, "Objectives"). */
+        double freeFlow() const
+        {
+            return freeFlow_;
+        }
         /** x = (b_1, h_1, ..., b_N, h_N); seed feeds dRRT*'s random stream. Thread-safe. */
         LatticePlan plan(std::span<const double> x, std::uint64_t seed) const;
 
     private:
         LatticePipelineSettings settings_;
         std::vector<planners::ReferencePath> references_;
+        double freeFlow_ = 0.0;
         std::unique_ptr<planners::CentralizedProblem> problem_;
     };
 

@@ -44,11 +44,16 @@ TEST_CASE("the default lattice problem (length, no seed) keeps the paper's recor
 TEST_CASE("the retiming's fast paths keep the delay objective's records: paper-5, RADES, 40 evaluations, seed 1",
           "[paper][retiming]")
 {
-    // The figures before the retiming memo and its sweep shortcuts (issue 11): the same candidates
-    // are retimed to the same executions, so the best cost and the measures are bit-equal.
+    // Pinned after the retiming memo and its sweep shortcuts (issue 11), which kept every execution
+    // bit-equal, and re-pinned when delay's baseline became the reference routes: delay now ranks
+    // as flowtime, so the flowtime run picks the same x and plan, at flowtime - sum_i d_i / v_i.
     const SolveResult result = radesOn("paper-5", {{"objective", "delay"}, {"seed", "none"}}, 40);
     REQUIRE(result.feasible);
-    CHECK(result.optimization.cost == 23.296559915914656);
-    CHECK(result.metrics.at("sum_length") == 208.7909733427806);
-    CHECK(result.metrics.at("makespan") == 45.42192174505806);
+    CHECK(result.optimization.cost == 15.143776505158684);
+    CHECK(result.metrics.at("sum_length") == 202.73662053176685);
+    CHECK(result.metrics.at("makespan") == 41.314030019841134);
+    const SolveResult flowtime = radesOn("paper-5", {{"objective", "flowtime"}, {"seed", "none"}}, 40);
+    CHECK(flowtime.optimization.x == result.optimization.x);
+    CHECK(flowtime.metrics.at("sum_length") == result.metrics.at("sum_length"));
+    CHECK(flowtime.optimization.cost == Approx(result.optimization.cost + 205.68604643487356));
 }

@@ -9,6 +9,7 @@
 #include "Progress.h"
 #include "ScratchFolder.h"
 #include "junction/framework/AtomicFile.h"
+#include "junction/framework/Format.h"
 #include "junction/framework/Spec.h"
 #include "junction/framework/study/Statistics.h"
 #include "junction/planners/Comparison.h"
@@ -72,15 +73,6 @@ namespace junction::cli
             std::map<std::string, EvaluationTimes> timing; // by problem parameters
             std::size_t skipped = 0;
         };
-
-        std::string fixed(double v, int digits)
-        {
-            if (!std::isfinite(v))
-                return "-";
-            char text[48];
-            std::snprintf(text, sizeof text, "%.*f", digits, v);
-            return text;
-        }
 
         std::string percent(double v, double reference)
         {
@@ -227,10 +219,11 @@ namespace junction::cli
             if (f.validated < f.runs)
                 why.push_back("solved " + std::to_string(f.validated) + "/" + std::to_string(f.runs));
             if (f.peakMemory >= o.memoryLimit)
-                why.push_back("peak memory " + fixed(f.peakMemory, 0) + " MB >= " + fixed(o.memoryLimit, 0) + " MB");
+                why.push_back("peak memory " + formatFixed(f.peakMemory, 0) +
+                              " MB >= " + formatFixed(o.memoryLimit, 0) + " MB");
             if (p.optimizer && f.evaluationsMin < double(o.fes))
-                why.push_back("a run reached only " + fixed(f.evaluationsMin, 0) + " of " + std::to_string(o.fes) +
-                              " evaluations in --time " + fixed(o.time, 0) + " s");
+                why.push_back("a run reached only " + formatFixed(f.evaluationsMin, 0) + " of " +
+                              std::to_string(o.fes) + " evaluations in --time " + formatFixed(o.time, 0) + " s");
             return why;
         }
 
@@ -263,21 +256,23 @@ namespace junction::cli
                 const PlannerFigures f = figuresOf(s, p);
                 std::string evaluations = "-";
                 if (std::isfinite(f.evaluationsMedian))
-                    evaluations = f.evaluationsMin == f.evaluationsMedian
-                                      ? fixed(f.evaluationsMedian, 0)
-                                      : fixed(f.evaluationsMedian, 0) + " (min " + fixed(f.evaluationsMin, 0) + ")";
+                    evaluations =
+                        f.evaluationsMin == f.evaluationsMedian
+                            ? formatFixed(f.evaluationsMedian, 0)
+                            : formatFixed(f.evaluationsMedian, 0) + " (min " + formatFixed(f.evaluationsMin, 0) + ")";
                 std::string ms = "-";
                 if (const auto it = s.timing.find(p.problem); p.optimizer && it != s.timing.end())
                 {
-                    ms = fixed(medianMs(it->second), 1);
+                    ms = formatFixed(medianMs(it->second), 1);
                     if (std::isfinite(target))
-                        ms += " (<= " + fixed(target, 0) + ": " + (medianMs(it->second) <= target ? "met" : "missed") +
-                              ")";
+                        ms += " (<= " + formatFixed(target, 0) + ": " +
+                              (medianMs(it->second) <= target ? "met" : "missed") + ")";
                 }
-                md << "| " << p.spec << " | " << f.validated << "/" << f.runs << " | " << fixed(f.sumLength, 1) << " | "
-                   << (&p == pp ? "(PP)" : againstPp(f.sumLength, ref.sumLength)) << " | " << fixed(f.makespan, 1)
-                   << " | " << (&p == pp ? "(PP)" : againstPp(f.makespan, ref.makespan)) << " | " << evaluations
-                   << " | " << fixed(f.time, 2) << " | " << ms << " | " << fixed(f.peakMemory, 0) << " |\n";
+                md << "| " << p.spec << " | " << f.validated << "/" << f.runs << " | " << formatFixed(f.sumLength, 1)
+                   << " | " << (&p == pp ? "(PP)" : againstPp(f.sumLength, ref.sumLength)) << " | "
+                   << formatFixed(f.makespan, 1) << " | " << (&p == pp ? "(PP)" : againstPp(f.makespan, ref.makespan))
+                   << " | " << evaluations << " | " << formatFixed(f.time, 2) << " | " << ms << " | "
+                   << formatFixed(f.peakMemory, 0) << " |\n";
             }
             md << "\n";
             if (!s.timing.empty())
@@ -285,9 +280,9 @@ namespace junction::cli
                 std::string list;
                 for (const auto &[problem, t] : s.timing)
                     list += std::string(list.empty() ? "" : "; ") + (problem.empty() ? "defaults" : problem) + " " +
-                            fixed(medianMs(t), 1) + " (" + fixed(1e3 * quantileOf(t.lattice, 0.5), 1) + " / " +
-                            fixed(1e3 * quantileOf(t.search, 0.5), 1) + ", " + std::to_string(t.feasible) + "/" +
-                            std::to_string(o.evaluations) + " feasible)";
+                            formatFixed(medianMs(t), 1) + " (" + formatFixed(1e3 * quantileOf(t.lattice, 0.5), 1) +
+                            " / " + formatFixed(1e3 * quantileOf(t.search, 0.5), 1) + ", " +
+                            std::to_string(t.feasible) + "/" + std::to_string(o.evaluations) + " feasible)";
                 md << "One evaluation of each lattice problem (every robot at b = 3, h = 1.5; CPU ms, median of "
                    << o.evaluations << "; in brackets lattice / search, wall-time medians): " << list << ".\n\n";
             }
@@ -306,8 +301,8 @@ namespace junction::cli
                     std::isfinite(ref.makespan))
                     line += "; makespan <= PP's " + verdict(f.makespan <= ref.makespan);
                 if (const auto it = s.timing.find(p.problem); it != s.timing.end() && std::isfinite(target))
-                    line += "; one evaluation " + fixed(medianMs(it->second), 1) + " ms against " + fixed(target, 0) +
-                            " " + verdict(medianMs(it->second) <= target);
+                    line += "; one evaluation " + formatFixed(medianMs(it->second), 1) + " ms against " +
+                            formatFixed(target, 0) + " " + verdict(medianMs(it->second) <= target);
                 if (f.evaluationsMin < double(o.fes))
                     line += "; stopped by --time before " + std::to_string(o.fes) + " evaluations";
                 lines.push_back(line);
@@ -317,8 +312,8 @@ namespace junction::cli
                 if (std::isfinite(r.peakMemory))
                     peak = std::isnan(peak) ? r.peakMemory : std::max(peak, r.peakMemory);
             if (std::isfinite(peak))
-                lines.push_back("peak resident memory of any run " + fixed(peak, 0) + " MB against " +
-                                fixed(o.memoryLimit, 0) + " MB " + verdict(peak < o.memoryLimit));
+                lines.push_back("peak resident memory of any run " + formatFixed(peak, 0) + " MB against " +
+                                formatFixed(o.memoryLimit, 0) + " MB " + verdict(peak < o.memoryLimit));
             if (!lines.empty())
             {
                 md << "Targets:\n";
@@ -470,8 +465,9 @@ namespace junction::cli
                 std::ostringstream summary;
                 summary << "### Where it breaks\n\n"
                         << "A planner breaks a limit at N when a run of it is not validated, its peak memory reaches "
-                        << fixed(o.memoryLimit, 0) << " MB, or (an optimizer planner) a run stops at --time before "
-                        << o.fes << " evaluations; it is not run on larger N.\n\n"
+                        << formatFixed(o.memoryLimit, 0)
+                        << " MB, or (an optimizer planner) a run stops at --time before " << o.fes
+                        << " evaluations; it is not run on larger N.\n\n"
                         << "| planner | every limit held up to N | breaks at N | why |\n|---|---:|---:|---|\n";
                 for (const std::string &row : breaks)
                     summary << row << "\n";
@@ -493,7 +489,7 @@ namespace junction::cli
                 md << "; " << machine;
             md << ").\n\n"
                << "Each planner runs as `junction compare` runs it (validated plans only count), " << o.runs
-               << " runs per scenario, at most " << fixed(o.time, 0) << " s per run; the optimizer planners get "
+               << " runs per scenario, at most " << formatFixed(o.time, 0) << " s per run; the optimizer planners get "
                << o.fes << " evaluations. Medians over the validated runs; \"<= PP\" compares with PP's median. "
                << "Solved, lengths and makespans do not depend on the machine's speed unless a run stopped at "
                << "--time (evaluations below " << o.fes << ", or a planner bounded by time alone). Peak MB: the "

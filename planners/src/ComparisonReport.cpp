@@ -1,5 +1,6 @@
 #include "junction/planners/ComparisonReport.h"
 
+#include "junction/framework/Format.h"
 #include "junction/planners/scenario/Svg.h"
 
 #include <algorithm>
@@ -29,15 +30,6 @@ namespace junction::planners
                 return {};
             std::ostringstream out;
             out << std::setprecision(10) << v;
-            return out.str();
-        }
-
-        std::string fixed(double v, int digits)
-        {
-            if (std::isnan(v))
-                return "-";
-            std::ostringstream out;
-            out << std::fixed << std::setprecision(digits) << v;
             return out.str();
         }
 
@@ -154,8 +146,9 @@ namespace junction::planners
         out << "# Junction against OMPL\n\n";
         if (!info.command.empty())
             out << "Command: `" << info.command << "`\n\n";
-        out << "Time limit " << fixed(info.timeLimit, 1) << " s per run, " << info.runs << " runs per planner and "
-            << "scenario; wall time " << fixed(info.wallSeconds / 60.0, 1) << " min";
+        out << "Time limit " << formatFixed(info.timeLimit, 1) << " s per run, " << info.runs
+            << " runs per planner and "
+            << "scenario; wall time " << formatFixed(info.wallSeconds / 60.0, 1) << " min";
         if (!info.machine.empty())
             out << " (" << info.machine << ")";
         out << ". A run succeeds only when its path, completed to the exact goals and turned into "
@@ -184,7 +177,7 @@ namespace junction::planners
         out << "## Time to first solution (s, median of validated runs)\n\n";
         table(out, runs, columns, planners,
               [](const std::vector<const RunRecord *> &s)
-              { return fixed(median(validatedValues(s, &RunRecord::firstSolution)), 2); });
+              { return formatFixed(median(validatedValues(s, &RunRecord::firstSolution)), 2); });
 
         out << "## Sum of path lengths (median of validated runs; best in brackets)\n\n";
         table(out, runs, columns, planners,
@@ -193,23 +186,23 @@ namespace junction::planners
                   const std::vector<double> v = validatedValues(s, &RunRecord::sumLength);
                   if (v.empty())
                       return std::string("-");
-                  return fixed(median(v), 1) + " (" + fixed(*std::min_element(v.begin(), v.end()), 1) + ")";
+                  return formatFixed(median(v), 1) + " (" + formatFixed(*std::min_element(v.begin(), v.end()), 1) + ")";
               });
 
         out << "## Makespan (median of validated runs)\n\n";
         table(out, runs, columns, planners,
               [](const std::vector<const RunRecord *> &s)
-              { return fixed(median(validatedValues(s, &RunRecord::makespan)), 1); });
+              { return formatFixed(median(validatedValues(s, &RunRecord::makespan)), 1); });
 
         out << "## Flowtime (sum of arrival times, median of validated runs)\n\n";
         table(out, runs, columns, planners,
               [](const std::vector<const RunRecord *> &s)
-              { return fixed(median(validatedValues(s, &RunRecord::flowtime)), 1); });
+              { return formatFixed(median(validatedValues(s, &RunRecord::flowtime)), 1); });
 
         out << "## Delay (sum of arrival - path length / speed, median of validated runs)\n\n";
         table(out, runs, columns, planners,
               [](const std::vector<const RunRecord *> &s)
-              { return fixed(median(validatedValues(s, &RunRecord::delay)), 1); });
+              { return formatFixed(median(validatedValues(s, &RunRecord::delay)), 1); });
 
         const std::vector<std::string> scatter = scatterScenarios(runs);
         if (!scatter.empty())

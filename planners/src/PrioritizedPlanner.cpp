@@ -1,5 +1,6 @@
 #include "junction/planners/PrioritizedPlanner.h"
 
+#include "junction/framework/Format.h"
 #include "junction/planners/CentralizedProblem.h"
 #include "junction/planners/scenario/PlanningError.h"
 
@@ -106,15 +107,6 @@ namespace junction::planners
         std::string describe(const RobotSpec &r, std::size_t rank, std::size_t count)
         {
             return "robot " + r.id + " (priority " + std::to_string(rank + 1) + " of " + std::to_string(count) + ")";
-        }
-
-        std::string fixed1(double v)
-        {
-            std::ostringstream out;
-            out.setf(std::ios::fixed);
-            out.precision(1);
-            out << v;
-            return out.str();
         }
 
         /** Removes the inner waypoints of every run of equal poses and the standing still at the end. */
@@ -420,7 +412,8 @@ namespace junction::planners
         if (found < 0)
         {
             failure_ = who + ": no conflict-free path on its lattice until t = " +
-                       fixed1(static_cast<double>(lastStep) * timeStep_) + " (horizon " + fixed1(horizon_) + ")";
+                       formatFixed(static_cast<double>(lastStep) * timeStep_, 1) + " (horizon " +
+                       formatFixed(horizon_, 1) + ")";
             return false;
         }
 

@@ -736,15 +736,17 @@ namespace junction::planners
             steps = compositePoses(executed_); // plan's order; a state at every event time of any robot
         else
             steps = posesOf(solution_);
+        // Each state is made in place (the path owns and frees it): append would clone one, and
+        // a retimed plan has a state at every event time of any robot.
         auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-        ob::State *state = si_->allocState();
+        path->getStates().reserve(steps.size());
         for (const auto &poses : steps)
         {
+            ob::State *state = si_->allocState();
+            path->getStates().push_back(state);
             for (std::size_t i = 0; i < robotCount_; ++i)
                 setRobotPose(state, i, poses[i]);
-            path->append(state);
         }
-        si_->freeState(state);
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }

@@ -98,7 +98,8 @@ namespace junction::planners
             return -1.0;
         }
 
-        double closestApproach(const Leg &a, const Leg &b)
+        /** The closest approach of the centres of two legs, as the offset between them there. */
+        Vec2 closestOffset(const Leg &a, const Leg &b)
         {
             const double dx = a.from.x - b.from.x;
             const double dy = a.from.y - b.from.y;
@@ -106,7 +107,7 @@ namespace junction::planners
             const double vy = (a.to.y - a.from.y) - (b.to.y - b.from.y);
             const double vv = vx * vx + vy * vy;
             const double s = vv > 0.0 ? std::clamp(-(dx * vx + dy * vy) / vv, 0.0, 1.0) : 0.0;
-            return std::hypot(dx + s * vx, dy + s * vy);
+            return {dx + s * vx, dy + s * vy};
         }
 
         struct Box2
@@ -302,8 +303,13 @@ namespace junction::planners
             }
             for (const auto &[i, j] : pairs)
             {
-                const double approach = closestApproach(legs[i], legs[j]);
+                const Vec2 offset = closestOffset(legs[i], legs[j]);
                 const double reaches = robots[i].reach + robots[j].reach;
+                // Most pairs are far apart: their square alone (rounded by a few 1e-16) tells it.
+                const double far = (reaches + horizon) * (reaches + horizon) * (1.0 + 1e-9);
+                if (offset.x * offset.x + offset.y * offset.y > far)
+                    continue;
+                const double approach = std::hypot(offset.x, offset.y);
                 if (approach >= reaches + horizon)
                     continue;
                 // The footprints lie within their reaches of their centres: every gap of this

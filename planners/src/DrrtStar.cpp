@@ -731,6 +731,8 @@ namespace junction::planners
         if (solution_.empty() && executed_.empty())
             return ob::PlannerStatus::TIMEOUT;
 
+        if (!recordsPath_)
+            return ob::PlannerStatus::EXACT_SOLUTION;
         CompositePoses steps;
         if (!executed_.empty())                // time objectives: retimed, each robot at its own speed within the
             steps = compositePoses(executed_); // plan's order; a state at every event time of any robot

@@ -193,6 +193,19 @@ namespace junction::planners
         {
             nodeBound_ = nodes;
         }
+        /** Whether solve() hands its solution to the problem definition as an OMPL path (default:
+            yes, OMPL's contract). A caller that reads solutionVertices() and executedTrajectories()
+            instead, as the lattice pipeline does, may turn it off: a retimed plan's path has a
+            compound state at every event time of any robot, and making and freeing them costs a
+            delay evaluation about 5 % (docs/performance.md). The status is the same. */
+        void setRecordsPath(bool records)
+        {
+            recordsPath_ = records;
+        }
+        bool getRecordsPath() const
+        {
+            return recordsPath_;
+        }
         /** Iteration at which the first solution was found (0: none) and its cost. */
         unsigned int firstSolutionIteration() const
         {
@@ -270,6 +283,7 @@ namespace junction::planners
         std::uint64_t seed_ = 1;
         std::size_t nodeBound_ = 0;
         std::string seedPlanner_ = "auto";
+        bool recordsPath_ = true;
 
         // The tree: node n's composite vertex is vertices_[n * N, (n + 1) * N).
         std::vector<std::uint32_t> vertices_;

@@ -130,24 +130,8 @@ TEST_CASE("dRRT* with seed=pp is never worse than PP on the same lattices, for e
         const double ppCost = settings.objective.value(ppReport, plan.freeFlow);
         CHECK(plan.seed.cost == Approx(ppCost));
         CHECK(plan.cost <= ppCost + 1e-9);
-        if (plan.seedPlanWon && !plan.seedPlanTightened)
+        if (plan.seedPlanWon)
             CHECK(plan.cost == Approx(ppCost));
-        if (plan.seedPlanTightened)
-        {
-            // PP's paths and waits, its last runs at full speed: cheaper, no robot later.
-            REQUIRE(plan.seedPlanWon);
-            CHECK(plan.cost < ppCost - 1e-9);
-            REQUIRE(plan.trajectories.size() == pp.size());
-            for (std::size_t i = 0; i < pp.size(); ++i)
-            {
-                REQUIRE(plan.trajectories[i].waypoints.size() == pp[i].waypoints.size());
-                for (std::size_t k = 0; k < pp[i].waypoints.size(); ++k)
-                    CHECK(plan.trajectories[i].waypoints[k].pose.x == pp[i].waypoints[k].pose.x);
-                CHECK(plan.trajectories[i].arrival() <= pp[i].arrival());
-            }
-        }
-        if (settings.objective.timed() && plan.seedPlanWon)
-            CHECK(plan.seedPlanTightened); // PP's time step rounds up these robots' edges
         // Deterministic by (seed, x).
         CHECK(pipeline.plan(x, 7).cost == plan.cost);
     }

@@ -140,8 +140,6 @@ namespace junction::problems
             out.trajectories = buildTrajectories(scenario.robots, out.steps);
             out.validation = validateTrajectories(scenario, out.trajectories);
         }
-        if (out.seedPlanWon && settings_.objective.timed())
-            tightenSeedPlan(out);
         out.validationSeconds = since(validationStarted);
         out.solved = out.validation.valid;
         if (settings_.objective.timed())
@@ -150,35 +148,6 @@ namespace junction::problems
             for (const RobotTrajectory &t : out.trajectories)
                 out.cost += t.pathLength();
         return finish();
-    }
-
-    void LatticePipeline::tightenSeedPlan(LatticePlan &plan) const
-    {
-        const Objective &objective = settings_.objective;
-        auto keepIfBetter = [&](std::vector<RobotTrajectory> trajectories)
-        {
-            ValidationReport report = validateTrajectories(problem_->scenario(), trajectories);
-            if (!report.valid ||
-                !(objective.value(report, freeFlow_) < objective.value(plan.validation, freeFlow_) - 1e-9))
-                return false;
-            plan.trajectories = std::move(trajectories);
-            plan.validation = std::move(report);
-            plan.steps = compositePoses(plan.trajectories);
-            plan.seedPlanTightened = true;
-            return true;
-        };
-        std::vector<RobotTrajectory> all;
-        for (const RobotTrajectory &t : plan.trajectories)
-            all.push_back(finalRunAtFullSpeed(t));
-        if (keepIfBetter(std::move(all)))
-            return;
-        // Else the robot that arrives last alone: the makespan's.
-        const auto last = std::max_element(plan.trajectories.begin(), plan.trajectories.end(),
-                                           [](const RobotTrajectory &a, const RobotTrajectory &b)
-                                           { return a.arrival() < b.arrival(); });
-        std::vector<RobotTrajectory> one = plan.trajectories;
-        one[static_cast<std::size_t>(last - plan.trajectories.begin())] = finalRunAtFullSpeed(*last);
-        keepIfBetter(std::move(one));
     }
 
     ParamSet LatticeRoadmapProblem::parameters()
@@ -339,7 +308,6 @@ namespace junction::problems
                               {"seed_converted", plan.seed.converted ? 1.0 : 0.0},
                               {"seed_cost", plan.seed.solved ? plan.seed.cost : 0.0},
                               {"seed_plan_kept", plan.seedPlanWon ? 1.0 : 0.0},
-                              {"seed_plan_tightened", plan.seedPlanTightened ? 1.0 : 0.0},
                               {"seed_time", plan.seed.seconds}});
         return e;
     }

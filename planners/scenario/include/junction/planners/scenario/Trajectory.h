@@ -61,11 +61,4 @@ namespace junction::planners
 
     /** Composite steps in which robot i stood still before its last move. */
     std::size_t waitCount(const RobotTrajectory &trajectory);
-
-    /** The same path and waits with the moves after the last wait (all of them when it never waits)
-        driven at the robot's maximum speed, so that it arrives as early as its path allows from
-        there. Timings rounded up to a time step (prioritized planning's) lose up to a step per edge;
-        this gives that back. The robot is then ahead of its old timing on that run: the caller
-        validates the plan again. A move that only turns keeps its duration. */
-    RobotTrajectory finalRunAtFullSpeed(const RobotTrajectory &trajectory);
 } // namespace junction::planners

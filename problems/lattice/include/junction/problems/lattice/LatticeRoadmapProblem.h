@@ -59,7 +59,6 @@ namespace junction::problems
         double lowerBound = 0.0;
         planners::DrrtSeedOutcome seed; // seed=pp: what prioritized planning gave
         bool seedPlanWon = false;       // the trajectories are the seed planner's own plan
-        bool seedPlanTightened = false; // ... with final runs at full speed (tightenSeedPlan)
         planners::CompositeConflicts::Stats conflicts;
         double seconds = 0.0; // wall time of plan(), lattices included
         double latticeSeconds = 0.0;
@@ -102,12 +101,6 @@ namespace junction::problems
         LatticePlan plan(std::span<const double> x, std::uint64_t seed) const;
 
     private:
-        /** Time objectives, when PP's own plan won: PP rounds every edge up to its time step, so its
-            robots drive below their speed. Their final runs at full speed (every robot's, else the
-            last to arrive alone) replace the plan when the validator accepts them and the
-            objective gains. */
-        void tightenSeedPlan(LatticePlan &plan) const;
-
         LatticePipelineSettings settings_;
         std::vector<planners::ReferencePath> references_;
         double freeFlow_ = 0.0;

@@ -96,6 +96,7 @@ namespace junction::problems
         planner.setWeight(settings_.objective.weight);
         planner.setSeedPlanner(settings_.seed);
         planner.setSeed(seed);
+        planner.setRecordsPath(false); // the pipeline reads the vertices and the executed plan
         planner.setProblemDefinition(problem_->newProblemDefinition());
         planner.setup();
         const ob::PlannerStatus status = planner.solve(ob::plannerNonTerminatingCondition());

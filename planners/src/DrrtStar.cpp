@@ -159,8 +159,9 @@ namespace junction::planners
 
     void DrrtStar::setSeedPlanner(const std::string &name)
     {
-        if (name != "auto" && name != "none" && name != "pp")
-            throw PlanningError("dRRT*: unknown seed '" + name + "', expected one of auto|none|pp");
+        static const ParamSpec seed = knob(parameters(), "seed"); // the choices declared once
+        if (std::find(seed.choices.begin(), seed.choices.end(), name) == seed.choices.end())
+            throw PlanningError("dRRT*: unknown seed '" + name + "', expected " + seed.allowed());
         seedPlanner_ = name;
     }
 
@@ -730,20 +731,24 @@ namespace junction::planners
         if (solution_.empty() && executed_.empty())
             return ob::PlannerStatus::TIMEOUT;
 
+        if (!recordsPath_)
+            return ob::PlannerStatus::EXACT_SOLUTION;
         CompositePoses steps;
         if (!executed_.empty())                // time objectives: retimed, each robot at its own speed within the
             steps = compositePoses(executed_); // plan's order; a state at every event time of any robot
         else
             steps = posesOf(solution_);
+        // Each state is made in place (the path owns and frees it): append would clone one, and
+        // a retimed plan has a state at every event time of any robot.
         auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-        ob::State *state = si_->allocState();
+        path->getStates().reserve(steps.size());
         for (const auto &poses : steps)
         {
+            ob::State *state = si_->allocState();
+            path->getStates().push_back(state);
             for (std::size_t i = 0; i < robotCount_; ++i)
                 setRobotPose(state, i, poses[i]);
-            path->append(state);
         }
-        si_->freeState(state);
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }

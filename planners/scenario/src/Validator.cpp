@@ -5,22 +5,28 @@
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <type_traits>
 
 namespace junction::planners
 {
     namespace
     {
         /** The exact gap between two shapes, -1 when they overlap; the smallest gap seen is kept. */
-        template <class A, class B> double gapOrContact(const A &a, const B &b, double &smallest)
+        template <class B> double gapOrContact(const OrientedBox &a, const B &b, double &smallest)
         {
-            if (overlaps(a, b))
-                return -1.0;
-            const double gap = distance(a, b);
-            smallest = std::min(smallest, gap);
-            return gap;
+            double g;
+            if constexpr (std::is_same_v<B, OrientedBox>)
+                g = gap(corners(a), corners(b));
+            else
+                g = gap(corners(a), b);
+            if (g >= 0.0)
+                smallest = std::min(smallest, g);
+            return g;
         }
 
         constexpr double contactTolerance = 1e-9;
+        /** Far above the rounding of the gaps, distances and bounds compared with it. */
+        constexpr double boundMargin = 1e-9;
 
         std::string at(double t)
         {
@@ -71,10 +77,12 @@ namespace junction::planners
             at s, or a negative value on a violation; the next instant is gap / rate later. Returns the
             violation's local time, NaN when there is none, or -1 when maxSteps probes could not
             certify the interval (a motion that grazes a shape for long). A zero rate means nothing
-            moves: one probe decides. */
+            moves: one probe decides. The gap falls by at most rate per time unit, so once it cannot
+            fall to `smallest` (the smallest gap seen, which the probes keep) before the interval
+            ends, the rest can neither touch nor change that clearance, and is not probed. */
         template <class Probe>
         double advance(double span, double rate, double minStep, std::size_t maxSteps, std::size_t &samples,
-                       Probe probe)
+                       const double &smallest, Probe probe)
         {
             double s = 0.0;
             for (std::size_t steps = 0; steps < maxSteps; ++steps)
@@ -83,14 +91,15 @@ namespace junction::planners
                 const double gap = probe(s);
                 if (gap < 0.0)
                     return s;
-                if (s >= span || rate <= 0.0)
+                if (s >= span || rate <= 0.0 || gap - rate * (span - s) - boundMargin > smallest)
                     return std::nan("");
                 s = std::min(span, s + std::max(gap / rate, minStep));
             }
             return -1.0;
         }
 
-        double closestApproach(const Leg &a, const Leg &b)
+        /** The closest approach of the centres of two legs, as the offset between them there. */
+        Vec2 closestOffset(const Leg &a, const Leg &b)
         {
             const double dx = a.from.x - b.from.x;
             const double dy = a.from.y - b.from.y;
@@ -98,7 +107,7 @@ namespace junction::planners
             const double vy = (a.to.y - a.from.y) - (b.to.y - b.from.y);
             const double vv = vx * vx + vy * vy;
             const double s = vv > 0.0 ? std::clamp(-(dx * vx + dy * vy) / vv, 0.0, 1.0) : 0.0;
-            return std::hypot(dx + s * vx, dy + s * vy);
+            return {dx + s * vx, dy + s * vy};
         }
 
         struct Box2
@@ -109,6 +118,14 @@ namespace junction::planners
         bool apart(const Box2 &a, const Box2 &b)
         {
             return a.xhi < b.xlo || b.xhi < a.xlo || a.yhi < b.ylo || b.yhi < a.ylo;
+        }
+
+        /** A lower bound on the distance between any point of a and any point of b. */
+        double boxGap(const Box2 &a, const Box2 &b)
+        {
+            const double dx = std::max({0.0, b.xlo - a.xhi, a.xlo - b.xhi});
+            const double dy = std::max({0.0, b.ylo - a.yhi, a.ylo - b.yhi});
+            return std::sqrt(dx * dx + dy * dy);
         }
     } // namespace
 
@@ -195,6 +212,23 @@ namespace junction::planners
         const double height = scenario.map.height;
         const double horizon = settings.clearanceHorizon;
         const std::size_t n = robots.size();
+        // The pairs of robots whose centres ever come within their reaches and the horizon: the
+        // boxes of their whole trajectories' centres (every pose between waypoints is inside) are
+        // not apart. The others are never measured in any interval.
+        std::vector<Box2> whole(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            Box2 b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+            for (const Waypoint &p : robots[i].trajectory->waypoints)
+                b = {std::min(b.xlo, p.pose.x), std::min(b.ylo, p.pose.y), std::max(b.xhi, p.pose.x),
+                     std::max(b.yhi, p.pose.y)};
+            whole[i] = b;
+        }
+        std::vector<std::pair<std::size_t, std::size_t>> pairs;
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = i + 1; j < n; ++j)
+                if (boxGap(whole[i], whole[j]) < robots[i].reach + robots[j].reach + horizon + boundMargin)
+                    pairs.emplace_back(i, j);
         std::vector<Leg> legs(n);
         for (std::size_t k = 0; k + 1 < times.size(); ++k)
         {
@@ -230,27 +264,35 @@ namespace junction::planners
                                  std::max(leg.from.x, leg.to.x) + r, std::max(leg.from.y, leg.to.y) + r};
                 if (swept.xlo < 0.0 || swept.ylo < 0.0 || swept.xhi > width || swept.yhi > height)
                 {
-                    const double bad =
-                        advance(span, leg.rate, settings.minTimeStep, settings.maxStepsPerCheck, report.samples,
-                                [&](double t)
-                                {
-                                    double gap = INFINITY;
-                                    for (const Vec2 &c : corners(spec.footprint(poseAtTime(i, t))))
-                                        gap = std::min({gap, c.x, c.y, width - c.x, height - c.y});
-                                    report.minMapClearance = std::min(report.minMapClearance, std::max(gap, 0.0));
-                                    return gap < -contactTolerance ? -1.0 : std::max(gap, 0.0);
-                                });
+                    const double bad = advance(span, leg.rate, settings.minTimeStep, settings.maxStepsPerCheck,
+                                               report.samples, report.minMapClearance,
+                                               [&](double t)
+                                               {
+                                                   double gap = INFINITY;
+                                                   for (const Vec2 &c : corners(spec.footprint(poseAtTime(i, t))))
+                                                       gap = std::min({gap, c.x, c.y, width - c.x, height - c.y});
+                                                   report.minMapClearance =
+                                                       std::min(report.minMapClearance, std::max(gap, 0.0));
+                                                   return gap < -contactTolerance ? -1.0 : std::max(gap, 0.0);
+                                               });
                     if (!std::isnan(bad))
                         return verdict(bad, bad < 0.0 ? "robot " + spec.id + " grazes the map border"
                                                       : "robot " + spec.id + " leaves the map");
                 }
+                const Box2 centres{std::min(leg.from.x, leg.to.x), std::min(leg.from.y, leg.to.y),
+                                   std::max(leg.from.x, leg.to.x), std::max(leg.from.y, leg.to.y)};
                 for (std::size_t o = 0; o < obstacleBoxes.size(); ++o)
                 {
                     if (apart(swept, obstacleBoxes[o]))
                         continue;
+                    // Every gap of this check is at least the bound: above the smallest gap seen, it
+                    // can neither be a contact nor change the clearance, so it is not measured.
+                    if (boxGap(centres, obstacleBoxes[o]) - robots[i].reach - boundMargin > report.minMapClearance)
+                        continue;
                     const Polygon &poly = scenario.map.obstacles[o];
                     const double bad =
                         advance(span, leg.rate, settings.minTimeStep, settings.maxStepsPerCheck, report.samples,
+                                report.minMapClearance,
                                 [&](double t) {
                                     return gapOrContact(spec.footprint(poseAtTime(i, t)), poly, report.minMapClearance);
                                 });
@@ -259,23 +301,32 @@ namespace junction::planners
                                                 std::to_string(o));
                 }
             }
-            for (std::size_t i = 0; i < n; ++i)
-                for (std::size_t j = i + 1; j < n; ++j)
-                {
-                    if (closestApproach(legs[i], legs[j]) >= robots[i].reach + robots[j].reach + horizon)
-                        continue;
-                    const RobotSpec &a = *robots[i].spec;
-                    const RobotSpec &b = *robots[j].spec;
-                    const double bad =
-                        advance(span, legs[i].rate + legs[j].rate, settings.minTimeStep, settings.maxStepsPerCheck,
-                                report.samples,
-                                [&](double t) {
-                                    return gapOrContact(a.footprint(poseAtTime(i, t)), b.footprint(poseAtTime(j, t)),
-                                                        report.minClearance);
-                                });
-                    if (!std::isnan(bad))
-                        return verdict(bad, "robots " + a.id + " and " + b.id + (bad < 0.0 ? " graze" : " overlap"));
-                }
+            for (const auto &[i, j] : pairs)
+            {
+                const Vec2 offset = closestOffset(legs[i], legs[j]);
+                const double reaches = robots[i].reach + robots[j].reach;
+                // Most pairs are far apart: their square alone (rounded by a few 1e-16) tells it.
+                const double far = (reaches + horizon) * (reaches + horizon) * (1.0 + 1e-9);
+                if (offset.x * offset.x + offset.y * offset.y > far)
+                    continue;
+                const double approach = std::hypot(offset.x, offset.y);
+                if (approach >= reaches + horizon)
+                    continue;
+                // The footprints lie within their reaches of their centres: every gap of this
+                // check is at least approach - reaches (as for the obstacles above).
+                if (approach - reaches - boundMargin > report.minClearance)
+                    continue;
+                const RobotSpec &a = *robots[i].spec;
+                const RobotSpec &b = *robots[j].spec;
+                const double bad = advance(span, legs[i].rate + legs[j].rate, settings.minTimeStep,
+                                           settings.maxStepsPerCheck, report.samples, report.minClearance,
+                                           [&](double t) {
+                                               return gapOrContact(a.footprint(poseAtTime(i, t)),
+                                                                   b.footprint(poseAtTime(j, t)), report.minClearance);
+                                           });
+                if (!std::isnan(bad))
+                    return verdict(bad, "robots " + a.id + " and " + b.id + (bad < 0.0 ? " graze" : " overlap"));
+            }
         }
         return report;
     }

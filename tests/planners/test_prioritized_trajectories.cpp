@@ -1,0 +1,47 @@
+// PrioritizedPlanner::solveTrajectories, dRRT*'s seed: solve() without the composite path.
+#include "PlanningFixtures.h"
+#include "junction/planners/CentralizedProblem.h"
+#include "junction/planners/PrioritizedPlanner.h"
+#include "junction/planners/lattice/DefaultLattices.h"
+
+#include <catch2/catch.hpp>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/util/Console.h>
+
+using namespace junction;
+using namespace junction::planners;
+namespace ob = ompl::base;
+
+TEST_CASE("prioritized planning's solveTrajectories plans the same trajectories as solve and adds no path",
+          "[prioritized]")
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const Scenario s = test::crossScenario(4);
+    const CentralizedProblem problem(s);
+    const Lattices lattices = buildLattices(s, *problem.map(), defaultLatticeBase, defaultLatticeHeight, 0.1);
+    auto run = [&](bool path)
+    {
+        auto planner = std::make_shared<PrioritizedPlanner>(problem.spaceInformation(), s, lattices);
+        const auto pdef = problem.setup().getProblemDefinition();
+        pdef->clearSolutionPaths();
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+        const auto ptc = ob::timedPlannerTerminationCondition(20.0);
+        const ob::PlannerStatus status = path ? planner->solve(ptc) : planner->solveTrajectories(ptc);
+        CHECK(status == ob::PlannerStatus::EXACT_SOLUTION);
+        CHECK(pdef->hasSolution() == path);
+        return planner->trajectories();
+    };
+    const std::vector<RobotTrajectory> withPath = run(true), without = run(false);
+    REQUIRE(without.size() == withPath.size());
+    for (std::size_t i = 0; i < without.size(); ++i)
+    {
+        REQUIRE(without[i].waypoints.size() == withPath[i].waypoints.size());
+        for (std::size_t k = 0; k < without[i].waypoints.size(); ++k)
+        {
+            CHECK(without[i].waypoints[k].t == withPath[i].waypoints[k].t);
+            CHECK(without[i].waypoints[k].pose.x == withPath[i].waypoints[k].pose.x);
+            CHECK(without[i].waypoints[k].pose.y == withPath[i].waypoints[k].pose.y);
+        }
+    }
+}

@@ -208,17 +208,8 @@ TEST_CASE("dRRT* as an OMPL planner: parameters, progress properties, status", "
 TEST_CASE("dRRT* without its OMPL path: the same solution and status, no path in the problem definition", "[drrt]")
 {
     const Scenario s = crossScenario(2);
-    const ObstacleMap map(s.map);
-    Lattices lattices;
-    for (const auto &r : s.robots)
-        lattices.push_back(std::make_shared<const LatticeRoadmap>(r, ReferencePath(r.reference), 3.0, 1.5, map, 0.1));
+    const Lattices lattices = latticesOf(s);
     auto si = makeCompositeSpaceInformation(s, std::make_shared<ObstacleMap>(s.map), 0.05);
-    ompl::base::ScopedState<> start(si), goal(si);
-    for (unsigned i = 0; i < 2; ++i)
-    {
-        setRobotPose(start.get(), i, s.robots[i].start);
-        setRobotPose(goal.get(), i, s.robots[i].goal);
-    }
     struct Outcome
     {
         ompl::base::PlannerStatus status;
@@ -233,12 +224,11 @@ TEST_CASE("dRRT* without its OMPL path: the same solution and status, no path in
         planner.setRecordsPath(records);
         planner.setObjective("delay"); // a retimed plan: the path with the most states
         planner.setSeed(3);
-        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
-        pdef->setStartAndGoalStates(start, goal);
-        planner.setProblemDefinition(pdef);
+        setEnds(planner, s, si);
         planner.setup();
         const auto status = planner.solve(ompl::base::plannerNonTerminatingCondition());
-        return Outcome{status, pdef->hasSolution(), planner.solutionVertices(), planner.executedCost()};
+        return Outcome{status, planner.getProblemDefinition()->hasSolution(), planner.solutionVertices(),
+                       planner.executedCost()};
     };
     const Outcome with = solve(true), without = solve(false);
     REQUIRE(with.status == ompl::base::PlannerStatus::EXACT_SOLUTION);

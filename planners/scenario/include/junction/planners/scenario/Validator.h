@@ -51,7 +51,9 @@ namespace junction::planners
         Continuous time is covered by conservative advancement: at each examined instant the exact
         gap d between two shapes is measured, and the next instant is d / (sum of the largest speeds
         of their points) later, so no contact can hide in between; steps never go below
-        minTimeStep and the probes of one check never exceed maxStepsPerCheck. */
+        minTimeStep and the probes of one check never exceed maxStepsPerCheck. A check, or the rest
+        of one, whose gaps are bounded below by more than the smallest gap already measured is not
+        probed: it can neither touch nor change the clearances reported. */
     ValidationReport validateTrajectories(const Scenario &scenario, const std::vector<RobotTrajectory> &trajectories,
                                           const ValidationSettings &settings = {});
 } // namespace junction::planners

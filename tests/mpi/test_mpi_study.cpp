@@ -111,12 +111,16 @@ TEST_CASE("mpirun: a rank killed mid-study, then a rerun: nothing lost, nothing 
     const std::string mark = "kill-" + std::to_string(::getpid());
     const pid_t mpirun = spawnMpiStudy(3, file, killed, 1, mark);
     bool killedRank = false;
+    pid_t rank = 0;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (!killedRank && std::chrono::steady_clock::now() < deadline)
     {
-        if (fileLines(resultsFilePath(killed)).size() >= 10)
-            if (const pid_t rank = findRank(mark, 1))
-                killedRank = ::kill(rank, SIGKILL) == 0;
+        // The rank is found once, before the records grow: a scan of /proc takes long on a loaded
+        // machine, and the whole study takes about half a second.
+        if (rank == 0)
+            rank = findRank(mark, 1);
+        if (rank != 0 && fileLines(resultsFilePath(killed)).size() >= 10)
+            killedRank = ::kill(rank, SIGKILL) == 0;
         int status = 0;
         if (!killedRank && ::waitpid(mpirun, &status, WNOHANG) == mpirun)
             FAIL("the MPI study finished before a rank could be killed");

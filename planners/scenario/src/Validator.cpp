@@ -320,7 +320,7 @@ namespace junction::planners
                 const RobotSpec &b = *robots[j].spec;
                 const double bad = advance(span, legs[i].rate + legs[j].rate, settings.minTimeStep,
                                            settings.maxStepsPerCheck, report.samples, report.minClearance,
-                                           [&](double t) {
+                                           [&, i = i, j = j](double t) { // clang < 16: no binding captures
                                                return gapOrContact(a.footprint(poseAtTime(i, t)),
                                                                    b.footprint(poseAtTime(j, t)), report.minClearance);
                                            });

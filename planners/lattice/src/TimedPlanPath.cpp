@@ -70,8 +70,36 @@ namespace junction::planners
 
         std::vector<std::size_t> done(n, 0), order;
         std::vector<std::uint32_t> to(n), motions(n);
-        auto free = [&](const std::vector<std::uint32_t> &target)
-        { return roadmap.stepCost(at.data(), target.data(), motions) >= 0.0 && roadmap.stepFree(motions); };
+        // The step being tried from `at`: every robot waits but those driving. Checked through
+        // StepPairs, which asks the pairs in (i, j) order up to the first conflict, as stepFree
+        // would, but keeps the pairs it found free until one of their robots changes: a step
+        // differs from the one tried before it in one robot, and the full broad phase of stepFree
+        // was most of the conversion's time. The same pairs are checked, so the same cache entries.
+        for (std::size_t i = 0; i < n; ++i)
+            motions[i] = roadmap.waitMotion(i, at[i]);
+        StepPairs pairs(roadmap.conflicts(), motions.data());
+        auto setMotion = [&](std::size_t i, std::uint32_t motion)
+        {
+            if (motions[i] != motion)
+            {
+                motions[i] = motion;
+                pairs.changed(i);
+            }
+        };
+        // Robot i takes its next drive in the step when the step stays free; else it waits again.
+        auto tryDrive = [&](std::size_t i)
+        {
+            std::uint32_t motion;
+            double length;
+            if (!roadmap.motionBetween(i, at[i], drives[i][done[i]].target, motion, length))
+                return false; // stepCost would refuse the step
+            setMotion(i, motion);
+            std::size_t a, b;
+            if (!pairs.firstConflict(a, b))
+                return true;
+            setMotion(i, roadmap.waitMotion(i, at[i]));
+            return false;
+        };
         out.vertices.push_back(at);
         for (;;)
         {
@@ -89,35 +117,34 @@ namespace junction::planners
                              });
             std::size_t lead = n;
             for (std::size_t i : order)
-            {
-                to = at;
-                to[i] = drives[i][done[i]].target;
-                if (free(to))
+                if (tryDrive(i))
                 {
                     lead = i;
                     break;
                 }
-            }
             if (lead == n)
             {
                 out.failure = "no robot's next drive is free at composite step " + std::to_string(out.vertices.size());
                 out.vertices.clear();
                 return out;
             }
+            to = at;
+            to[lead] = drives[lead][done[lead]].target;
             const double leadEnd = drives[lead][done[lead]].end;
             for (std::size_t i : order)
             {
                 if (i == lead || !(drives[i][done[i]].start < leadEnd))
                     continue;
-                const std::uint32_t kept = to[i];
-                to[i] = drives[i][done[i]].target;
-                if (!free(to))
-                    to[i] = kept;
+                if (tryDrive(i))
+                    to[i] = drives[i][done[i]].target;
             }
             for (std::size_t i = 0; i < n; ++i)
                 if (to[i] != at[i])
+                {
                     ++done[i];
-            at = to;
+                    at[i] = to[i];
+                    setMotion(i, roadmap.waitMotion(i, at[i]));
+                }
             out.vertices.push_back(at);
         }
     }

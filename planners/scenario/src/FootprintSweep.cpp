@@ -88,15 +88,20 @@ namespace junction::planners
             {
                 if (waits_ && ready_)
                     return corners_;
-                const OrientedBox box = grownBox(m_, t, grow_);
                 if (turns_)
-                    corners_ = corners(box);
-                else
+                    corners_ = corners(grownBox(m_, t, grow_));
+                else if (!ready_)
                 {
-                    if (!ready_)
-                        heading_ = heading(box.pose.theta);
+                    const OrientedBox box = grownBox(m_, t, grow_);
+                    heading_ = heading(box.pose.theta);
                     corners_ = corners(box, heading_);
                 }
+                else // the centre of grownBox alone: corners with a heading given do not read theta
+                    corners_ =
+                        corners({{m_.from.x + t * (m_.to.x - m_.from.x), m_.from.y + t * (m_.to.y - m_.from.y), 0.0},
+                                 m_.length + 2.0 * grow_,
+                                 m_.width + 2.0 * grow_},
+                                heading_);
                 ready_ = true;
                 return corners_;
             }

@@ -230,6 +230,7 @@ namespace junction::planners
                 if (boxGap(whole[i], whole[j]) < robots[i].reach + robots[j].reach + horizon + boundMargin)
                     pairs.emplace_back(i, j);
         std::vector<Leg> legs(n);
+        std::vector<Box2> centreBoxes(n); // per interval: the box of each leg's centre
         for (std::size_t k = 0; k + 1 < times.size(); ++k)
         {
             const double t0 = times[k];
@@ -279,8 +280,8 @@ namespace junction::planners
                         return verdict(bad, bad < 0.0 ? "robot " + spec.id + " grazes the map border"
                                                       : "robot " + spec.id + " leaves the map");
                 }
-                const Box2 centres{std::min(leg.from.x, leg.to.x), std::min(leg.from.y, leg.to.y),
-                                   std::max(leg.from.x, leg.to.x), std::max(leg.from.y, leg.to.y)};
+                const Box2 &centres = centreBoxes[i] = {std::min(leg.from.x, leg.to.x), std::min(leg.from.y, leg.to.y),
+                                                        std::max(leg.from.x, leg.to.x), std::max(leg.from.y, leg.to.y)};
                 for (std::size_t o = 0; o < obstacleBoxes.size(); ++o)
                 {
                     if (apart(swept, obstacleBoxes[o]))
@@ -303,8 +304,16 @@ namespace junction::planners
             }
             for (const auto &[i, j] : pairs)
             {
-                const Vec2 offset = closestOffset(legs[i], legs[j]);
                 const double reaches = robots[i].reach + robots[j].reach;
+                // Centre boxes farther apart on an axis than the reaches and horizon, by a relative
+                // margin far above the rounding of closestOffset: its square below would be above
+                // `far` too, so the pair is skipped without it.
+                const double clear = (reaches + horizon) * (1.0 + 1e-6) + boundMargin;
+                const Box2 &ci = centreBoxes[i], &cj = centreBoxes[j];
+                if (cj.xlo - ci.xhi > clear || ci.xlo - cj.xhi > clear || cj.ylo - ci.yhi > clear ||
+                    ci.ylo - cj.yhi > clear)
+                    continue;
+                const Vec2 offset = closestOffset(legs[i], legs[j]);
                 // Most pairs are far apart: their square alone (rounded by a few 1e-16) tells it.
                 const double far = (reaches + horizon) * (reaches + horizon) * (1.0 + 1e-9);
                 if (offset.x * offset.x + offset.y * offset.y > far)

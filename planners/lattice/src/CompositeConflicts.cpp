@@ -144,7 +144,6 @@ namespace junction::planners
         loY_.resize(n);
         hiX_.resize(n);
         hiY_.resize(n);
-        near_.resize(n);
         for (std::size_t r = 0; r < n; ++r)
             setBox(r);
         std::vector<CompositeConflicts::RobotPair> pairs;
@@ -167,7 +166,7 @@ namespace junction::planners
 
     bool StepPairs::firstConflict(std::size_t &i, std::size_t &j)
     {
-        const std::size_t n = near_.size();
+        const std::size_t n = loX_.size();
         for (std::size_t a = 0; a < n; ++a)
             for (std::size_t w = 0; w < words_; ++w)
             {
@@ -190,24 +189,24 @@ namespace junction::planners
     void StepPairs::changed(std::size_t r)
     {
         // Every pair of r is open again unless the boxes are apart (CompositeConflicts::apart with
-        // r's box first, term for term, so the answers are the same).
+        // r's box first, term for term, so the answers are the same); each answer goes straight
+        // into its bit.
         setBox(r);
-        const std::size_t n = near_.size();
+        const std::size_t n = loX_.size();
         const double loX = loX_[r], loY = loY_[r], hiX = hiX_[r], hiY = hiY_[r];
         constexpr double m = CompositeConflicts::boxMargin;
-        for (std::size_t s = 0; s < n; ++s)
-            near_[s] = !(loX_[s] - hiX > m || loX - hiX_[s] > m || loY_[s] - hiY > m || loY - hiY_[s] > m);
-        near_[r] = 0;
+        auto near = [&](std::size_t s)
+        { return !(loX_[s] - hiX > m || loX - hiX_[s] > m || loY_[s] - hiY > m || loY - hiY_[s] > m); };
         const std::uint64_t bit = std::uint64_t(1) << (r % 64);
         for (std::size_t s = 0; s < r; ++s) // column r of the rows above
         {
             std::uint64_t &word = open_[s * words_ + r / 64];
-            word = near_[s] ? word | bit : word & ~bit;
+            word = near(s) ? word | bit : word & ~bit;
         }
         std::uint64_t *row = &open_[r * words_];
         std::fill(row, row + words_, 0);
         for (std::size_t s = r + 1; s < n; ++s)
-            row[s / 64] |= std::uint64_t(near_[s]) << (s % 64);
+            row[s / 64] |= std::uint64_t(near(s)) << (s % 64);
     }
 
     std::uint64_t CompositeConflicts::key(std::size_t i, std::uint32_t a, std::size_t j, std::uint32_t b) const

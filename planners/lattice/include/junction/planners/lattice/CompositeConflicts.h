@@ -139,9 +139,7 @@ namespace junction::planners
         const std::uint32_t *motions_;
         std::size_t words_ = 1;           // 64-bit words of a row
         std::vector<std::uint64_t> open_; // may conflict and not known free
-        // Each robot's box for its current motion, one array per side (a vectorizable scan), and
-        // the scan's answers.
+        // Each robot's box for its current motion, one array per side.
         std::vector<double> loX_, loY_, hiX_, hiY_;
-        std::vector<std::uint8_t> near_;
     };
 } // namespace junction::planners

@@ -101,10 +101,18 @@ namespace junction::cli
             if (!solved.feasible)
             {
                 writeFileAtomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+                // Unseeded dRRT* rarely brings many robots home in its iterations; the seed does.
+                std::string hint;
+                if (!solved.metrics.contains("seed_solved") && solved.metrics.contains("robots_at_goal"))
+                    hint = "; the best evaluation brought " +
+                           std::to_string(static_cast<long>(solved.metrics.at("robots_at_goal"))) + " of " +
+                           std::to_string(scenario.robots.size()) +
+                           " robots home: --problem seed=pp seeds every evaluation with prioritized planning "
+                           "(docs/planning.md, \"Seeding with prioritized planning\")";
                 throw std::runtime_error("no feasible solution for " + scenario.name + " within " +
                                          std::to_string(result.evaluations) + " evaluations" + stopped +
                                          " (best penalty " + std::to_string(result.cost) + "); see " +
-                                         (dir / "summary.json").string());
+                                         (dir / "summary.json").string() + hint);
             }
             const problems::LatticePlan &plan = solved.plan;
             const planners::ValidationReport &check = solved.check;

@@ -75,3 +75,22 @@ TEST_CASE("junction solve and validate fail cleanly on bad input", "[cli][solve]
     CHECK(half.exitCode == 1);
     CHECK(half.err.find("not valid JSON") != std::string::npos);
 }
+
+TEST_CASE("junction solve without a feasible x says how many robots came home and names the seed", "[cli][solve]")
+{
+    // 16 robots: 2 unseeded evaluations of dRRT* leave robots short of their goals.
+    const std::string dir = std::string(JUNCTION_BINARY_DIR) + "/test-output/solve-infeasible";
+    std::filesystem::remove_all(dir);
+    const auto r = runJunction("solve --scenario grid-2x2-16 --fes 2 --seed 1 --out " + dir);
+    CHECK(r.exitCode == 1);
+    CHECK(r.err.find("no feasible solution for grid-2x2-16 within 2 evaluations") != std::string::npos);
+    CHECK(r.err.find("of 16 robots home: --problem seed=pp") != std::string::npos);
+    CHECK(std::filesystem::exists(dir + "/summary.json"));
+    CHECK_FALSE(std::filesystem::exists(dir + "/solution.json"));
+
+    // Seeded, the same budget is feasible, and the hint is not needed.
+    const auto seeded = runJunction("solve --scenario grid-2x2-16 --fes 2 --seed 1 --problem seed=pp --out " + dir);
+    INFO(seeded.err);
+    CHECK(seeded.exitCode == 0);
+    CHECK(std::filesystem::exists(dir + "/solution.json"));
+}

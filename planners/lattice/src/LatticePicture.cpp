@@ -13,8 +13,9 @@ namespace junction::planners
                 vertices[i].push_back({roadmaps[i]->graph()[v].pose.x, roadmaps[i]->graph()[v].pose.y});
         const SvgWindow window = usedRegion(s, vertices);
         const double scale = pictureScale(window, pixels);
+        const std::string note = "dashed: reference paths";
         SvgCanvas canvas(window, scale, 34.0, 24.0,
-                         SvgCanvas::legendWidth(s.robots.size(), (window.upper.y - window.lower.y) * scale));
+                         SvgCanvas::legendWidth(s.robots.size(), (window.upper.y - window.lower.y) * scale, note));
         canvas.title(title, 13.0);
         drawMap(canvas, s.map);
         for (std::size_t i = 0; i < roadmaps.size(); ++i)
@@ -35,7 +36,7 @@ namespace junction::planners
             canvas.polyline(s.robots[i].reference, {"none", robotColour(i), 1.2, 0.9, "4 3"});
         drawStartsAndGoals(canvas, s);
         canvas.axes();
-        canvas.legend(robotLegend(s), "dashed: reference paths");
+        canvas.legend(robotLegend(s), note);
         return canvas.str();
     }
 

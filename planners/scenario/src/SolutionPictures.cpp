@@ -79,11 +79,12 @@ namespace junction::planners
         const SvgWindow window = usedRegion(s, paths(trajectories));
         const double scale = pictureScale(window, pixels);
         const double h = (window.upper.y - window.lower.y) * scale;
-        SvgCanvas canvas(window, scale, kAxisMargin, 24.0, SvgCanvas::legendWidth(s.robots.size(), h));
+        const double makespan = makespanOf(trajectories), step = tickStep(makespan);
+        const std::string note = "dots every " + number(step) + " s; makespan " + number(makespan) + " s";
+        SvgCanvas canvas(window, scale, kAxisMargin, 24.0, SvgCanvas::legendWidth(s.robots.size(), h, note));
         canvas.title(title, 13.0);
         drawMap(canvas, s.map);
         drawStartsAndGoals(canvas, s);
-        const double makespan = makespanOf(trajectories), step = tickStep(makespan);
         for (std::size_t i = 0; i < trajectories.size(); ++i)
             canvas.polyline(pathUntil(trajectories[i], trajectories[i].arrival()),
                             {"none", robotColour(i), 2.0, 0.9, ""});
@@ -97,7 +98,7 @@ namespace junction::planners
         for (std::size_t i = 0; i < s.robots.size(); ++i)
             drawRobotId(canvas, s.robots[i], s.robots[i].start, robotColour(i));
         canvas.axes();
-        canvas.legend(robotLegend(s), "dots every " + number(step) + " s; makespan " + number(makespan) + " s");
+        canvas.legend(robotLegend(s), note);
         return canvas.str();
     }
 

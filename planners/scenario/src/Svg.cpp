@@ -87,7 +87,14 @@ namespace junction::planners
         a << "fill=\"" << xmlEscape(style.fill) << "\" stroke=\"" << xmlEscape(style.stroke) << "\" stroke-width=\""
           << fmt(style.strokeWidth) << '"';
         if (style.opacity < 1.0)
-            a << " opacity=\"" << fmt(style.opacity) << '"';
+        {
+            // A shape that paints only its stroke or only its fill looks the same with that paint's
+            // opacity, and renderers draw it directly instead of compositing a group per element
+            // (rsvg-convert: a lattice picture of 16 robots in 0.55 s instead of 12.4 s).
+            const bool stroked = style.stroke != "none" && style.strokeWidth > 0.0, filled = style.fill != "none";
+            const char *attribute = stroked && filled ? "opacity" : stroked ? "stroke-opacity" : "fill-opacity";
+            a << ' ' << attribute << "=\"" << fmt(style.opacity) << '"';
+        }
         if (!style.dash.empty())
             a << " stroke-dasharray=\"" << xmlEscape(style.dash) << '"';
         a << " stroke-linejoin=\"round\"";
@@ -191,11 +198,19 @@ namespace junction::planners
         overlay_.push_back(e.str());
     }
 
-    double SvgCanvas::legendWidth(std::size_t n, double h)
+    double SvgCanvas::legendWidth(std::size_t n, double h, const std::string &note, double size)
     {
         const std::size_t perColumn = std::max<std::size_t>(1, std::size_t((h - 20.0) / 14.0));
         const std::size_t columns = (n + perColumn - 1) / perColumn;
-        return 16.0 + 64.0 * double(columns);
+        // The note's longest line, at legend()'s 0.9 size and about 0.6 em a character of sans-serif.
+        std::size_t longest = 0;
+        for (std::size_t from = 0; from < note.size();)
+        {
+            const std::size_t end = std::min(note.find("; ", from), note.size());
+            longest = std::max(longest, end - from);
+            from = end + 2;
+        }
+        return std::max(16.0 + 64.0 * double(columns), 12.0 + 0.54 * size * double(longest));
     }
 
     void SvgCanvas::legend(const std::vector<std::pair<std::string, std::string>> &entries, const std::string &note,

@@ -53,8 +53,9 @@ namespace junction::planners
             in as many columns as the height needs, then an optional note line. */
         void legend(const std::vector<std::pair<std::string, std::string>> &colourAndLabel,
                     const std::string &note = {}, double size = 10.0);
-        /** Pixels the legend of n entries needs on the right for a drawing h pixels high. */
-        static double legendWidth(std::size_t n, double h);
+        /** Pixels the legend of n entries and its note (legend()'s) needs on the right for a
+            drawing h pixels high. */
+        static double legendWidth(std::size_t n, double h, const std::string &note = {}, double size = 10.0);
 
         double scale() const
         {

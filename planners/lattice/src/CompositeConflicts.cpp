@@ -166,8 +166,10 @@ namespace junction::planners
 
     bool StepPairs::firstConflict(std::size_t &i, std::size_t &j)
     {
+        // The rows before firstOpen_ hold no open pair: the scan starts there, in the same order.
         const std::size_t n = loX_.size();
-        for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t a = firstOpen_; a < n; ++a)
+        {
             for (std::size_t w = 0; w < words_; ++w)
             {
                 std::uint64_t &word = open_[a * words_ + w];
@@ -178,11 +180,14 @@ namespace junction::planners
                     {
                         i = a;
                         j = b;
+                        firstOpen_ = a;
                         return true;
                     }
                     word &= word - 1; // found free: closed until a or b changes
                 }
             }
+            firstOpen_ = a + 1; // every pair of row a found free
+        }
         return false;
     }
 
@@ -198,15 +203,30 @@ namespace junction::planners
         auto near = [&](std::size_t s)
         { return !(loX_[s] - hiX > m || loX - hiX_[s] > m || loY_[s] - hiY > m || loY - hiY_[s] > m); };
         const std::uint64_t bit = std::uint64_t(1) << (r % 64);
+        std::size_t opened = n;             // the first row given an open pair
         for (std::size_t s = 0; s < r; ++s) // column r of the rows above
         {
             std::uint64_t &word = open_[s * words_ + r / 64];
-            word = near(s) ? word | bit : word & ~bit;
+            if (near(s))
+            {
+                word |= bit;
+                opened = std::min(opened, s);
+            }
+            else
+                word &= ~bit;
         }
         std::uint64_t *row = &open_[r * words_];
         std::fill(row, row + words_, 0);
+        std::uint64_t any = 0;
         for (std::size_t s = r + 1; s < n; ++s)
-            row[s / 64] |= std::uint64_t(near(s)) << (s % 64);
+        {
+            const std::uint64_t b = std::uint64_t(near(s)) << (s % 64);
+            row[s / 64] |= b;
+            any |= b;
+        }
+        if (any != 0)
+            opened = std::min(opened, r);
+        firstOpen_ = std::min(firstOpen_, opened);
     }
 
     std::uint64_t CompositeConflicts::key(std::size_t i, std::uint32_t a, std::size_t j, std::uint32_t b) const

@@ -139,6 +139,7 @@ namespace junction::planners
         const std::uint32_t *motions_;
         std::size_t words_ = 1;           // 64-bit words of a row
         std::vector<std::uint64_t> open_; // may conflict and not known free
+        std::size_t firstOpen_ = 0;       // rows before it have no open pair
         // Each robot's box for its current motion, one array per side.
         std::vector<double> loX_, loY_, hiX_, hiY_;
     };

@@ -236,14 +236,30 @@ namespace junction::planners
                 path.push_back(motion);
                 at[i] = next[i];
             }
+            // The box around the boxes of the path's motions: a goal whose box is apart from it is
+            // apart from each of them, which conflict() would reject (broad phase, nothing cached).
+            CompositeConflicts &conflicts = roadmap_->conflicts();
+            CompositeConflicts::SweptBox around{
+                std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+            for (std::uint32_t motion : path)
+            {
+                const CompositeConflicts::SweptBox &b = conflicts.box(i, motion);
+                around = {std::min(around.loX, b.loX), std::min(around.loY, b.loY), std::max(around.hiX, b.hiX),
+                          std::max(around.hiY, b.hiY)};
+            }
             for (std::size_t j = 0; j < robotCount_; ++j)
-                if (j != i)
-                    for (std::uint32_t motion : path)
-                        if (roadmap_->conflict(i, motion, j, roadmap_->waitMotion(j, graph(j).goal)))
-                        {
-                            mustPrecede_[j].push_back(static_cast<std::uint32_t>(i));
-                            break;
-                        }
+            {
+                const std::uint32_t parked = roadmap_->waitMotion(j, graph(j).goal);
+                if (j == i || CompositeConflicts::apart(around, conflicts.box(j, parked)))
+                    continue;
+                for (std::uint32_t motion : path)
+                    if (roadmap_->conflict(i, motion, j, parked))
+                    {
+                        mustPrecede_[j].push_back(static_cast<std::uint32_t>(i));
+                        break;
+                    }
+            }
         }
     }
 

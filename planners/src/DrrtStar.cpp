@@ -224,17 +224,16 @@ namespace junction::planners
         for (std::size_t i = 0; i < robotCount_; ++i)
         {
             std::vector<std::uint32_t> path;
-            std::vector<std::uint32_t> at(robotCount_), next(robotCount_);
-            at[i] = graph(i).start;
-            while (at[i] != graph(i).goal)
+            std::uint32_t at = graph(i).start;
+            while (at != graph(i).goal)
             {
-                greedyTargets(at.data(), next); // only robot i's entry is used
+                const std::uint32_t next = greedyTarget(i, at);
                 std::uint32_t motion;
                 double length;
-                if (next[i] == at[i] || !roadmap_->motionBetween(i, at[i], next[i], motion, length))
+                if (next == at || !roadmap_->motionBetween(i, at, next, motion, length))
                     break;
                 path.push_back(motion);
-                at[i] = next[i];
+                at = next;
             }
             // The box around the boxes of the path's motions: a goal whose box is apart from it is
             // apart from each of them, which conflict() would reject (broad phase, nothing cached).
@@ -353,27 +352,30 @@ namespace junction::planners
         return false;
     }
 
-    void DrrtStar::greedyTargets(const std::uint32_t *from, std::vector<std::uint32_t> &to) const
+    std::uint32_t DrrtStar::greedyTarget(std::size_t i, std::uint32_t u) const
     {
-        // Each robot takes the first edge of a shortest path to its goal; at the goal it waits.
-        for (std::size_t i = 0; i < robotCount_; ++i)
+        // The first edge of a shortest path to the goal; at the goal the robot waits.
+        const RobotGraph &rg = graph(i);
+        std::uint32_t to = u;
+        double best = LatticeRoadmap::unreachable;
+        if (u == rg.goal)
+            return to;
+        for (std::uint32_t k = rg.firstOut[u]; k < rg.firstOut[u + 1]; ++k)
         {
-            const RobotGraph &rg = graph(i);
-            const std::uint32_t u = from[i];
-            to[i] = u;
-            double best = LatticeRoadmap::unreachable;
-            if (u == rg.goal)
-                continue;
-            for (std::uint32_t k = rg.firstOut[u]; k < rg.firstOut[u + 1]; ++k)
+            const double c = rg.out[k].length + rg.costToGo[rg.out[k].target];
+            if (c < best)
             {
-                const double c = rg.out[k].length + rg.costToGo[rg.out[k].target];
-                if (c < best)
-                {
-                    best = c;
-                    to[i] = rg.out[k].target;
-                }
+                best = c;
+                to = rg.out[k].target;
             }
         }
+        return to;
+    }
+
+    void DrrtStar::greedyTargets(const std::uint32_t *from, std::vector<std::uint32_t> &to) const
+    {
+        for (std::size_t i = 0; i < robotCount_; ++i)
+            to[i] = greedyTarget(i, from[i]);
     }
 
     void DrrtStar::oracleTargets(const std::uint32_t *from, const std::vector<Vec2> &sample,

@@ -246,6 +246,8 @@ namespace junction::planners
         int connect(std::size_t source, const std::vector<std::uint32_t> &to);
         template <class Visit> void forNeighbours(const std::uint32_t *v, bool predecessors, Visit visit) const;
 
+        /** Robot i's next vertex from u along its lattice's shortest path (u itself at the goal). */
+        std::uint32_t greedyTarget(std::size_t i, std::uint32_t u) const;
         void greedyTargets(const std::uint32_t *from, std::vector<std::uint32_t> &to) const;
         void oracleTargets(const std::uint32_t *from, const std::vector<Vec2> &sample,
                            std::vector<std::uint32_t> &to) const;

@@ -425,6 +425,7 @@ namespace junction::planners
                     who + ": its goal overlaps the start of robot " + o.trajectory.id + ", which is planned after it";
                 return false;
             }
+        const Reservation::Box parkedBox = Reservation::sweptBox(parkedHere, reach);
         for (const Reservation &o : moving)
         {
             const auto &w = o.trajectory.waypoints;
@@ -434,6 +435,9 @@ namespace junction::planners
                 failure_ = who + ": its goal is blocked by robot " + o.trajectory.id + ", which parks there";
                 return false;
             }
+            // Every bucket of o apart from the goal: collides() is false on each of its segments.
+            if (o.apartOver(parkedBox, 0.0, end))
+                continue;
             for (std::size_t k = 1; k < w.size(); ++k)
                 if (collides(parkedHere, w[k - 1].t, w[k].t, o))
                     goalFreeFrom = std::max(goalFreeFrom, w[k].t);

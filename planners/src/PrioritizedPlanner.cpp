@@ -463,14 +463,29 @@ namespace junction::planners
         }
         firstOut[nv] = target.size();
         std::vector<std::int8_t> edgeStatic(target.size(), -1), waitStatic(nv, -1);
+        // The waiting starts that may be near some motion of this lattice: every motion's swept box
+        // lies inside the box around the vertices grown by the reach, so a start apart from that
+        // box is apart from each of them (apartOver true: collides() would answer false).
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        Reservation::Box around{inf, inf, -inf, -inf};
+        for (std::size_t v = 0; v < nv; ++v)
+        {
+            const Pose &p = g[v].pose;
+            around = {std::min(around.loX, p.x - reach), std::min(around.loY, p.y - reach),
+                      std::max(around.hiX, p.x + reach), std::max(around.hiY, p.y + reach)};
+        }
+        std::vector<const Reservation *> nearStarts;
+        for (const Reservation &o : standing)
+            if (!o.apartOver(around, 0.0, 1.0))
+                nearStarts.push_back(&o);
         auto staticFree = [&](const FootprintMotion &m, std::int8_t &cached)
         {
             if (cached < 0)
             {
                 cached = 1;
                 const Reservation::Box swept = Reservation::sweptBox(m, reach);
-                for (const Reservation &o : standing)
-                    if (!o.apartOver(swept, 0.0, 1.0) && collidesNarrow(m, 0.0, 1.0, o))
+                for (const Reservation *o : nearStarts)
+                    if (!o->apartOver(swept, 0.0, 1.0) && collidesNarrow(m, 0.0, 1.0, *o))
                     {
                         cached = 0;
                         break;

@@ -79,27 +79,19 @@ namespace junction::planners
             std::array<Vec2, 4> hull; // a rectangle around every grown footprint, along the centre segment
             mutable std::vector<std::array<Vec2, 4>> corners;
             mutable std::vector<char> made;
-            mutable bool extents = false; // halfU, halfV made (turn 0 only)
-            mutable Vec2 halfU, halfV;
+            mutable std::optional<Heading> straight; // every sample's heading (turn 0 only), made once
 
             const std::array<Vec2, 4> &cornersAt(std::size_t k) const
             {
                 if (!made[k] && turn == 0.0)
                 {
-                    // Every sample has the first one's heading: its half extents, made once, in the
-                    // very expressions of corners(), give the same corners without the trigonometry.
-                    if (!extents)
-                    {
-                        const double theta = normalizeAngle(motion.from.theta + 0.0 * turn);
-                        const double c = std::cos(theta), s = std::sin(theta);
-                        const double hl = 0.5 * (motion.length + 2.0 * grow), hw = 0.5 * (motion.width + 2.0 * grow);
-                        halfU = {c * hl, s * hl};
-                        halfV = {-s * hw, c * hw};
-                        extents = true;
-                    }
-                    const Vec2 o = centres[k], u = halfU, v = halfV;
-                    corners[k] = {Vec2{o.x - u.x - v.x, o.y - u.y - v.y}, Vec2{o.x + u.x - v.x, o.y + u.y - v.y},
-                                  Vec2{o.x + u.x + v.x, o.y + u.y + v.y}, Vec2{o.x - u.x + v.x, o.y - u.y + v.y}};
+                    // Every sample has the first one's heading: its cosine and sine once, then the
+                    // same corners as corners() without the trigonometry.
+                    if (!straight)
+                        straight = heading(normalizeAngle(motion.from.theta + 0.0 * turn));
+                    corners[k] = junction::planners::corners(
+                        {{centres[k].x, centres[k].y, 0.0}, motion.length + 2.0 * grow, motion.width + 2.0 * grow},
+                        *straight);
                     made[k] = 1;
                 }
                 if (!made[k])
@@ -158,28 +150,6 @@ namespace junction::planners
             };
             out.hull = {at(-eu, -en), at(along + eu, -en), at(along + eu, en), at(-eu, en)};
             return out;
-        }
-
-        /** Separating-axis test of two convex quadrilaterals: true when their interiors overlap. */
-        bool quadsOverlap(const std::array<Vec2, 4> &p, const std::array<Vec2, 4> &q)
-        {
-            for (const auto *shape : {&p, &q})
-                for (std::size_t e = 0; e < 4; ++e)
-                {
-                    const Vec2 a = (*shape)[e], b = (*shape)[(e + 1) % 4];
-                    const Vec2 axis{a.y - b.y, b.x - a.x};
-                    double pLo = INFINITY, pHi = -INFINITY, qLo = INFINITY, qHi = -INFINITY;
-                    for (std::size_t k = 0; k < 4; ++k)
-                    {
-                        const double u = p[k].x * axis.x + p[k].y * axis.y;
-                        const double v = q[k].x * axis.x + q[k].y * axis.y;
-                        pLo = std::min(pLo, u), pHi = std::max(pHi, u);
-                        qLo = std::min(qLo, v), qHi = std::max(qHi, v);
-                    }
-                    if (pHi <= qLo || qHi <= pLo)
-                        return false;
-                }
-            return true;
         }
 
         /** The samples of `a` whose centre may come within `reach` of a centre of `b`: those within
@@ -270,7 +240,7 @@ namespace junction::planners
             `separated` is not needed. */
         bool sweepsMeet(const Sweep &a, const Sweep &b)
         {
-            if (!quadsOverlap(a.hull, b.hull))
+            if (!overlaps(a.hull, b.hull))
                 return false; // every footprint lies inside its hull
             const double reach = a.reach + b.reach;
             thread_local std::vector<std::uint32_t> nearA, nearB;
@@ -295,14 +265,14 @@ namespace junction::planners
                     firstL = l;
                 }
             const bool tried = closest < INFINITY;
-            if (tried && quadsOverlap(a.cornersAt(firstK), b.cornersAt(firstL)))
+            if (tried && overlaps(a.cornersAt(firstK), b.cornersAt(firstL)))
                 return true;
             if (separated(a, nearA, b, nearB))
                 return false;
             for (const std::uint32_t k : nearA)
                 for (const std::uint32_t l : nearB)
                     if (within(k, l, d2) && !(tried && k == firstK && l == firstL) &&
-                        quadsOverlap(a.cornersAt(k), b.cornersAt(l)))
+                        overlaps(a.cornersAt(k), b.cornersAt(l)))
                         return true;
             return false;
         }

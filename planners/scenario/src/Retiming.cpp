@@ -472,6 +472,26 @@ namespace junction::planners
                      segmentDistance2(x.a, x.b, y.a, y.b) > apart * apart) &&
                    memoTables.meets(x.sweep, y.sweep);
         };
+        // Each robot's items in blocks of consecutive ones, with the box of their centres: a block
+        // whose box is apart from x by more than `apart` holds no item that meet() would not refuse
+        // at its own box test (a block's extremes are some item's), so the scans skip it whole.
+        constexpr std::size_t block = 8;
+        std::vector<std::vector<Box2>> blocks(n);
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t k = 0; k < items[i].size(); ++k)
+            {
+                if (k % block == 0)
+                    blocks[i].push_back({never, never, -never, -never});
+                Box2 &b = blocks[i].back();
+                const Item &it = items[i][k];
+                b = {std::min({b.xlo, it.a.x, it.b.x}), std::min({b.ylo, it.a.y, it.b.y}),
+                     std::max({b.xhi, it.a.x, it.b.x}), std::max({b.yhi, it.a.y, it.b.y})};
+            }
+        auto blockApart = [](const Item &x, const Box2 &b, double apart)
+        {
+            return std::min(x.a.x, x.b.x) - apart > b.xhi || std::max(x.a.x, x.b.x) + apart < b.xlo ||
+                   std::min(x.a.y, x.b.y) - apart > b.yhi || std::max(x.a.y, x.b.y) + apart < b.ylo;
+        };
         for (std::size_t i = 0; i < n; ++i)
             for (std::size_t j = i + 1; j < n; ++j)
             {
@@ -498,6 +518,11 @@ namespace junction::planners
                         // starts after that one, so its order against x holds already.
                         for (std::size_t k = later; k < others.size(); ++k)
                         {
+                            if (k % block == 0 && blockApart(x, blocks[q][k / block], apart))
+                            {
+                                k += block - 1;
+                                continue;
+                            }
                             const Item &y = others[k];
                             if (!meet(x, y, apart))
                                 continue;

@@ -33,6 +33,28 @@ TEST_CASE("footprint sweep: samples are equal steps with each footprint grown by
     }
 }
 
+TEST_CASE("footprint sweep: one motion's sampling without SweepSamples gives its very values", "[sweep]")
+{
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> pos(-20.0, 20.0), turn(-3.0, 3.0), step(0.01, 0.5);
+    for (int trial = 0; trial < 500; ++trial)
+    {
+        const Pose from{pos(gen), pos(gen), turn(gen)};
+        // moves, turns, both, and a wait
+        const Pose to = trial % 4 == 3   ? from
+                        : trial % 4 == 2 ? Pose{from.x, from.y, turn(gen)}
+                                         : Pose{from.x + 0.3 * pos(gen), from.y + 0.3 * pos(gen),
+                                                trial % 4 == 1 ? from.theta : turn(gen)};
+        const std::vector<FootprintMotion> motions{{from, to, 1.0 + 0.1 * (trial % 30), 0.5 + 0.05 * (trial % 20)}};
+        const double maxStep = step(gen);
+        const SweepSamples samples(motions, maxStep);
+        const SingleSweepSampling single = singleSweepSampling(motions[0], maxStep);
+        REQUIRE(single.steps == samples.steps());
+        REQUIRE(single.inflation == samples.inflation(0)); // bit for bit
+        REQUIRE(single.grownReach == samples.grownReach(0));
+    }
+}
+
 TEST_CASE("footprint sweep: the walk visits samples in order and stops at the first refused", "[sweep]")
 {
     const std::vector<FootprintMotion> motions{{{0.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, 3.2, 0.8}};

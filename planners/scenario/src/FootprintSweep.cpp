@@ -132,6 +132,14 @@ namespace junction::planners
             inflation_.push_back(0.5 * bound(m) / steps_);
     }
 
+    SingleSweepSampling singleSweepSampling(const FootprintMotion &m, double maxStep)
+    {
+        // sampleSteps and the constructor above, for motions = {m}
+        const unsigned steps = stepsFor(std::max(0.0, bound(m)), maxStep);
+        const double inflation = 0.5 * bound(m) / steps;
+        return {steps, inflation, halfDiagonal(m.length + 2.0 * inflation, m.width + 2.0 * inflation)};
+    }
+
     double SweepSamples::grownReach(std::size_t i) const
     {
         const FootprintMotion &m = motions_[i];

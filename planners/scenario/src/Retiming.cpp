@@ -75,58 +75,67 @@ namespace junction::planners
             double grow = 0.0;
             double reach = 0.0; // half diagonal of the grown footprints
             double turn = 0.0;  // heading change along the shorter arc
-            std::vector<Vec2> centres;
+            /** A sample: its centre, and its corners once made. One allocation per sweep. */
+            struct Sample
+            {
+                Vec2 centre;
+                bool made = false;
+                std::array<Vec2, 4> corners;
+            };
+            mutable std::vector<Sample> samples;
             std::array<Vec2, 4> hull; // a rectangle around every grown footprint, along the centre segment
-            mutable std::vector<std::array<Vec2, 4>> corners;
-            mutable std::vector<char> made;
             mutable std::optional<Heading> straight; // every sample's heading (turn 0 only), made once
+
+            Vec2 centre(std::size_t k) const
+            {
+                return samples[k].centre;
+            }
 
             const std::array<Vec2, 4> &cornersAt(std::size_t k) const
             {
-                if (!made[k] && turn == 0.0)
+                Sample &sample = samples[k];
+                const Vec2 c = sample.centre;
+                if (!sample.made && turn == 0.0)
                 {
                     // Every sample has the first one's heading: its cosine and sine once, then the
                     // same corners as corners() without the trigonometry.
                     if (!straight)
                         straight = heading(normalizeAngle(motion.from.theta + 0.0 * turn));
-                    corners[k] = junction::planners::corners(
-                        {{centres[k].x, centres[k].y, 0.0}, motion.length + 2.0 * grow, motion.width + 2.0 * grow},
-                        *straight);
-                    made[k] = 1;
+                    sample.corners = junction::planners::corners(
+                        {{c.x, c.y, 0.0}, motion.length + 2.0 * grow, motion.width + 2.0 * grow}, *straight);
+                    sample.made = true;
                 }
-                if (!made[k])
+                if (!sample.made)
                 {
                     const double t = static_cast<double>(k) / steps;
                     // poseOnMotion, with the turn computed once
-                    const Pose pose{centres[k].x, centres[k].y, normalizeAngle(motion.from.theta + t * turn)};
-                    corners[k] =
+                    const Pose pose{c.x, c.y, normalizeAngle(motion.from.theta + t * turn)};
+                    sample.corners =
                         junction::planners::corners({pose, motion.length + 2.0 * grow, motion.width + 2.0 * grow});
-                    made[k] = 1;
+                    sample.made = true;
                 }
-                return corners[k];
+                return sample.corners;
             }
         };
 
         Sweep sweepOf(const FootprintMotion &motion, double maxStep)
         {
-            const std::vector<FootprintMotion> motions{motion};
-            const SweepSamples samples(motions, maxStep);
+            const SingleSweepSampling sampling = singleSweepSampling(motion, maxStep);
             Sweep out;
             out.motion = motion;
-            out.steps = samples.steps();
-            out.grow = samples.inflation(0);
-            out.reach = samples.grownReach(0);
+            out.steps = sampling.steps;
+            out.grow = sampling.inflation;
+            out.reach = sampling.grownReach;
             const bool still =
                 motion.from.x == motion.to.x && motion.from.y == motion.to.y && motion.from.theta == motion.to.theta;
-            const std::size_t count = still ? 1 : samples.steps() + 1;
+            const std::size_t count = still ? 1 : sampling.steps + 1;
+            out.samples.resize(count);
             for (std::size_t k = 0; k < count; ++k)
             {
                 const double t = static_cast<double>(k) / out.steps; // poseOnMotion's centre, without the heading
-                out.centres.push_back({motion.from.x + t * (motion.to.x - motion.from.x),
-                                       motion.from.y + t * (motion.to.y - motion.from.y)});
+                out.samples[k].centre = {motion.from.x + t * (motion.to.x - motion.from.x),
+                                         motion.from.y + t * (motion.to.y - motion.from.y)};
             }
-            out.corners.resize(count);
-            out.made.assign(count, 0);
 
             // The hull, in the frame of the centre segment (u along it, n across): a footprint at
             // heading phi + alpha reaches hl |sin alpha| + hw |cos alpha| across and hl |cos alpha| +
@@ -163,9 +172,9 @@ namespace junction::planners
             const double limit = reach * reach * (1.0 + 1e-9) + 1e-9;
             double nearest = limit;
             std::uint32_t best = 0;
-            for (std::size_t k = 0; k < a.centres.size(); ++k)
+            for (std::size_t k = 0; k < a.samples.size(); ++k)
             {
-                const Vec2 x = a.centres[k];
+                const Vec2 x = a.centre(k);
                 const double t =
                     l2 > 0.0 ? std::clamp(((x.x - from.x) * dx + (x.y - from.y) * dy) / l2, 0.0, 1.0) : 0.0;
                 const double ex = x.x - from.x - t * dx, ey = x.y - from.y - t * dy;
@@ -252,7 +261,8 @@ namespace junction::planners
                 return false;
             auto within = [&](std::uint32_t k, std::uint32_t l, double &d2)
             {
-                const double dx = a.centres[k].x - b.centres[l].x, dy = a.centres[k].y - b.centres[l].y;
+                const Vec2 p = a.centre(k), q = b.centre(l);
+                const double dx = p.x - q.x, dy = p.y - q.y;
                 d2 = dx * dx + dy * dy;
                 return d2 < reach * reach;
             };

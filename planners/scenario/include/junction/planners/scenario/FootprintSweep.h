@@ -43,6 +43,16 @@ namespace junction::planners
     /** Steps so that no footprint point of any of the motions moves more than maxStep per step (>= 1). */
     unsigned sampleSteps(const std::vector<FootprintMotion> &motions, double maxStep);
 
+    /** What SweepSamples of the one motion {m} gives (steps(), inflation(0), grownReach(0)), the same
+        values without its allocations: the retiming makes one for every item it tests. */
+    struct SingleSweepSampling
+    {
+        unsigned steps;
+        double inflation;
+        double grownReach;
+    };
+    SingleSweepSampling singleSweepSampling(const FootprintMotion &m, double maxStep);
+
     /** The samples of the guarantee above for synchronized motions, the one sampling every
         conservative check uses: n = sampleSteps(motions, maxStep) equal steps, sample k at
         t = k / n, motion i's footprint grown by D_i / (2n). Keeps a reference to `motions`. */

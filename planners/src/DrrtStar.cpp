@@ -208,6 +208,7 @@ namespace junction::planners
         executed_.clear();
         executedCost_ = std::numeric_limits<double>::infinity();
         candidateTreeCost_ = std::numeric_limits<double>::infinity();
+        lastCandidateLost_ = false;
         retimingMemo_ = RetimingMemo(); // its tables grow with the solve; not kept across solves
         bestIsSeedPlan_ = false;
         seedOutcome_ = {};
@@ -821,9 +822,26 @@ namespace junction::planners
         }
         if (!(objective_.value(bound, freeFlow_) < executedCost_ - costTolerance))
             return;
+        // A tighter bound, from the orders of the retiming that need no sweeps: it skips most
+        // candidates that lose to a kept PP plan. Tried after a candidate that lost, as it only
+        // costs when the candidates win. The margin is far above its rounding.
+        if (lastCandidateLost_)
+        {
+            ValidationReport lower;
+            lower.totalLength = bound.totalLength;
+            for (const double arrival : retimedArrivalBounds(robots_, steps, maxStep_, &retimingMemo_))
+            {
+                lower.makespan = std::max(lower.makespan, arrival);
+                lower.flowtime += arrival;
+            }
+            const double value = objective_.value(lower, freeFlow_);
+            if (!(value - 1e-6 * (1.0 + std::abs(value) + lower.flowtime) < executedCost_ - costTolerance))
+                return;
+        }
         std::vector<RobotTrajectory> executed = retimeTrajectories(robots_, steps, maxStep_, &retimingMemo_);
         const double cost = objective_.value(executed, freeFlow_);
-        if (!(cost < executedCost_ - costTolerance))
+        lastCandidateLost_ = !(cost < executedCost_ - costTolerance);
+        if (lastCandidateLost_)
             return;
         solution_ = std::move(path);
         executed_ = std::move(executed);

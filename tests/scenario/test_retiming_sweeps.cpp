@@ -62,6 +62,53 @@ namespace
         }
         return true;
     }
+
+    /** Two composite paths of s's robots that share their first moves. */
+    std::pair<CompositePoses, CompositePoses> twoCrossPaths(const Scenario &s)
+    {
+        // Four robots through the cross, on two different composite paths that share their first moves.
+        CompositePoses first, second;
+        std::vector<Pose> at;
+        for (const RobotSpec &r : s.robots)
+            at.push_back(r.start);
+        auto towards = [](const Pose &p, const Pose &goal, double d)
+        {
+            const double dx = goal.x - p.x, dy = goal.y - p.y, len = std::hypot(dx, dy);
+            if (len <= d)
+                return goal;
+            return Pose{p.x + d * dx / len, p.y + d * dy / len, p.theta};
+        };
+        // first: each robot drives all the way, 4 m at a time, before the next one starts;
+        // second: the first robot's first three moves, then everybody together 3 m at a time.
+        first.push_back(at);
+        second.push_back(at);
+        std::vector<Pose> a = at, b = at;
+        for (std::size_t i = 0; i < s.robots.size(); ++i)
+            for (int move = 0; move < 15; ++move)
+            {
+                a[i] = towards(a[i], s.robots[i].goal, 4.0);
+                first.push_back(a);
+                if (i == 0 && move < 3)
+                {
+                    b[i] = a[i];
+                    second.push_back(b);
+                }
+            }
+        for (int round = 0; round < 30; ++round)
+        {
+            bool moved = false;
+            for (std::size_t i = 0; i < s.robots.size(); ++i)
+            {
+                const Pose next = towards(b[i], s.robots[i].goal, 3.0);
+                moved = moved || next.x != b[i].x || next.y != b[i].y;
+                b[i] = next;
+            }
+            if (!moved)
+                break;
+            second.push_back(b);
+        }
+        return {first, second};
+    }
 } // namespace
 
 TEST_CASE("the retiming's sweep test answers as every pair of sampled footprints does", "[retiming]")
@@ -87,48 +134,8 @@ TEST_CASE("the retiming's sweep test answers as every pair of sampled footprints
 
 TEST_CASE("a retiming memo shared by several paths gives what each path gives alone", "[retiming]")
 {
-    // Four robots through the cross, on two different composite paths that share their first moves.
     const Scenario s = junction::test::crossScenario(4);
-    CompositePoses first, second;
-    std::vector<Pose> at;
-    for (const RobotSpec &r : s.robots)
-        at.push_back(r.start);
-    auto towards = [](const Pose &p, const Pose &goal, double d)
-    {
-        const double dx = goal.x - p.x, dy = goal.y - p.y, len = std::hypot(dx, dy);
-        if (len <= d)
-            return goal;
-        return Pose{p.x + d * dx / len, p.y + d * dy / len, p.theta};
-    };
-    // first: each robot drives all the way, 4 m at a time, before the next one starts;
-    // second: the first robot's first three moves, then everybody together 3 m at a time.
-    first.push_back(at);
-    second.push_back(at);
-    std::vector<Pose> a = at, b = at;
-    for (std::size_t i = 0; i < s.robots.size(); ++i)
-        for (int move = 0; move < 15; ++move)
-        {
-            a[i] = towards(a[i], s.robots[i].goal, 4.0);
-            first.push_back(a);
-            if (i == 0 && move < 3)
-            {
-                b[i] = a[i];
-                second.push_back(b);
-            }
-        }
-    for (int round = 0; round < 30; ++round)
-    {
-        bool moved = false;
-        for (std::size_t i = 0; i < s.robots.size(); ++i)
-        {
-            const Pose next = towards(b[i], s.robots[i].goal, 3.0);
-            moved = moved || next.x != b[i].x || next.y != b[i].y;
-            b[i] = next;
-        }
-        if (!moved)
-            break;
-        second.push_back(b);
-    }
+    const auto [first, second] = twoCrossPaths(s);
     const auto aloneFirst = retimedWith(s, first, nullptr);
     const auto aloneSecond = retimedWith(s, second, nullptr);
     RetimingMemo memo;
@@ -149,4 +156,69 @@ TEST_CASE("a retiming memo shared by several paths gives what each path gives al
     CHECK(waited);
     for (std::size_t i = 0; i < s.robots.size(); ++i)
         CHECK(aloneFirst[i].arrival() <= sync[i].arrival() + 1e-9);
+}
+
+TEST_CASE("retimed arrival bounds never exceed the retimed arrivals", "[retiming]")
+{
+    const Scenario s = junction::test::crossScenario(4);
+    const auto [first, second] = twoCrossPaths(s);
+    // And paths where a random half of the robots move 2.5 m towards their goals at each step.
+    std::vector<CompositePoses> paths{first, second};
+    std::mt19937_64 rng(5);
+    for (int n = 0; n < 20; ++n)
+    {
+        CompositePoses steps;
+        std::vector<Pose> at;
+        for (const RobotSpec &r : s.robots)
+            at.push_back(r.start);
+        steps.push_back(at);
+        for (int k = 0; k < 40; ++k)
+        {
+            bool moved = false;
+            for (std::size_t i = 0; i < at.size(); ++i)
+                if (rng() % 2 == 0 && (at[i].x != s.robots[i].goal.x || at[i].y != s.robots[i].goal.y))
+                {
+                    moved = true;
+                    const Pose &goal = s.robots[i].goal;
+                    const double dx = goal.x - at[i].x, dy = goal.y - at[i].y, len = std::hypot(dx, dy);
+                    at[i] = len <= 2.5 ? goal : Pose{at[i].x + 2.5 * dx / len, at[i].y + 2.5 * dy / len, at[i].theta};
+                }
+            if (moved)
+                steps.push_back(at);
+        }
+        paths.push_back(steps);
+    }
+    auto total = [](const std::vector<double> &v)
+    {
+        double sum = 0.0;
+        for (const double x : v)
+            sum += x;
+        return sum;
+    };
+    std::size_t tighter = 0, ordered = 0;
+    RetimingMemo memo;
+    for (const CompositePoses &steps : paths)
+    {
+        const std::vector<double> alone = retimedArrivalBounds(s.robots, steps, 0.1);
+        const std::vector<double> before = retimedArrivalBounds(s.robots, steps, 0.1, &memo); // others' tests
+        const std::vector<RobotTrajectory> retimed = retimeTrajectories(s.robots, steps, 0.1, &memo);
+        const std::vector<double> after = retimedArrivalBounds(s.robots, steps, 0.1, &memo); // its own too
+        double freeFlow = 0.0;
+        for (std::size_t i = 0; i < s.robots.size(); ++i)
+        {
+            const double arrival = retimed[i].arrival(), slack = 1e-9 * (1.0 + arrival);
+            CHECK(alone[i] <= arrival + slack);
+            CHECK(before[i] <= arrival + slack);
+            CHECK(after[i] <= arrival + slack);
+            freeFlow += retimed[i].pathLength() / s.robots[i].maxSpeed;
+        }
+        CHECK(total(after) >= total(alone) - 1e-9);
+        ordered += total(alone) > freeFlow + 1e-6 ? 1 : 0;
+        tighter += total(after) > total(alone) + 1e-6 ? 1 : 0;
+    }
+    // The bounds are not only the free-flow times: orders make robots wait in them, and the memo's
+    // tests add orders.
+    CHECK(ordered > paths.size() / 2);
+    CHECK(tighter > 0);
+    CHECK_THROWS(retimedArrivalBounds(s.robots, {{s.robots[0].start}}, 0.1));
 }

@@ -328,6 +328,171 @@ namespace junction::planners
                 return static_cast<std::size_t>(h);
             }
         };
+
+        /** A composite path as the retiming sees it: the drives (numbered globally, in robot then
+            step order) and each robot's items in step order, with the boxes its scans test. */
+        struct Lives
+        {
+            std::vector<Drive> drives;
+            std::vector<std::size_t> owner;        // robot of each drive
+            std::vector<long> previous;            // the same robot's drive before, or -1
+            std::vector<std::size_t> order;        // the drives by step (stable)
+            std::vector<std::vector<Item>> items;  // per robot
+            std::vector<double> reach;             // half diagonal of each robot
+            std::vector<Box2> boxes;               // around each robot's centres, grown by its reach
+            std::vector<std::vector<Box2>> blocks; // boxes of the centres of `block` consecutive items
+        };
+
+        // Each robot's items in blocks of consecutive ones, with the box of their centres: a block
+        // whose box is apart from x by more than `apart` holds no item that capsulesMeet would not
+        // refuse at its own box test (a block's extremes are some item's), so the scans skip it whole.
+        constexpr std::size_t block = 8;
+
+        Lives livesOf(const std::vector<RobotSpec> &robots, const CompositePoses &steps)
+        {
+            const std::size_t n = robots.size();
+            Lives l;
+            l.items.resize(n);
+            l.reach.resize(n);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                l.reach[i] = halfDiagonal(robots[i].length, robots[i].width);
+                Item standing;
+                standing.a = standing.b = {steps[0][i].x, steps[0][i].y};
+                standing.from = standing.to = steps[0][i];
+                standing.lo = 0;
+                for (std::size_t k = 1; k < steps.size(); ++k)
+                {
+                    const Pose &p = steps[k - 1][i], &q = steps[k][i];
+                    if (p.x == q.x && p.y == q.y && p.theta == q.theta)
+                        continue;
+                    const long d = static_cast<long>(l.drives.size());
+                    const double len = std::hypot(q.x - p.x, q.y - p.y);
+                    l.drives.push_back({k, p, q, len / robots[i].maxSpeed});
+                    l.owner.push_back(i);
+                    standing.hi = 2 * static_cast<long>(k) - 2;
+                    standing.after = d;
+                    l.items[i].push_back(standing);
+                    Item drive;
+                    drive.drive = d;
+                    drive.a = {p.x, p.y};
+                    drive.b = {q.x, q.y};
+                    drive.from = p;
+                    drive.to = q;
+                    drive.lo = drive.hi = 2 * static_cast<long>(k) - 1;
+                    l.items[i].push_back(drive);
+                    standing = Item{};
+                    standing.before = d;
+                    standing.a = standing.b = {q.x, q.y};
+                    standing.from = standing.to = q;
+                    standing.lo = 2 * static_cast<long>(k);
+                }
+                standing.hi = std::numeric_limits<long>::max();
+                l.items[i].push_back(standing);
+            }
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                Box2 b{never, never, -never, -never};
+                for (const Item &it : l.items[i])
+                    for (const Vec2 &v : {it.a, it.b})
+                        b = {std::min(b.xlo, v.x - l.reach[i]), std::min(b.ylo, v.y - l.reach[i]),
+                             std::max(b.xhi, v.x + l.reach[i]), std::max(b.yhi, v.y + l.reach[i])};
+                l.boxes.push_back(b);
+            }
+            l.blocks.resize(n);
+            for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t k = 0; k < l.items[i].size(); ++k)
+                {
+                    if (k % block == 0)
+                        l.blocks[i].push_back({never, never, -never, -never});
+                    Box2 &b = l.blocks[i].back();
+                    const Item &it = l.items[i][k];
+                    b = {std::min({b.xlo, it.a.x, it.b.x}), std::min({b.ylo, it.a.y, it.b.y}),
+                         std::max({b.xhi, it.a.x, it.b.x}), std::max({b.yhi, it.a.y, it.b.y})};
+                }
+            l.previous.assign(l.drives.size(), -1);
+            std::vector<long> last(n, -1);
+            for (std::size_t d = 0; d < l.drives.size(); ++d) // drives of one robot are in step order
+            {
+                l.previous[d] = last[l.owner[d]];
+                last[l.owner[d]] = static_cast<long>(d);
+            }
+            l.order.resize(l.drives.size());
+            std::iota(l.order.begin(), l.order.end(), 0);
+            std::stable_sort(l.order.begin(), l.order.end(),
+                             [&](std::size_t a, std::size_t b) { return l.drives[a].step < l.drives[b].step; });
+            return l;
+        }
+
+        /** False when the centre segments of x and y are more than `apart` apart (boxes first: most
+            pairs are far apart); then their footprints, within `apart` of the segments, never meet. */
+        [[gnu::always_inline]] inline bool capsulesMeet(const Item &x, const Item &y, double apart)
+        {
+            return !(std::min(x.a.x, x.b.x) - apart > std::max(y.a.x, y.b.x) ||
+                     std::max(x.a.x, x.b.x) + apart < std::min(y.a.x, y.b.x) ||
+                     std::min(x.a.y, x.b.y) - apart > std::max(y.a.y, y.b.y) ||
+                     std::max(x.a.y, x.b.y) + apart < std::min(y.a.y, y.b.y) ||
+                     segmentDistance2(x.a, x.b, y.a, y.b) > apart * apart);
+        }
+
+        [[gnu::always_inline]] inline bool blockApart(const Item &x, const Box2 &b, double apart)
+        {
+            return std::min(x.a.x, x.b.x) - apart > b.xhi || std::max(x.a.x, x.b.x) + apart < b.xlo ||
+                   std::min(x.a.y, x.b.y) - apart > b.yhi || std::max(x.a.y, x.b.y) + apart < b.ylo;
+        }
+
+        /** The scan for the orders: for every two robots p != q whose boxes are not apart and every
+            item x of p, with `later` the first item of q after x in step index: overlapping(x, p <
+            q, q's items, later, apart), for the items of q that overlap x in step index; then
+            after(x, y, p, q, apart) on q's later items y in order until it returns true. Blocks of
+            items whose centres are apart from x by more than the two reaches are skipped: `after`
+            must return false for those. */
+        template <class Overlapping, class After> void scanItems(const Lives &l, Overlapping overlapping, After after)
+        {
+            const std::size_t n = l.items.size();
+            for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t j = i + 1; j < n; ++j)
+                {
+                    const Box2 &bi = l.boxes[i], &bj = l.boxes[j];
+                    if (bi.xhi < bj.xlo || bj.xhi < bi.xlo || bi.yhi < bj.ylo || bj.yhi < bi.ylo)
+                        continue;
+                    const double apart = l.reach[i] + l.reach[j];
+                    for (const auto &[p, q] : {std::pair{i, j}, std::pair{j, i}})
+                    {
+                        const std::vector<Item> &others = l.items[q];
+                        std::size_t later = 0; // others[later..] lie after x in step index (both in step order)
+                        for (const Item &x : l.items[p])
+                        {
+                            while (later < others.size() && others[later].lo <= x.hi)
+                                ++later;
+                            overlapping(x, p == i, others, later, apart);
+                            for (std::size_t k = later; k < others.size(); ++k)
+                            {
+                                if (k % block == 0 && blockApart(x, l.blocks[q][k / block], apart))
+                                {
+                                    k += block - 1;
+                                    continue;
+                                }
+                                if (after(x, others[k], p, q, apart))
+                                    break;
+                            }
+                        }
+                    }
+                }
+        }
+
+        /** The event of x that a later item waits for: its drive's end, or (standing) the start of
+            the drive after it; and the drive of y that waits: y's own (its start), or (standing) the
+            drive before it (its end). Standing forever has nothing after it, standing from time zero
+            nothing before: -1, and no order. */
+        long sourceOf(const Item &x)
+        {
+            return x.drive >= 0 ? x.drive : x.after;
+        }
+        long targetOf(const Item &y)
+        {
+            return y.drive >= 0 ? y.drive : y.before;
+        }
     } // namespace retiming_detail
 
     using namespace retiming_detail;
@@ -358,6 +523,22 @@ namespace junction::planners
             if (!sweeps[id])
                 sweeps[id] = sweepOf(motions[id], maxStep);
             return *sweeps[id];
+        }
+
+        /** The id of an item's poses, or -1 when none was made. */
+        long known(std::size_t robot, const Pose &from, const Pose &to) const
+        {
+            const auto found = ids.find({robot, {from.x, from.y, from.theta, to.x, to.y, to.theta}});
+            return found == ids.end() ? -1 : static_cast<long>(found->second);
+        }
+
+        /** Whether the sweeps of two ids were found to meet (1) or not (0), or are not tested (-1). */
+        int known(long a, long b) const
+        {
+            if (a < 0 || b < 0)
+                return -1;
+            const auto found = meet.find((std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b)));
+            return found == meet.end() ? -1 : found->second ? 1 : 0;
         }
 
         bool meets(std::uint32_t a, std::uint32_t b)
@@ -403,69 +584,17 @@ namespace junction::planners
         RetimingMemo::Tables &memoTables = *m.tables_;
         const std::size_t n = robots.size();
         std::vector<RobotTrajectory> out = startTrajectories(robots, steps, "retiming");
-
-        // Drives (numbered globally) and items per robot.
-        std::vector<Drive> drives;
-        std::vector<std::size_t> owner;
-        std::vector<std::vector<Item>> items(n);
-        std::vector<double> reach(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            reach[i] = halfDiagonal(robots[i].length, robots[i].width);
-            Item standing;
-            standing.a = standing.b = {steps[0][i].x, steps[0][i].y};
-            standing.from = standing.to = steps[0][i];
-            standing.lo = 0;
-            for (std::size_t k = 1; k < steps.size(); ++k)
-            {
-                const Pose &p = steps[k - 1][i], &q = steps[k][i];
-                if (p.x == q.x && p.y == q.y && p.theta == q.theta)
-                    continue;
-                const long d = static_cast<long>(drives.size());
-                const double len = std::hypot(q.x - p.x, q.y - p.y);
-                drives.push_back({k, p, q, len / robots[i].maxSpeed});
-                owner.push_back(i);
-                standing.hi = 2 * static_cast<long>(k) - 2;
-                standing.after = d;
-                items[i].push_back(standing);
-                Item drive;
-                drive.drive = d;
-                drive.a = {p.x, p.y};
-                drive.b = {q.x, q.y};
-                drive.from = p;
-                drive.to = q;
-                drive.lo = drive.hi = 2 * static_cast<long>(k) - 1;
-                items[i].push_back(drive);
-                standing = Item{};
-                standing.before = d;
-                standing.a = standing.b = {q.x, q.y};
-                standing.from = standing.to = q;
-                standing.lo = 2 * static_cast<long>(k);
-            }
-            standing.hi = std::numeric_limits<long>::max();
-            items[i].push_back(standing);
-        }
+        Lives lives = livesOf(robots, steps);
+        std::vector<Drive> &drives = lives.drives;
 
         // Precedences and synchronized groups from every pair of items of two robots.
         std::vector<std::size_t> group(drives.size());
         std::iota(group.begin(), group.end(), 0);
         std::vector<std::vector<Precedence>> into(drives.size());
-        auto box = [&](std::size_t i)
-        {
-            Box2 b{never, never, -never, -never};
-            for (const Item &it : items[i])
-                for (const Vec2 &v : {it.a, it.b})
-                    b = {std::min(b.xlo, v.x - reach[i]), std::min(b.ylo, v.y - reach[i]),
-                         std::max(b.xhi, v.x + reach[i]), std::max(b.yhi, v.y + reach[i])};
-            return b;
-        };
-        std::vector<Box2> boxes;
-        for (std::size_t i = 0; i < n; ++i)
-            boxes.push_back(box(i));
         // The sampled sweeps, made once per item poses (the memo); most pairs of items are told
         // apart by their discs before the sweeps are compared.
         for (std::size_t i = 0; i < n; ++i)
-            for (Item &item : items[i])
+            for (Item &item : lives.items[i])
                 item.sweep = memoTables.id(i, item.from, item.to);
         auto merge = [&](std::size_t x, std::size_t y)
         {
@@ -473,101 +602,39 @@ namespace junction::planners
             group[std::max(a, b)] = std::min(a, b);
         };
         auto meet = [&](const Item &x, const Item &y, double apart)
-        {
-            // Boxes of the two capsules first: most pairs are far apart.
-            return !(std::min(x.a.x, x.b.x) - apart > std::max(y.a.x, y.b.x) ||
-                     std::max(x.a.x, x.b.x) + apart < std::min(y.a.x, y.b.x) ||
-                     std::min(x.a.y, x.b.y) - apart > std::max(y.a.y, y.b.y) ||
-                     std::max(x.a.y, x.b.y) + apart < std::min(y.a.y, y.b.y) ||
-                     segmentDistance2(x.a, x.b, y.a, y.b) > apart * apart) &&
-                   memoTables.meets(x.sweep, y.sweep);
-        };
-        // Each robot's items in blocks of consecutive ones, with the box of their centres: a block
-        // whose box is apart from x by more than `apart` holds no item that meet() would not refuse
-        // at its own box test (a block's extremes are some item's), so the scans skip it whole.
-        constexpr std::size_t block = 8;
-        std::vector<std::vector<Box2>> blocks(n);
-        for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t k = 0; k < items[i].size(); ++k)
+        { return capsulesMeet(x, y, apart) && memoTables.meets(x.sweep, y.sweep); };
+        scanItems(
+            lives,
+            [&](const Item &x, bool firstOfPair, const std::vector<Item> &others, std::size_t later, double apart)
             {
-                if (k % block == 0)
-                    blocks[i].push_back({never, never, -never, -never});
-                Box2 &b = blocks[i].back();
-                const Item &it = items[i][k];
-                b = {std::min({b.xlo, it.a.x, it.b.x}), std::min({b.ylo, it.a.y, it.b.y}),
-                     std::max({b.xhi, it.a.x, it.b.x}), std::max({b.yhi, it.a.y, it.b.y})};
-            }
-        auto blockApart = [](const Item &x, const Box2 &b, double apart)
-        {
-            return std::min(x.a.x, x.b.x) - apart > b.xhi || std::max(x.a.x, x.b.x) + apart < b.xlo ||
-                   std::min(x.a.y, x.b.y) - apart > b.yhi || std::max(x.a.y, x.b.y) + apart < b.ylo;
-        };
-        for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t j = i + 1; j < n; ++j)
+                // Overlapping in step index: two drives of one step whose sweeps meet move
+                // synchronized; a standing robot is apart for any timing (the planner's
+                // synchronized checks).
+                if (firstOfPair && x.drive >= 0)
+                    for (std::size_t k = later; k-- > 0 && others[k].hi >= x.lo;)
+                        if (others[k].drive >= 0 && meet(x, others[k], apart))
+                            merge(static_cast<std::size_t>(x.drive), static_cast<std::size_t>(others[k].drive));
+            },
+            [&](const Item &x, const Item &y, std::size_t, std::size_t, double apart)
             {
-                const Box2 &bi = boxes[i], &bj = boxes[j];
-                if (bi.xhi < bj.xlo || bj.xhi < bi.xlo || bi.yhi < bj.ylo || bj.yhi < bi.ylo)
-                    continue;
-                const double apart = reach[i] + reach[j];
-                for (const auto &[p, q] : {std::pair{i, j}, std::pair{j, i}})
+                // After x: the first item whose sweep meets x's waits for x. Every later one
+                // starts after that one, so its order against x holds already.
+                if (!meet(x, y, apart))
+                    return false;
+                const long source = sourceOf(x), target = targetOf(y);
+                if (source >= 0 && target >= 0)
                 {
-                    const std::vector<Item> &others = items[q];
-                    std::size_t later = 0; // others[later..] lie after x in step index (both in step order)
-                    for (const Item &x : items[p])
-                    {
-                        while (later < others.size() && others[later].lo <= x.hi)
-                            ++later;
-                        // Overlapping in step index: two drives of one step whose sweeps meet move
-                        // synchronized; a standing robot is apart for any timing (the planner's
-                        // synchronized checks).
-                        if (p == i && x.drive >= 0)
-                            for (std::size_t k = later; k-- > 0 && others[k].hi >= x.lo;)
-                                if (others[k].drive >= 0 && meet(x, others[k], apart))
-                                    merge(static_cast<std::size_t>(x.drive), static_cast<std::size_t>(others[k].drive));
-                        // After x: the first item whose sweep meets x's waits for x. Every later one
-                        // starts after that one, so its order against x holds already.
-                        for (std::size_t k = later; k < others.size(); ++k)
-                        {
-                            if (k % block == 0 && blockApart(x, blocks[q][k / block], apart))
-                            {
-                                k += block - 1;
-                                continue;
-                            }
-                            const Item &y = others[k];
-                            if (!meet(x, y, apart))
-                                continue;
-                            // x ends: its drive's end, or (standing) the start of the drive after it;
-                            // y starts: its drive's start, or (standing) the end of the drive before it.
-                            // Standing forever has nothing after it, standing from time zero nothing before.
-                            const long source = x.drive >= 0 ? x.drive : x.after;
-                            const long target = y.drive >= 0 ? y.drive : y.before;
-                            if (source >= 0 && target >= 0)
-                            {
-                                const Precedence pr{static_cast<std::size_t>(source), x.drive >= 0, y.drive < 0};
-                                if (drives[pr.source].step == drives[static_cast<std::size_t>(target)].step)
-                                    merge(pr.source, static_cast<std::size_t>(target));
-                                else
-                                    into[static_cast<std::size_t>(target)].push_back(pr);
-                            }
-                            break;
-                        }
-                    }
+                    const Precedence pr{static_cast<std::size_t>(source), x.drive >= 0, y.drive < 0};
+                    if (drives[pr.source].step == drives[static_cast<std::size_t>(target)].step)
+                        merge(pr.source, static_cast<std::size_t>(target));
+                    else
+                        into[static_cast<std::size_t>(target)].push_back(pr);
                 }
-            }
+                return true;
+            });
         // Earliest events, step by step: precedences only come from earlier steps.
-        std::vector<long> previous(drives.size(), -1); // the robot's drive before
-        {
-            std::vector<long> last(n, -1);
-            for (std::size_t d = 0; d < drives.size(); ++d) // drives of one robot are in step order
-            {
-                previous[d] = last[owner[d]];
-                last[owner[d]] = static_cast<long>(d);
-            }
-        }
-        std::vector<std::size_t> order(drives.size());
-        std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(),
-                         [&](std::size_t a, std::size_t b) { return drives[a].step < drives[b].step; });
+        const std::vector<long> &previous = lives.previous;
+        const std::vector<std::size_t> &order = lives.order;
         std::vector<double> groupDuration(drives.size(), 0.0), groupStart(drives.size(), 0.0);
         for (std::size_t a = 0; a < order.size();)
         {
@@ -608,11 +675,84 @@ namespace junction::planners
 
         for (std::size_t d = 0; d < drives.size(); ++d)
         {
-            auto &w = out[owner[d]].waypoints;
+            auto &w = out[lives.owner[d]].waypoints;
             if (drives[d].start > w.back().t)
                 w.push_back({drives[d].start, drives[d].from});
             w.push_back({drives[d].end, drives[d].to});
         }
         return out;
+    }
+
+    std::vector<double> retimedArrivalBounds(const std::vector<RobotSpec> &robots, const CompositePoses &steps,
+                                             double maxStep, const RetimingMemo *memo)
+    {
+        const std::size_t n = robots.size();
+        (void)startTrajectories(robots, steps, "retiming"); // its checks of the sizes
+        const RetimingMemo::Tables *tables = memo ? memo->tables_.get() : nullptr;
+        if (tables)
+        {
+            std::vector<std::pair<double, double>> sizes;
+            for (const RobotSpec &r : robots)
+                sizes.emplace_back(r.length, r.width);
+            if (tables->maxStep != maxStep || tables->robots != sizes)
+                tables = nullptr; // another memo's tests
+        }
+        const Lives lives = livesOf(robots, steps);
+        std::vector<std::vector<long>> ids(n); // of each item in the memo, or -1
+        for (std::size_t i = 0; i < n && tables; ++i)
+            for (const Item &item : lives.items[i])
+                ids[i].push_back(tables->known(i, item.from, item.to));
+        const std::vector<Drive> &drives = lives.drives;
+        std::vector<double> inner(n); // each footprint holds the disc of this radius around its centre
+        for (std::size_t i = 0; i < n; ++i)
+            inner[i] = 0.5 * std::min(robots[i].length, robots[i].width);
+        // The orders of retimeTrajectories that are sure without sampling a sweep: x and a later y
+        // whose sweeps the memo has seen meet, or whose centre segments come closer than the sum of
+        // the radii, so that their footprints overlap at some instants and the sweeps meet. When the first y that meets
+        // x is not sure, a later sure one is ordered after that y anyway, unless nothing was ordered: after y standing
+        // from time zero.
+        std::vector<std::vector<Precedence>> into(drives.size());
+        scanItems(
+            lives, [](const Item &, bool, const std::vector<Item> &, std::size_t, double) {},
+            [&](const Item &x, const Item &y, std::size_t p, std::size_t q, double apart)
+            {
+                if (!capsulesMeet(x, y, apart))
+                    return false; // so is retimeTrajectories' meet()
+                const double r = inner[p] + inner[q];
+                const long source = sourceOf(x), target = targetOf(y);
+                const int known = tables ? tables->known(ids[p][static_cast<std::size_t>(&x - lives.items[p].data())],
+                                                         ids[q][static_cast<std::size_t>(&y - lives.items[q].data())])
+                                         : -1;
+                if (known == 0)
+                    return false; // the memo's test: meet() is false
+                if (known < 0 && !(segmentDistance2(x.a, x.b, y.a, y.b) < r * r * (1.0 - 1e-6)))
+                    return target < 0; // y may be the first to meet x
+                // Drives of one step would be synchronized: left out, as the groups are.
+                if (source >= 0 && target >= 0 &&
+                    drives[static_cast<std::size_t>(source)].step != drives[static_cast<std::size_t>(target)].step)
+                    into[static_cast<std::size_t>(target)].push_back(
+                        {static_cast<std::size_t>(source), x.drive >= 0, y.drive < 0});
+                return true;
+            });
+        // The earliest events under these orders alone, each drive at its own duration: fewer orders
+        // and no synchronized groups make no event later (an order into a drive's end delays that end).
+        std::vector<double> start(drives.size()), end(drives.size()), arrival(n, 0.0);
+        for (const std::size_t d : lives.order)
+        {
+            double from = lives.previous[d] >= 0 ? end[static_cast<std::size_t>(lives.previous[d])] : 0.0;
+            double until = 0.0;
+            for (const Precedence &p : into[d])
+            {
+                const double event = p.sourceEnd ? end[p.source] : start[p.source];
+                if (p.targetEnd)
+                    until = std::max(until, event);
+                else
+                    from = std::max(from, event);
+            }
+            start[d] = from;
+            end[d] = std::max(from + drives[d].duration, until);
+            arrival[lives.owner[d]] = end[d]; // the drives by step: a robot's last one comes last
+        }
+        return arrival;
     }
 } // namespace junction::planners

@@ -30,6 +30,8 @@ namespace junction::planners
     private:
         friend std::vector<RobotTrajectory> retimeTrajectories(const std::vector<RobotSpec> &, const CompositePoses &,
                                                                double, RetimingMemo *);
+        friend std::vector<double> retimedArrivalBounds(const std::vector<RobotSpec> &, const CompositePoses &, double,
+                                                        const RetimingMemo *);
         std::unique_ptr<Tables> tables_;
     };
 
@@ -48,6 +50,17 @@ namespace junction::planners
         `memo`, when given, keeps the sweep tests for the next paths of the same robots. */
     std::vector<RobotTrajectory> retimeTrajectories(const std::vector<RobotSpec> &robots, const CompositePoses &steps,
                                                     double maxStep = defaultMaxStep, RetimingMemo *memo = nullptr);
+
+    /** Lower bounds of the arrival times of retimeTrajectories(robots, steps) (the end of each
+        robot's last drive, 0 when it never drives), without sampling a sweep: the same earliest
+        events under part of its orders (those between items whose footprints surely overlap: their
+        centre segments come within the sum of their half widths) and without its synchronized
+        groups; with `memo` (of the same robots and maxStep), also the orders whose sweep tests it
+        holds. Fewer orders make no event later, so each bound is at most the retimed arrival but
+        for rounding (a few units in the last place per step). A candidate path whose bound cannot
+        beat the incumbent need not be retimed. Throws PlanningError on mismatched sizes. */
+    std::vector<double> retimedArrivalBounds(const std::vector<RobotSpec> &robots, const CompositePoses &steps,
+                                             double maxStep = defaultMaxStep, const RetimingMemo *memo = nullptr);
 
     /** The sweep test of the retiming: false only when no footprint of motion a at any instant
         overlaps one of motion b at any instant, each sampled as SweepSamples does alone and grown by

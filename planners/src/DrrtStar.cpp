@@ -208,7 +208,7 @@ namespace junction::planners
         executed_.clear();
         executedCost_ = std::numeric_limits<double>::infinity();
         candidateTreeCost_ = std::numeric_limits<double>::infinity();
-        lastCandidateLost_ = false;
+        lastCandidateLost_ = true;
         retimingMemo_ = RetimingMemo(); // its tables grow with the solve; not kept across solves
         bestIsSeedPlan_ = false;
         seedOutcome_ = {};
@@ -823,9 +823,10 @@ namespace junction::planners
         if (!(objective_.value(bound, freeFlow_) < executedCost_ - costTolerance))
             return;
         // A tighter bound, from the orders of the retiming that need no sweeps: it skips most
-        // candidates that lose to a kept PP plan. Tried after a candidate that lost, as it only
-        // costs when the candidates win. The margin is far above its rounding.
-        if (lastCandidateLost_)
+        // candidates that lose to a kept PP plan (the seed's own path first). Tried first and after
+        // a candidate that lost, as it only costs when the candidates win. The margin is far above
+        // its rounding.
+        if (lastCandidateLost_ && std::isfinite(executedCost_))
         {
             ValidationReport lower;
             lower.totalLength = bound.totalLength;

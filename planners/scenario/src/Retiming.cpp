@@ -426,13 +426,16 @@ namespace junction::planners
 
         /** False when the centre segments of x and y are more than `apart` apart (boxes first: most
             pairs are far apart); then their footprints, within `apart` of the segments, never meet. */
+        [[gnu::always_inline]] inline bool boxesApart(const Item &x, const Item &y, double apart)
+        {
+            return std::min(x.a.x, x.b.x) - apart > std::max(y.a.x, y.b.x) ||
+                   std::max(x.a.x, x.b.x) + apart < std::min(y.a.x, y.b.x) ||
+                   std::min(x.a.y, x.b.y) - apart > std::max(y.a.y, y.b.y) ||
+                   std::max(x.a.y, x.b.y) + apart < std::min(y.a.y, y.b.y);
+        }
         [[gnu::always_inline]] inline bool capsulesMeet(const Item &x, const Item &y, double apart)
         {
-            return !(std::min(x.a.x, x.b.x) - apart > std::max(y.a.x, y.b.x) ||
-                     std::max(x.a.x, x.b.x) + apart < std::min(y.a.x, y.b.x) ||
-                     std::min(x.a.y, x.b.y) - apart > std::max(y.a.y, y.b.y) ||
-                     std::max(x.a.y, x.b.y) + apart < std::min(y.a.y, y.b.y) ||
-                     segmentDistance2(x.a, x.b, y.a, y.b) > apart * apart);
+            return !(boxesApart(x, y, apart) || segmentDistance2(x.a, x.b, y.a, y.b) > apart * apart);
         }
 
         [[gnu::always_inline]] inline bool blockApart(const Item &x, const Box2 &b, double apart)
@@ -716,17 +719,24 @@ namespace junction::planners
             lives, [](const Item &, bool, const std::vector<Item> &, std::size_t, double) {},
             [&](const Item &x, const Item &y, std::size_t p, std::size_t q, double apart)
             {
-                if (!capsulesMeet(x, y, apart))
-                    return false; // so is retimeTrajectories' meet()
+                if (boxesApart(x, y, apart))
+                    return false; // so is retimeTrajectories' meet() (capsulesMeet)
+                const double d2 = segmentDistance2(x.a, x.b, y.a, y.b);
+                if (d2 > apart * apart)
+                    return false;
                 const double r = inner[p] + inner[q];
                 const long source = sourceOf(x), target = targetOf(y);
-                const int known = tables ? tables->known(ids[p][static_cast<std::size_t>(&x - lives.items[p].data())],
-                                                         ids[q][static_cast<std::size_t>(&y - lives.items[q].data())])
-                                         : -1;
-                if (known == 0)
-                    return false; // the memo's test: meet() is false
-                if (known < 0 && !(segmentDistance2(x.a, x.b, y.a, y.b) < r * r * (1.0 - 1e-6)))
-                    return target < 0; // y may be the first to meet x
+                if (!(d2 < r * r * (1.0 - 1e-6)))
+                {
+                    const int known = tables
+                                          ? tables->known(ids[p][static_cast<std::size_t>(&x - lives.items[p].data())],
+                                                          ids[q][static_cast<std::size_t>(&y - lives.items[q].data())])
+                                          : -1;
+                    if (known == 0)
+                        return false; // the memo's test: meet() is false
+                    if (known < 0)
+                        return target < 0; // y may be the first to meet x
+                }
                 // Drives of one step would be synchronized: left out, as the groups are.
                 if (source >= 0 && target >= 0 &&
                     drives[static_cast<std::size_t>(source)].step != drives[static_cast<std::size_t>(target)].step)

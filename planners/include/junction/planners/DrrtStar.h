@@ -312,7 +312,7 @@ namespace junction::planners
         double executedCost_ = 0.0;
         double freeFlow_ = 0.0;          // sum_i free-flow time, the baseline of delay
         double candidateTreeCost_ = 0.0; // tree cost of the last goal path offered
-        bool lastCandidateLost_ = false; // the last retimed candidate did not beat the incumbent
+        bool lastCandidateLost_ = true;  // the last retimed candidate (if any) did not beat the incumbent
         RetimingMemo retimingMemo_;      // sweep tests shared by the candidates of one solve
         bool bestIsSeedPlan_ = false;
         DrrtSeedOutcome seedOutcome_;

@@ -445,12 +445,14 @@ namespace junction::planners
         }
 
         /** The scan for the orders: for every two robots p != q whose boxes are not apart and every
-            item x of p, with `later` the first item of q after x in step index: overlapping(x, p <
-            q, q's items, later, apart), for the items of q that overlap x in step index; then
-            after(x, y, p, q, apart) on q's later items y in order until it returns true. Blocks of
-            items whose centres are apart from x by more than the two reaches are skipped: `after`
-            must return false for those. */
-        template <class Overlapping, class After> void scanItems(const Lives &l, Overlapping overlapping, After after)
+            item x of p, with `later` the first item of q after x in step index (never q's first
+            item, which starts at step index 0): overlapping(x, p < q, q's items, later, apart), for
+            the items of q that overlap x in step index; then after(x, y, p, q, apart) on q's later
+            items y in order until it returns true. `apart` is reach(p, q), at most the two robots'
+            reaches (their boxes are grown by those); blocks of items whose centres are apart from x
+            by more are skipped: `after` must return false for those. */
+        template <class Reach, class Overlapping, class After>
+        void scanItems(const Lives &l, Reach reach, Overlapping overlapping, After after)
         {
             const std::size_t n = l.items.size();
             for (std::size_t i = 0; i < n; ++i)
@@ -459,7 +461,7 @@ namespace junction::planners
                     const Box2 &bi = l.boxes[i], &bj = l.boxes[j];
                     if (bi.xhi < bj.xlo || bj.xhi < bi.xlo || bi.yhi < bj.ylo || bj.yhi < bi.ylo)
                         continue;
-                    const double apart = l.reach[i] + l.reach[j];
+                    const double apart = reach(i, j);
                     for (const auto &[p, q] : {std::pair{i, j}, std::pair{j, i}})
                     {
                         const std::vector<Item> &others = l.items[q];
@@ -607,7 +609,7 @@ namespace junction::planners
         auto meet = [&](const Item &x, const Item &y, double apart)
         { return capsulesMeet(x, y, apart) && memoTables.meets(x.sweep, y.sweep); };
         scanItems(
-            lives,
+            lives, [&](std::size_t i, std::size_t j) { return lives.reach[i] + lives.reach[j]; },
             [&](const Item &x, bool firstOfPair, const std::vector<Item> &others, std::size_t later, double apart)
             {
                 // Overlapping in step index: two drives of one step whose sweeps meet move
@@ -710,40 +712,54 @@ namespace junction::planners
         for (std::size_t i = 0; i < n; ++i)
             inner[i] = 0.5 * std::min(robots[i].length, robots[i].width);
         // The orders of retimeTrajectories that are sure without sampling a sweep: x and a later y
-        // whose sweeps the memo has seen meet, or whose centre segments come closer than the sum of
-        // the radii, so that their footprints overlap at some instants and the sweeps meet. When the first y that meets
-        // x is not sure, a later sure one is ordered after that y anyway, unless nothing was ordered: after y standing
-        // from time zero.
+        // whose centre segments come closer than the sum of the radii (so that their footprints
+        // overlap at some instants and the sweeps meet), or whose sweeps the memo has seen meet. The
+        // first y that meets x may be another, earlier one; then this y is ordered after that one,
+        // and so after x, anyway (y is never the first item of its robot, which starts at step index
+        // 0: nothing is ordered after one standing from time zero). Without the memo, pairs
+        // further apart than the radii need no test.
         std::vector<std::vector<Precedence>> into(drives.size());
-        scanItems(
-            lives, [](const Item &, bool, const std::vector<Item> &, std::size_t, double) {},
-            [&](const Item &x, const Item &y, std::size_t p, std::size_t q, double apart)
-            {
-                if (boxesApart(x, y, apart))
-                    return false; // so is retimeTrajectories' meet() (capsulesMeet)
-                const double d2 = segmentDistance2(x.a, x.b, y.a, y.b);
-                if (d2 > apart * apart)
-                    return false;
-                const double r = inner[p] + inner[q];
-                const long source = sourceOf(x), target = targetOf(y);
-                if (!(d2 < r * r * (1.0 - 1e-6)))
+        auto order = [&](const Item &x, const Item &y)
+        {
+            const long source = sourceOf(x), target = targetOf(y);
+            // Drives of one step would be synchronized: left out, as the groups are.
+            if (source >= 0 && target >= 0 &&
+                drives[static_cast<std::size_t>(source)].step != drives[static_cast<std::size_t>(target)].step)
+                into[static_cast<std::size_t>(target)].push_back(
+                    {static_cast<std::size_t>(source), x.drive >= 0, y.drive < 0});
+            return true;
+        };
+        auto sure = [&](double d2, std::size_t p, std::size_t q)
+        {
+            const double r = inner[p] + inner[q];
+            return d2 < r * r * (1.0 - 1e-6);
+        };
+        auto none = [](const Item &, bool, const std::vector<Item> &, std::size_t, double) {};
+        if (tables)
+            scanItems(
+                lives, [&](std::size_t i, std::size_t j) { return lives.reach[i] + lives.reach[j]; }, none,
+                [&](const Item &x, const Item &y, std::size_t p, std::size_t q, double apart)
                 {
-                    const int known = tables
-                                          ? tables->known(ids[p][static_cast<std::size_t>(&x - lives.items[p].data())],
-                                                          ids[q][static_cast<std::size_t>(&y - lives.items[q].data())])
-                                          : -1;
-                    if (known == 0)
-                        return false; // the memo's test: meet() is false
-                    if (known < 0)
-                        return target < 0; // y may be the first to meet x
-                }
-                // Drives of one step would be synchronized: left out, as the groups are.
-                if (source >= 0 && target >= 0 &&
-                    drives[static_cast<std::size_t>(source)].step != drives[static_cast<std::size_t>(target)].step)
-                    into[static_cast<std::size_t>(target)].push_back(
-                        {static_cast<std::size_t>(source), x.drive >= 0, y.drive < 0});
-                return true;
-            });
+                    if (boxesApart(x, y, apart))
+                        return false; // so is retimeTrajectories' meet() (capsulesMeet)
+                    const double d2 = segmentDistance2(x.a, x.b, y.a, y.b);
+                    if (d2 > apart * apart)
+                        return false;
+                    if (sure(d2, p, q) ||
+                        tables->known(ids[p][static_cast<std::size_t>(&x - lives.items[p].data())],
+                                      ids[q][static_cast<std::size_t>(&y - lives.items[q].data())]) == 1)
+                        return order(x, y);
+                    return false;
+                });
+        else
+            scanItems(
+                lives, [&](std::size_t i, std::size_t j) { return inner[i] + inner[j]; }, none,
+                [&](const Item &x, const Item &y, std::size_t p, std::size_t q, double apart)
+                {
+                    if (boxesApart(x, y, apart) || !sure(segmentDistance2(x.a, x.b, y.a, y.b), p, q))
+                        return false;
+                    return order(x, y);
+                });
         // The earliest events under these orders alone, each drive at its own duration: fewer orders
         // and no synchronized groups make no event later (an order into a drive's end delays that end).
         std::vector<double> start(drives.size()), end(drives.size()), arrival(n, 0.0);

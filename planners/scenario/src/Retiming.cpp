@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <deque>
@@ -78,6 +79,10 @@ namespace junction::planners
             /** A sample: its centre, and its corners once made. One allocation per sweep. */
             struct Sample
             {
+                explicit Sample(Vec2 c)
+                  : centre(c)
+                {
+                } // the corners are left unset until made
                 Vec2 centre;
                 bool made = false;
                 std::array<Vec2, 4> corners;
@@ -85,6 +90,23 @@ namespace junction::planners
             mutable std::vector<Sample> samples;
             std::array<Vec2, 4> hull; // a rectangle around every grown footprint, along the centre segment
             mutable std::optional<Heading> straight; // every sample's heading (turn 0 only), made once
+
+            /** The samples' centres, made once the hull test has passed (most tests end there). */
+            void makeSamples() const
+            {
+                if (!samples.empty())
+                    return;
+                const bool still = motion.from.x == motion.to.x && motion.from.y == motion.to.y &&
+                                   motion.from.theta == motion.to.theta;
+                const std::size_t count = still ? 1 : steps + 1;
+                samples.reserve(count);
+                for (std::size_t k = 0; k < count; ++k)
+                {
+                    const double t = static_cast<double>(k) / steps; // poseOnMotion's centre, without the heading
+                    samples.emplace_back(Vec2{motion.from.x + t * (motion.to.x - motion.from.x),
+                                              motion.from.y + t * (motion.to.y - motion.from.y)});
+                }
+            }
 
             Vec2 centre(std::size_t k) const
             {
@@ -126,16 +148,6 @@ namespace junction::planners
             out.steps = sampling.steps;
             out.grow = sampling.inflation;
             out.reach = sampling.grownReach;
-            const bool still =
-                motion.from.x == motion.to.x && motion.from.y == motion.to.y && motion.from.theta == motion.to.theta;
-            const std::size_t count = still ? 1 : sampling.steps + 1;
-            out.samples.resize(count);
-            for (std::size_t k = 0; k < count; ++k)
-            {
-                const double t = static_cast<double>(k) / out.steps; // poseOnMotion's centre, without the heading
-                out.samples[k].centre = {motion.from.x + t * (motion.to.x - motion.from.x),
-                                         motion.from.y + t * (motion.to.y - motion.from.y)};
-            }
 
             // The hull, in the frame of the centre segment (u along it, n across): a footprint at
             // heading phi + alpha reaches hl |sin alpha| + hw |cos alpha| across and hl |cos alpha| +
@@ -251,6 +263,8 @@ namespace junction::planners
         {
             if (!overlaps(a.hull, b.hull))
                 return false; // every footprint lies inside its hull
+            a.makeSamples();
+            b.makeSamples();
             const double reach = a.reach + b.reach;
             thread_local std::vector<std::uint32_t> nearA, nearB;
             const std::uint32_t firstK = nearSamples(a, b, reach, nearA);
@@ -357,6 +371,7 @@ namespace junction::planners
             for (std::size_t i = 0; i < n; ++i)
             {
                 l.reach[i] = halfDiagonal(robots[i].length, robots[i].width);
+                l.items[i].reserve(2 * steps.size() - 1); // at most a drive and a standing per step
                 Item standing;
                 standing.a = standing.b = {steps[0][i].x, steps[0][i].y};
                 standing.from = standing.to = steps[0][i];
@@ -498,6 +513,65 @@ namespace junction::planners
         {
             return y.drive >= 0 ? y.drive : y.before;
         }
+
+        /** Whether the sweeps of two ids meet, by (lower id << 32 | higher id): open addressing with
+            linear probing, the memo's most frequent lookup (a node per entry and a division per
+            lookup made std::unordered_map cost more than the sweep tests it saved on short paths). */
+        class PairMemo
+        {
+        public:
+            /** 1 or 0 as stored, -1 when absent. */
+            int find(std::uint64_t key) const
+            {
+                if (keys_.empty())
+                    return -1;
+                for (std::size_t i = slot(key);; i = (i + 1) & mask_)
+                {
+                    if (keys_[i] == key)
+                        return values_[i];
+                    if (keys_[i] == empty)
+                        return -1;
+                }
+            }
+
+            /** Stores a key that is absent. */
+            void insert(std::uint64_t key, bool value)
+            {
+                if (2 * (used_ + 1) > keys_.size())
+                    grow();
+                std::size_t i = slot(key);
+                while (keys_[i] != empty)
+                    i = (i + 1) & mask_;
+                keys_[i] = key;
+                values_[i] = value ? 1 : 0;
+                ++used_;
+            }
+
+        private:
+            static constexpr std::uint64_t empty = ~std::uint64_t(0); // ids are below 2^32 - 1
+            std::size_t slot(std::uint64_t key) const
+            {
+                return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift_);
+            }
+            void grow()
+            {
+                std::vector<std::uint64_t> keys = std::move(keys_);
+                std::vector<std::int8_t> values = std::move(values_);
+                const std::size_t size = keys.empty() ? 256 : 2 * keys.size();
+                keys_.assign(size, empty);
+                values_.assign(size, 0);
+                mask_ = size - 1;
+                shift_ = 64 - static_cast<unsigned>(std::countr_zero(size));
+                used_ = 0;
+                for (std::size_t i = 0; i < keys.size(); ++i)
+                    if (keys[i] != empty)
+                        insert(keys[i], values[i] != 0);
+            }
+            std::vector<std::uint64_t> keys_;
+            std::vector<std::int8_t> values_;
+            std::size_t used_ = 0, mask_ = 0;
+            unsigned shift_ = 64;
+        };
     } // namespace retiming_detail
 
     using namespace retiming_detail;
@@ -509,7 +583,7 @@ namespace junction::planners
         std::unordered_map<MotionKey, std::uint32_t, MotionKeyHash> ids; // item poses -> sweep
         std::vector<FootprintMotion> motions;                            // by id
         std::deque<std::optional<Sweep>> sweeps;                         // by id, made on first use
-        std::unordered_map<std::uint64_t, bool> meet;                    // (lower id, higher id) -> sweeps meet
+        PairMemo meet;                                                   // (lower id, higher id) -> sweeps meet
 
         std::uint32_t id(std::size_t robot, const Pose &from, const Pose &to)
         {
@@ -542,17 +616,18 @@ namespace junction::planners
         {
             if (a < 0 || b < 0)
                 return -1;
-            const auto found = meet.find((std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b)));
-            return found == meet.end() ? -1 : found->second ? 1 : 0;
+            return meet.find((std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b)));
         }
 
         bool meets(std::uint32_t a, std::uint32_t b)
         {
             const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
-            const auto found = meet.find(key);
-            if (found != meet.end())
-                return found->second;
-            return meet[key] = sweepsMeet(sweep(a), sweep(b));
+            const int found = meet.find(key);
+            if (found >= 0)
+                return found == 1;
+            const bool value = sweepsMeet(sweep(a), sweep(b));
+            meet.insert(key, value);
+            return value;
         }
     };
 

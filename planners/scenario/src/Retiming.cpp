@@ -270,9 +270,6 @@ namespace junction::planners
             const std::uint32_t firstK = nearSamples(a, b, reach, nearA);
             if (nearA.empty())
                 return false;
-            nearSamples(b, a, reach, nearB);
-            if (nearB.empty())
-                return false;
             auto within = [&](std::uint32_t k, std::uint32_t l, double &d2)
             {
                 const Vec2 p = a.centre(k), q = b.centre(l);
@@ -280,9 +277,12 @@ namespace junction::planners
                 d2 = dx * dx + dy * dy;
                 return d2 < reach * reach;
             };
+            // b's sample nearest to a's first, among those within the reaches: every one of them
+            // is near a's segment, so in nearB (the slack of nearSamples' limit is far above the
+            // rounding), and nearB is needed only when this pair does not overlap.
             double closest = INFINITY, d2;
-            std::uint32_t firstL = nearB.front();
-            for (const std::uint32_t l : nearB)
+            std::uint32_t firstL = 0;
+            for (std::uint32_t l = 0; l < b.samples.size(); ++l)
                 if (within(firstK, l, d2) && d2 < closest)
                 {
                     closest = d2;
@@ -291,6 +291,9 @@ namespace junction::planners
             const bool tried = closest < INFINITY;
             if (tried && overlaps(a.cornersAt(firstK), b.cornersAt(firstL)))
                 return true;
+            nearSamples(b, a, reach, nearB);
+            if (nearB.empty())
+                return false;
             if (separated(a, nearA, b, nearB))
                 return false;
             for (const std::uint32_t k : nearA)
@@ -360,7 +363,7 @@ namespace junction::planners
         // Each robot's items in blocks of consecutive ones, with the box of their centres: a block
         // whose box is apart from x by more than `apart` holds no item that capsulesMeet would not
         // refuse at its own box test (a block's extremes are some item's), so the scans skip it whole.
-        constexpr std::size_t block = 8;
+        constexpr std::size_t block = 4;
 
         Lives livesOf(const std::vector<RobotSpec> &robots, const CompositePoses &steps)
         {

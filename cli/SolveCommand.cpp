@@ -120,17 +120,19 @@ namespace junction::cli
             std::vector<const planners::LatticeRoadmap *> roadmaps;
             for (const auto &r : plan.roadmaps)
                 roadmaps.push_back(r.get());
-            std::ostringstream cost;
-            cost << std::fixed << std::setprecision(2) << plan.cost;
+            std::ostringstream length;
+            length << std::fixed << std::setprecision(2) << check.totalLength;
             const std::string lattices = planners::latticePicture(
                 scenario, roadmaps, scenario.name + ": reference paths and lattices at the best x");
             const std::string trajectories = planners::trajectoryPicture(
-                scenario, plan.trajectories, scenario.name + ": trajectories, sum of lengths " + cost.str());
+                scenario, plan.trajectories, scenario.name + ": trajectories, sum of lengths " + length.str());
             const std::string snapshots = planners::snapshotPicture(scenario, plan.trajectories, o.snapshots);
             const std::string page =
                 planners::viewerPage({{scenario.name + ": " + optimizer->name() + ", seed " + std::to_string(o.seed),
                                        solved.solution, planners::latticeEdges(roadmaps)}},
                                      "Junction: " + scenario.name);
+            if (problem.planner().settings().objective.timed())
+                summary["final_runs_tightened"] = plan.finalRunsTightened;
             summary["files"] = {"solution.json", "plan.html", "lattices.svg", "trajectories.svg", "snapshots.svg"};
             summary["validation"] = {
                 {"sum_length", check.totalLength},     {"makespan", check.makespan},
@@ -152,8 +154,12 @@ namespace junction::cli
                       << "optimizer    " << optimizer->name() << "\n"
                       << "seed         " << o.seed << "\n"
                       << "evaluations  " << result.evaluations << " / " << o.fes << stopped << "\n"
-                      << "cost         " << plan.cost << "  (lower bound at this x " << plan.lowerBound << ")\n"
-                      << "makespan     " << check.makespan << "  (flowtime " << check.flowtime << ", delay "
+                      << "cost         " << plan.cost << "  (lower bound at this x " << plan.lowerBound << ")\n";
+            if (plan.finalRunsTightened > 0)
+                std::cout << "             " << plan.finalRunsTightened
+                          << " robots' final runs driven at full speed; the best evaluation's cost was " << result.cost
+                          << "\n";
+            std::cout << "makespan     " << check.makespan << "  (flowtime " << check.flowtime << ", delay "
                       << check.delay << ", sum length " << check.totalLength << ")\n"
                       << "clearance    " << check.minClearance << "\n"
                       << "wall time    " << std::setprecision(3) << seconds << " s\n"

@@ -254,7 +254,7 @@ namespace junction::cli
             {
                 const RunRecord &r = *c.record;
                 c.problem->setRunSeed(r.problemSeed);
-                const problems::LatticePlan plan = c.problem->plan(r.bestX);
+                problems::LatticePlan plan = c.problem->plan(r.bestX);
                 const Evaluation e = c.problem->grade(plan);
                 const std::string what =
                     results + ": record " + r.problem + "/" + r.optimizer + "/" + std::to_string(r.run);
@@ -267,6 +267,7 @@ namespace junction::cli
                     std::cerr << note.str();
                     continue;
                 }
+                c.problem->planner().tightenFinalRuns(plan); // as `junction solve` hands it out
                 std::string label = r.optimizer + ", run " + std::to_string(r.run);
                 if (keys.size() > 1)
                     label += " (" + r.problem + ")";

@@ -2,6 +2,7 @@
 
 #include "junction/framework/Format.h"
 #include "junction/planners/CentralizedProblem.h"
+#include "junction/planners/scenario/FinalRuns.h"
 #include "junction/planners/scenario/PlanningError.h"
 
 #include <algorithm>
@@ -292,6 +293,8 @@ namespace junction::planners
                              "0.:10.:100000.");
         declareParam<double>("max_step", this, &PrioritizedPlanner::setMaxStep, &PrioritizedPlanner::getMaxStep,
                              "0.001:0.01:1.");
+        declareParam<std::string>("final_runs", this, &PrioritizedPlanner::setFinalRuns,
+                                  &PrioritizedPlanner::getFinalRuns, "as_planned,full_speed");
     }
 
     PrioritizedPlanner::~PrioritizedPlanner() = default;
@@ -309,6 +312,13 @@ namespace junction::planners
     std::string PrioritizedPlanner::getOrderName() const
     {
         return order_ == Order::Scenario ? "scenario" : "longest";
+    }
+
+    void PrioritizedPlanner::setFinalRuns(const std::string &name)
+    {
+        if (name != "as_planned" && name != "full_speed")
+            throw PlanningError("PP: final_runs must be 'as_planned' or 'full_speed', not '" + name + "'");
+        fullSpeedFinalRuns_ = name == "full_speed";
     }
 
     void PrioritizedPlanner::setTimeStep(double step)
@@ -340,6 +350,7 @@ namespace junction::planners
         failure_.clear();
         planned_ = 0;
         failedRobot_ = -1;
+        finalRunsTightened_ = 0;
     }
 
     std::vector<std::size_t> PrioritizedPlanner::priorityOrder() const
@@ -641,6 +652,14 @@ namespace junction::planners
     {
         if (const ob::PlannerStatus status = solveTrajectories(ptc); status != ob::PlannerStatus::EXACT_SOLUTION)
             return status;
+        finalRunsTightened_ = 0;
+        if (fullSpeedFinalRuns_)
+        {
+            ValidationReport report = validateTrajectories(scenario_, trajectories_);
+            if (report.valid)
+                finalRunsTightened_ =
+                    tightenFinalRuns(scenario_, Objective{ObjectiveKind::Flowtime}, 0.0, trajectories_, report);
+        }
 
         // The composite path: every robot's pose at every waypoint time of any robot. Within two
         // consecutive times every robot moves linearly, so the composite steps are the same motion.
@@ -658,6 +677,8 @@ namespace junction::planners
     {
         ob::Planner::getPlannerData(data);
         data.properties["planned robots INTEGER"] = std::to_string(planned_);
+        if (fullSpeedFinalRuns_)
+            data.properties["final runs tightened INTEGER"] = std::to_string(finalRunsTightened_);
         data.properties["failed robot INTEGER"] = std::to_string(failedRobot_);
     }
 } // namespace junction::planners

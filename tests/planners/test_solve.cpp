@@ -53,6 +53,40 @@ TEST_CASE("solve: the best feasible evaluation becomes a validated solution, rep
     CHECK(planners::solutionToJson(b.solution)["robots"] == planners::solutionToJson(a.solution)["robots"]);
 }
 
+TEST_CASE("solve: under a time objective the final plan's final runs go at full speed, the search's plan "
+          "otherwise",
+          "[solve]")
+{
+    // paper-5 under delay, seeded by PP: the kept plans are PP's, rounded up to its 0.25 time step.
+    ParamSet params = LatticeRoadmapProblem::parameters();
+    params.set("scenario", "paper-5");
+    params.set("objective", "delay");
+    LatticeRoadmapProblem problem(planners::resolveScenario("paper-5", planners::referencePlanner()), params);
+    const test::UniformPoints optimizer(ParamSet("uniform"));
+    SolveSettings settings;
+    settings.budget = 6;
+    settings.seed = 3;
+    const SolveResult solved = solve(problem, optimizer, settings);
+    REQUIRE(solved.feasible);
+    CHECK(solved.check.valid);
+    const LatticePlan searched = problem.plan(solved.optimization.x); // the evaluation's own plan
+    CHECK(searched.cost == solved.optimization.cost);
+    REQUIRE(solved.plan.finalRunsTightened > 0);
+    CHECK(solved.plan.cost < solved.optimization.cost);
+    CHECK(solved.solution.cost == solved.plan.cost);
+    CHECK(solved.plan.cost == Approx(solved.plan.validation.flowtime - solved.plan.freeFlow));
+    CHECK(solved.check.totalLength == Approx(searched.validation.totalLength)); // the same paths
+    CHECK(solved.check.makespan <= searched.validation.makespan);
+    CHECK(solved.metrics.at("flowtime") == searched.validation.flowtime); // metrics stay the evaluation's
+
+    // The paper's objective: the plan handed out is the search's.
+    LatticeRoadmapProblem length = paperProblem("paper-5");
+    const SolveResult paper = solve(length, optimizer, settings);
+    REQUIRE(paper.feasible);
+    CHECK(paper.plan.finalRunsTightened == 0);
+    CHECK(paper.plan.cost == paper.optimization.cost);
+}
+
 TEST_CASE("solve: a stop request ends the search as a spent budget", "[solve]")
 {
     LatticeRoadmapProblem problem = paperProblem("paper-1");

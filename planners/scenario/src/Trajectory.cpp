@@ -117,4 +117,21 @@ namespace junction::planners
             waits += samePose(w[k].pose, w[k - 1].pose) ? 1 : 0;
         return waits;
     }
+
+    RobotTrajectory finalRunAtFullSpeed(const RobotTrajectory &trajectory)
+    {
+        RobotTrajectory out = trajectory;
+        auto &w = out.waypoints;
+        std::size_t from = 0; // the waypoint the last run starts at
+        for (std::size_t k = 1; k < w.size(); ++k)
+            if (samePose(w[k].pose, w[k - 1].pose))
+                from = k;
+        for (std::size_t k = from + 1; k < w.size(); ++k)
+        {
+            const double d = std::hypot(w[k].pose.x - w[k - 1].pose.x, w[k].pose.y - w[k - 1].pose.y);
+            const double old = trajectory.waypoints[k].t - trajectory.waypoints[k - 1].t;
+            w[k].t = w[k - 1].t + (d > 0.0 ? std::min(old, d / out.maxSpeed) : old);
+        }
+        return out;
+    }
 } // namespace junction::planners

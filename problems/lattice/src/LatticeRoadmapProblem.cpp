@@ -3,6 +3,7 @@
 #include "junction/framework/Rng.h"
 #include "junction/framework/Spec.h"
 #include "junction/planners/ReferencePlanner.h"
+#include "junction/planners/scenario/FinalRuns.h"
 #include "junction/planners/scenario/PlanningError.h"
 #include "junction/planners/scenario/Retiming.h"
 
@@ -149,6 +150,21 @@ namespace junction::problems
             for (const RobotTrajectory &t : out.trajectories)
                 out.cost += t.pathLength();
         return finish();
+    }
+
+    std::size_t LatticePipeline::tightenFinalRuns(LatticePlan &plan) const
+    {
+        if (!settings_.objective.timed() || !plan.solved)
+            return 0;
+        const std::size_t sped = planners::tightenFinalRuns(problem_->scenario(), settings_.objective, plan.freeFlow,
+                                                            plan.trajectories, plan.validation);
+        if (sped > 0)
+        {
+            plan.steps = compositePoses(plan.trajectories);
+            plan.cost = settings_.objective.value(plan.validation, plan.freeFlow);
+        }
+        plan.finalRunsTightened += sped;
+        return sped;
     }
 
     ParamSet LatticeRoadmapProblem::parameters()

@@ -108,6 +108,7 @@ namespace junction::problems
             return out;
 
         out.plan = keeping.takeBest();
+        problem.planner().tightenFinalRuns(out.plan); // time objectives only; metrics stay the evaluation's
         out.solution = solutionOf(problem, out.plan, out.optimization.x, out.metrics, settings.extra);
         out.solution.extra["evaluations"] = out.optimization.evaluations;
         if (out.stoppedByTimeLimit)

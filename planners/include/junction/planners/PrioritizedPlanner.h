@@ -73,6 +73,16 @@ namespace junction::planners
             return maxStep_;
         }
 
+        /** "as_planned" (default) or "full_speed": after solve(), the robots' final runs at full
+            speed where the validator accepts them and the flowtime gains (tightenFinalRuns,
+            FinalRuns.h), which gives back what rounding to the time step cost. solveTrajectories()
+            (dRRT*'s seed) never does it. */
+        void setFinalRuns(const std::string &name);
+        std::string getFinalRuns() const
+        {
+            return fullSpeedFinalRuns_ ? "full_speed" : "as_planned";
+        }
+
         /** After solve: robot indices in planning order. */
         const std::vector<std::size_t> &priorities() const
         {
@@ -109,6 +119,8 @@ namespace junction::planners
         double timeStep_ = 0.25;
         double horizon_ = 60.0;
         double maxStep_ = defaultMaxStep;
+        bool fullSpeedFinalRuns_ = false;
+        std::size_t finalRunsTightened_ = 0;
 
         std::vector<std::size_t> priorities_;
         std::vector<RobotTrajectory> trajectories_;

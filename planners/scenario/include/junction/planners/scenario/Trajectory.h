@@ -61,4 +61,10 @@ namespace junction::planners
 
     /** Composite steps in which robot i stood still before its last move. */
     std::size_t waitCount(const RobotTrajectory &trajectory);
+
+    /** The same path and waits with the moves after the last wait (all of them when it never waits)
+        driven at the robot's maximum speed; a move already faster than that, or one that only turns,
+        keeps its duration. The robot is then ahead of its old timing on that run, so the caller
+        validates the plan again (tightenFinalRuns, FinalRuns.h). */
+    RobotTrajectory finalRunAtFullSpeed(const RobotTrajectory &trajectory);
 } // namespace junction::planners

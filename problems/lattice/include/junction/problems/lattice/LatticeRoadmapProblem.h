@@ -57,8 +57,9 @@ namespace junction::problems
         unsigned int firstSolutionIteration = 0; // 0: no solution
         std::size_t treeSize = 0;
         double lowerBound = 0.0;
-        planners::DrrtSeedOutcome seed; // seed=pp: what prioritized planning gave
-        bool seedPlanWon = false;       // the trajectories are the seed planner's own plan
+        planners::DrrtSeedOutcome seed;     // seed=pp: what prioritized planning gave
+        bool seedPlanWon = false;           // the trajectories are the seed planner's own plan
+        std::size_t finalRunsTightened = 0; // robots sped up by tightenFinalRuns (a run's final plan)
         planners::CompositeConflicts::Stats conflicts;
         double seconds = 0.0; // wall time of plan(), lattices included
         double latticeSeconds = 0.0;
@@ -99,6 +100,12 @@ namespace junction::problems
         }
         /** x = (b_1, h_1, ..., b_N, h_N); seed feeds dRRT*'s random stream. Thread-safe. */
         LatticePlan plan(std::span<const double> x, std::uint64_t seed) const;
+        /** Time objectives, on a run's final plan only (not in every evaluation, so that the
+            optimizer's search is unchanged): the final runs of its robots at full speed where the
+            validator accepts them and the objective gains (FinalRuns.h; prioritized planning rounds
+            every edge up to its time step, so its kept plans drive below their speed). Updates
+            trajectories, steps, validation and cost; returns how many robots were sped up. */
+        std::size_t tightenFinalRuns(LatticePlan &plan) const;
 
     private:
         LatticePipelineSettings settings_;

@@ -823,10 +823,11 @@ namespace junction::planners
         if (!(objective_.value(bound, freeFlow_) < executedCost_ - costTolerance))
             return;
         // A tighter bound, from the orders of the retiming that need no sweeps: it skips most
-        // candidates that lose to a kept PP plan (the seed's own path first). Tried first and after
-        // a candidate that lost, as it only costs when the candidates win. The margin is far above
-        // its rounding.
-        if (lastCandidateLost_ && std::isfinite(executedCost_))
+        // candidates that lose to a kept PP plan (the seed's own path first). Tried only against
+        // PP's plan (a retimed incumbent is too close to the next candidates for the bound to part
+        // them: on paper-5 unseeded it parted none of 63) and after a candidate that lost, as it
+        // only costs when the candidates win. The margin is far above its rounding.
+        if (lastCandidateLost_ && bestIsSeedPlan_ && std::isfinite(executedCost_))
         {
             ValidationReport lower;
             lower.totalLength = bound.totalLength;

@@ -365,7 +365,8 @@ namespace junction::planners
         r.add<LatticePlannerFactory<LatticeDrrtStar>>(
             "dRRT*", "[junction] dRRT* on the tensor product of default lattice roadmaps (base, height)");
         r.add<LatticePlannerFactory<PrioritizedPlanner>>(
-            "PP", "[junction] prioritized planning on default lattices with waiting (order=scenario|longest)");
+            "PP", "[junction] prioritized planning on default lattices with waiting (order=scenario|longest, "
+                  "final_runs=as_planned|full_speed)");
         r.add<LatticePlannerFactory<PrioritizedPlanner>>("prioritized", "[junction] the same as PP");
     }
 

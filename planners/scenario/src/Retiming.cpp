@@ -588,6 +588,17 @@ namespace junction::planners
         std::deque<std::optional<Sweep>> sweeps;                         // by id, made on first use
         PairMemo meet;                                                   // (lower id, higher id) -> sweeps meet
 
+        /** Whether these tables hold the tests of these robots' footprints at this maxStep. */
+        bool fits(const std::vector<RobotSpec> &specs, double step) const
+        {
+            if (step != maxStep || specs.size() != robots.size())
+                return false;
+            for (std::size_t i = 0; i < specs.size(); ++i)
+                if (robots[i] != std::pair{specs[i].length, specs[i].width})
+                    return false;
+            return true;
+        }
+
         std::uint32_t id(std::size_t robot, const Pose &from, const Pose &to)
         {
             const MotionKey key{robot, {from.x, from.y, from.theta, to.x, to.y, to.theta}};
@@ -653,16 +664,12 @@ namespace junction::planners
             throw PlanningError("retiming: max_step must be positive");
         RetimingMemo local;
         RetimingMemo &m = memo ? *memo : local;
+        if (!m.tables_ || !m.tables_->fits(robots, maxStep))
         {
-            std::vector<std::pair<double, double>> sizes;
+            m.tables_ = std::make_unique<RetimingMemo::Tables>();
             for (const RobotSpec &r : robots)
-                sizes.emplace_back(r.length, r.width);
-            if (!m.tables_ || m.tables_->maxStep != maxStep || m.tables_->robots != sizes)
-            {
-                m.tables_ = std::make_unique<RetimingMemo::Tables>();
-                m.tables_->robots = std::move(sizes);
-                m.tables_->maxStep = maxStep;
-            }
+                m.tables_->robots.emplace_back(r.length, r.width);
+            m.tables_->maxStep = maxStep;
         }
         RetimingMemo::Tables &memoTables = *m.tables_;
         const std::size_t n = robots.size();
@@ -772,14 +779,8 @@ namespace junction::planners
         const std::size_t n = robots.size();
         (void)startTrajectories(robots, steps, "retiming"); // its checks of the sizes
         const RetimingMemo::Tables *tables = memo ? memo->tables_.get() : nullptr;
-        if (tables)
-        {
-            std::vector<std::pair<double, double>> sizes;
-            for (const RobotSpec &r : robots)
-                sizes.emplace_back(r.length, r.width);
-            if (tables->maxStep != maxStep || tables->robots != sizes)
-                tables = nullptr; // another memo's tests
-        }
+        if (tables && !tables->fits(robots, maxStep))
+            tables = nullptr; // another memo's tests
         const Lives lives = livesOf(robots, steps);
         std::vector<std::vector<long>> ids(n); // of each item in the memo, or -1
         for (std::size_t i = 0; i < n && tables; ++i)

@@ -518,21 +518,37 @@ namespace junction::planners
             return std::max(h, goalFreeStep - k);
         };
 
-        // Time-expanded A* over (vertex, step), minimizing the arrival step.
+        // Time-expanded A* over (vertex, step), minimizing the arrival step. The motion into a node
+        // is checked when the node is popped, not when it is pushed (lazy): most pushed nodes are
+        // never popped. The plan is the one eager checks give: a node that fails its check is
+        // dropped unclosed, and the others keep their relative order in the queue (f, -k, then
+        // push order), so the same nodes are popped and closed in the same order.
         struct Node
         {
             std::size_t v;
             long k;
             long parent;
+            long edge; // flat out-edge index of the motion into v, or -1 for a wait
         };
         std::vector<Node> nodes;
         using Entry = std::tuple<long, long, std::size_t>; // f, -k (deeper first), node
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
         std::vector<std::uint8_t> closed(nv * static_cast<std::size_t>(lastStep + 1), 0);
-        auto push = [&](std::size_t v, long k, long parent)
+        auto push = [&](std::size_t v, long k, long parent, long edge)
         {
-            nodes.push_back({v, k, parent});
+            nodes.push_back({v, k, parent, edge});
             open.emplace(k + heuristic(v, k), -k, nodes.size() - 1);
+        };
+        // The checks the motion into `node` needs (eager A* made them before the push).
+        auto reachable = [&](const Node &node)
+        {
+            if (node.parent < 0)
+                return true;
+            const Node &from = nodes[static_cast<std::size_t>(node.parent)];
+            const Pose here = g[from.v].pose;
+            const FootprintMotion m{here, g[node.v].pose, robot.length, robot.width};
+            std::int8_t &cached = node.edge < 0 ? waitStatic[from.v] : edgeStatic[static_cast<std::size_t>(node.edge)];
+            return staticFree(m, cached) && dynamicFree(m, from.k, node.k);
         };
         const Pose startPose = g[start].pose;
         if (!staticFree({startPose, startPose, robot.length, robot.width}, waitStatic[start]))
@@ -540,7 +556,7 @@ namespace junction::planners
             failure_ = who + ": its start overlaps the start of a robot planned after it";
             return false;
         }
-        push(start, 0, -1);
+        push(start, 0, -1, -1);
         long found = -1;
         std::size_t expansions = 0;
         while (!open.empty())
@@ -555,7 +571,7 @@ namespace junction::planners
             const Node node = nodes[n];
             std::uint8_t &seen =
                 closed[node.v * static_cast<std::size_t>(lastStep + 1) + static_cast<std::size_t>(node.k)];
-            if (seen)
+            if (seen || !reachable(node))
                 continue;
             seen = 1;
             if (node.v == goal && node.k >= goalFreeStep)
@@ -563,19 +579,15 @@ namespace junction::planners
                 found = static_cast<long>(n);
                 break;
             }
-            const Pose here = g[node.v].pose;
-            const FootprintMotion wait{here, here, robot.length, robot.width};
-            if (node.k + 1 <= lastStep && staticFree(wait, waitStatic[node.v]) && dynamicFree(wait, node.k, node.k + 1))
-                push(node.v, node.k + 1, static_cast<long>(n));
+            if (node.k + 1 <= lastStep)
+                push(node.v, node.k + 1, static_cast<long>(n), -1);
             for (std::size_t e = firstOut[node.v]; e < firstOut[node.v + 1]; ++e)
             {
                 const long k1 = node.k + steps[e];
                 if (k1 > lastStep ||
                     closed[target[e] * static_cast<std::size_t>(lastStep + 1) + static_cast<std::size_t>(k1)])
                     continue;
-                const FootprintMotion move{here, g[target[e]].pose, robot.length, robot.width};
-                if (staticFree(move, edgeStatic[e]) && dynamicFree(move, node.k, k1))
-                    push(target[e], k1, static_cast<long>(n));
+                push(target[e], k1, static_cast<long>(n), static_cast<long>(e));
             }
         }
         if (found < 0)

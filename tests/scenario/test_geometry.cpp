@@ -161,6 +161,42 @@ TEST_CASE("geometry: box-box SAT matches the oracles on random pairs", "[geometr
     CHECK(sampledMisses < pairs / 50);
 }
 
+TEST_CASE("geometry: boxOverlapVerdict agrees with the SAT of the corners where it decides", "[geometry]")
+{
+    // Random pairs at the map's scale (centres up to 200 m out), and pairs placed within 1e-7 m
+    // of touching along an axis, where the margin must hand the decision back.
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> offset(-200.0, 200.0), tiny(-1e-7, 1e-7);
+    constexpr double margin = 1e-9;
+    int decided[3] = {0, 0, 0}; // separated, overlapping, undecided
+    for (int k = 0; k < 20000; ++k)
+    {
+        OrientedBox a = randomBox(rng), b = randomBox(rng);
+        const double ox = offset(rng), oy = offset(rng);
+        a.pose.x += ox, a.pose.y += oy, b.pose.x += ox, b.pose.y += oy;
+        if (k % 2 == 1) // B side by side with A along A's length axis, almost touching
+        {
+            b.pose.theta = a.pose.theta;
+            const double d = 0.5 * (a.length + b.length) + tiny(rng);
+            b.pose.x = a.pose.x + d * std::cos(a.pose.theta);
+            b.pose.y = a.pose.y + d * std::sin(a.pose.theta);
+        }
+        const Heading ha = heading(a.pose.theta), hb = heading(b.pose.theta);
+        const int verdict = boxOverlapVerdict({a.pose.x, a.pose.y}, ha, 0.5 * a.length, 0.5 * a.width,
+                                              {b.pose.x, b.pose.y}, hb, 0.5 * b.length, 0.5 * b.width, margin);
+        const bool sat = overlaps(corners(a, ha), corners(b, hb));
+        if (verdict > 0)
+            REQUIRE_FALSE(sat);
+        if (verdict < 0)
+            REQUIRE(sat);
+        ++decided[verdict > 0 ? 0 : verdict < 0 ? 1 : 2];
+    }
+    CHECK(decided[0] > 5000); // it decides most pairs either way
+    CHECK(decided[1] > 1000);
+    CHECK(decided[2] > 100); // and hands back the near-touching ones
+    CHECK(decided[2] < 10000);
+}
+
 TEST_CASE("geometry: box-polygon SAT matches the oracles on random pairs", "[geometry]")
 {
     std::mt19937_64 rng(2);

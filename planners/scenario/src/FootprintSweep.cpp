@@ -69,50 +69,78 @@ namespace junction::planners
             return std::hypot(x, y) >= r;
         }
 
-        /** The corners of grownBox(m, t, grow), with what does not change over the samples kept:
-            the heading's cosine and sine when the motion does not turn (its heading at every t is
+        /** grownBox(m, t, grow) at one sample: its centre and heading, and its corners only when
+            asked (the verdict of boxOverlapVerdict needs none). What does not change over the
+            samples is kept: the heading when the motion does not turn (its heading at every t is
             the one at t = 0: normalizeAngle(from.theta + t * 0)), the corners too when it is a
-            wait. The same corners as corners(grownBox(m, t, grow)). */
+            wait. The same centre, heading and corners as corners(grownBox(m, t, grow)). */
         class SampledFootprint
         {
         public:
             SampledFootprint(const FootprintMotion &m, double grow)
               : m_(m)
+              , halfLength_(0.5 * (m.length + 2.0 * grow))
+              , halfWidth_(0.5 * (m.width + 2.0 * grow))
               , grow_(grow)
               , turns_(angleDifference(m.from.theta, m.to.theta) != 0.0)
               , waits_(!turns_ && m.from.x == m.to.x && m.from.y == m.to.y)
             {
             }
 
-            const BoxCorners &at(double t)
+            /** Moves to fraction t with centre (x, y): the formula of poseOnMotion. */
+            void sample(double t, double x, double y)
             {
                 if (waits_ && ready_)
-                    return corners_;
-                if (turns_)
-                    corners_ = corners(grownBox(m_, t, grow_));
-                else if (!ready_)
-                {
-                    const OrientedBox box = grownBox(m_, t, grow_);
-                    heading_ = heading(box.pose.theta);
-                    corners_ = corners(box, heading_);
-                }
-                else // the centre of grownBox alone: corners with a heading given do not read theta
-                    corners_ =
-                        corners({{m_.from.x + t * (m_.to.x - m_.from.x), m_.from.y + t * (m_.to.y - m_.from.y), 0.0},
-                                 m_.length + 2.0 * grow_,
-                                 m_.width + 2.0 * grow_},
-                                heading_);
+                    return;
+                t_ = t;
+                centre_ = {x, y};
+                if (turns_ || !ready_)
+                    heading_ = planners::heading(poseOnMotion(m_.from, m_.to, t).theta);
                 ready_ = true;
+                cornersAt_ = -1.0;
+            }
+            Vec2 centre() const
+            {
+                return centre_;
+            }
+            Heading heading() const
+            {
+                return heading_;
+            }
+            double halfLength() const
+            {
+                return halfLength_;
+            }
+            double halfWidth() const
+            {
+                return halfWidth_;
+            }
+            const BoxCorners &corners()
+            {
+                if (cornersAt_ != t_)
+                {
+                    // corners with a heading given do not read theta
+                    corners_ = planners::corners({{centre_.x, centre_.y, 0.0}, m_.length + 2.0 * grow_,
+                                                  m_.width + 2.0 * grow_},
+                                                 heading_);
+                    cornersAt_ = t_;
+                }
                 return corners_;
             }
 
         private:
             const FootprintMotion &m_;
-            double grow_;
+            double halfLength_, halfWidth_, grow_;
             bool turns_, waits_, ready_ = false;
+            double t_ = 0.0, cornersAt_ = -1.0;
+            Vec2 centre_{};
             Heading heading_{};
             BoxCorners corners_{};
         };
+
+        /** Far above the rounding of the separating-axis sums at the map's scale (a few 1e-13 m)
+            and far below any clearance that matters. */
+        constexpr double verdictMargin = 1e-9;
     } // namespace
 
     unsigned sampleSteps(const std::vector<FootprintMotion> &motions, double maxStep)
@@ -194,7 +222,12 @@ namespace junction::planners
             const double bx = b.from.x + t * (b.to.x - b.from.x), by = b.from.y + t * (b.to.y - b.from.y);
             if (hypotAtLeast(ax - bx, ay - by, reach))
                 continue; // bounding circles apart
-            if (overlaps(boxA.at(t), boxB.at(t)))
+            boxA.sample(t, ax, ay);
+            boxB.sample(t, bx, by);
+            const int verdict =
+                boxOverlapVerdict(boxA.centre(), boxA.heading(), boxA.halfLength(), boxA.halfWidth(), boxB.centre(),
+                                  boxB.heading(), boxB.halfLength(), boxB.halfWidth(), verdictMargin);
+            if (verdict < 0 || (verdict == 0 && overlaps(boxA.corners(), boxB.corners())))
                 return true;
         }
         return false;

@@ -50,6 +50,15 @@ namespace junction::planners
     bool overlaps(const BoxCorners &box, const Polygon &convex);
     bool overlaps(const BoxCorners &a, const BoxCorners &b);
 
+    /** The separating-axis test of two boxes from their centres, headings and half extents: +1
+        when an axis separates them by more than `margin`, -1 when they overlap by more than
+        `margin` on every axis, 0 in between. A nonzero verdict is what overlaps() of their
+        corners decides (its axes are these up to rounding, far below a margin of 1e-9 m at the
+        map's scale); 0 leaves the decision to overlaps(). A quarter of its arithmetic: the
+        robot-robot checks of prioritized planning and dRRT* make millions. */
+    int boxOverlapVerdict(Vec2 centreA, Heading a, double halfLengthA, double halfWidthA, Vec2 centreB, Heading b,
+                          double halfLengthB, double halfWidthB, double margin);
+
     /** Euclidean distance between the two shapes; 0 when they overlap. */
     double distance(const OrientedBox &a, const OrientedBox &b);
     double distance(const OrientedBox &box, const Polygon &convex);

@@ -93,3 +93,38 @@ TEST_CASE("footprint sweep: the squared broad phase agrees with the closest appr
             CHECK(centresStayApart(a, b, r) == (d >= r));
     }
 }
+
+TEST_CASE("footprint sweep: motionsMayCollide decides as the corners' SAT over SweepSamples", "[sweep]")
+{
+    // Its verdicts from centres and headings, the headings of turning motions by rotation, must
+    // give the decisions of the plain sampling: every sample's grown boxes, overlaps() of them,
+    // once the bounding circles of the footprints themselves can meet (else they never collide).
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> pos(-2.0, 2.0), turn(-3.1, 3.1), far(-150.0, 150.0), step(0.01, 0.3);
+    auto motion = [&](double ox, double oy, int kind)
+    {
+        const Pose from{ox + pos(gen), oy + pos(gen), turn(gen)};
+        const Pose to = kind == 3   ? from
+                        : kind == 2 ? Pose{from.x, from.y, turn(gen)}
+                                    : Pose{from.x + pos(gen), from.y + pos(gen), kind == 1 ? from.theta : turn(gen)};
+        return FootprintMotion{from, to, 1.0 + 0.1 * (kind + 1), 0.5 + 0.1 * kind};
+    };
+    int collide = 0;
+    const int trials = 4000;
+    for (int trial = 0; trial < trials; ++trial)
+    {
+        const double ox = far(gen), oy = far(gen);
+        const FootprintMotion a = motion(ox, oy, trial % 4), b = motion(ox, oy, (trial / 4) % 4);
+        const double maxStep = step(gen);
+        const std::vector<FootprintMotion> both{a, b};
+        const SweepSamples samples(both, maxStep);
+        const bool circlesMeet =
+            closestCentreApproach(a, b) < halfDiagonal(a.length, a.width) + halfDiagonal(b.length, b.width);
+        const bool oracle = circlesMeet && samples.firstRejected([](unsigned, const std::vector<OrientedBox> &boxes)
+                                                  { return !overlaps(boxes[0], boxes[1]); }) <= samples.steps();
+        REQUIRE(motionsMayCollide(a, b, maxStep) == oracle);
+        collide += oracle;
+    }
+    CHECK(collide > trials / 5); // both answers are exercised
+    CHECK(collide < trials * 4 / 5);
+}

@@ -69,35 +69,51 @@ namespace junction::planners
             return std::hypot(x, y) >= r;
         }
 
-        /** grownBox(m, t, grow) at one sample: its centre and heading, and its corners only when
-            asked (the verdict of boxOverlapVerdict needs none). What does not change over the
-            samples is kept: the heading when the motion does not turn (its heading at every t is
-            the one at t = 0: normalizeAngle(from.theta + t * 0)), the corners too when it is a
-            wait. The same centre, heading and corners as corners(grownBox(m, t, grow)). */
+        /** grownBox(m, t, grow) at the samples k = 0..steps (t = k / steps), visited in increasing
+            k: its centre and heading, and its corners only when asked (the verdict of
+            boxOverlapVerdict needs none). The heading of a turning motion is the one of the
+            sample before rotated by the turn per step (one sincos per motion instead of one per
+            sample); a chain of at most maxRotations rotations is within about 1e-13 of the
+            exact heading, far inside the verdict's margin, and corners() takes the exact one. A
+            straight motion keeps its heading (at every t the one at t = 0: normalizeAngle(
+            from.theta + t * 0)), a wait its corners too. The corners are those of
+            corners(grownBox(m, t, grow)). */
         class SampledFootprint
         {
         public:
-            SampledFootprint(const FootprintMotion &m, double grow)
+            SampledFootprint(const FootprintMotion &m, double grow, unsigned steps)
               : m_(m)
               , halfLength_(0.5 * (m.length + 2.0 * grow))
               , halfWidth_(0.5 * (m.width + 2.0 * grow))
               , grow_(grow)
               , turns_(angleDifference(m.from.theta, m.to.theta) != 0.0)
               , waits_(!turns_ && m.from.x == m.to.x && m.from.y == m.to.y)
+              , steps_(steps)
             {
+                if (turns_)
+                    rotation_ = planners::heading(angleDifference(m.from.theta, m.to.theta) / steps);
             }
 
-            /** Moves to fraction t with centre (x, y): the formula of poseOnMotion. */
-            void sample(double t, double x, double y)
+            /** Moves to sample k, with centre (x, y) (the formula of poseOnMotion). */
+            void sample(unsigned k, double x, double y)
             {
                 if (waits_ && ready_)
                     return;
-                t_ = t;
                 centre_ = {x, y};
-                if (turns_ || !ready_)
-                    heading_ = planners::heading(poseOnMotion(m_.from, m_.to, t).theta);
+                k_ = k;
+                if (!ready_ || (turns_ && rotations_ + (k - at_) > maxRotations))
+                {
+                    at_ = k;
+                    exactHeading();
+                }
+                else if (turns_)
+                {
+                    exact_ = false;
+                    for (; at_ < k; ++at_, ++rotations_)
+                        heading_ = {heading_.c * rotation_.c - heading_.s * rotation_.s,
+                                    heading_.s * rotation_.c + heading_.c * rotation_.s};
+                }
                 ready_ = true;
-                cornersAt_ = -1.0;
             }
             Vec2 centre() const
             {
@@ -117,26 +133,53 @@ namespace junction::planners
             }
             const BoxCorners &corners()
             {
-                if (cornersAt_ != t_)
+                if (cornersAt_ != static_cast<long>(k_))
                 {
+                    if (!exact_)
+                        exactHeading();
                     // corners with a heading given do not read theta
                     corners_ = planners::corners({{centre_.x, centre_.y, 0.0}, m_.length + 2.0 * grow_,
                                                   m_.width + 2.0 * grow_},
                                                  heading_);
-                    cornersAt_ = t_;
+                    cornersAt_ = static_cast<long>(k_);
                 }
                 return corners_;
             }
 
         private:
+            static constexpr unsigned maxRotations = 64;
+
+            void exactHeading()
+            {
+                heading_ = planners::heading(poseOnMotion(m_.from, m_.to, static_cast<double>(at_) / steps_).theta);
+                exact_ = true;
+                rotations_ = 0;
+            }
+
             const FootprintMotion &m_;
             double halfLength_, halfWidth_, grow_;
-            bool turns_, waits_, ready_ = false;
-            double t_ = 0.0, cornersAt_ = -1.0;
+            bool turns_, waits_, ready_ = false, exact_ = false;
+            unsigned steps_, k_ = 0, at_ = 0, rotations_ = 0; // the sample; the one of heading_
+            long cornersAt_ = -1;
             Vec2 centre_{};
-            Heading heading_{};
+            Heading heading_{}, rotation_{};
             BoxCorners corners_{};
         };
+
+        /** halfDiagonal of the footprint, remembered per thread for the last footprint of each
+            side of motionsMayCollide: its millions of calls ask a few footprints, and hypot is slow. */
+        double footprintReach(const FootprintMotion &m, int side)
+        {
+            struct Last
+            {
+                double length = -1.0, width = -1.0, reach = 0.0;
+            };
+            thread_local Last last[2];
+            Last &l = last[side];
+            if (m.length != l.length || m.width != l.width)
+                l = {m.length, m.width, halfDiagonal(m.length, m.width)};
+            return l.reach;
+        }
 
         /** Far above the rounding of the separating-axis sums at the map's scale (a few 1e-13 m)
             and far below any clearance that matters. */
@@ -203,7 +246,7 @@ namespace junction::planners
 
     bool motionsMayCollide(const FootprintMotion &a, const FootprintMotion &b, double maxStep)
     {
-        const double reachA = halfDiagonal(a.length, a.width), reachB = halfDiagonal(b.length, b.width);
+        const double reachA = footprintReach(a, 0), reachB = footprintReach(b, 1);
         const Vec2 e = closestCentreOffset(a, b);
         if (hypotAtLeast(e.x, e.y, reachA + reachB))
             return false; // the bounding circles never meet
@@ -214,7 +257,7 @@ namespace junction::planners
         const double growA = 0.5 * boundA / steps, growB = 0.5 * boundB / steps;
         const double reach = halfDiagonal(a.length + 2.0 * growA, a.width + 2.0 * growA) +
                              halfDiagonal(b.length + 2.0 * growB, b.width + 2.0 * growB);
-        SampledFootprint boxA(a, growA), boxB(b, growB);
+        SampledFootprint boxA(a, growA, steps), boxB(b, growB, steps);
         for (unsigned k = 0; k <= steps; ++k)
         {
             const double t = static_cast<double>(k) / steps;
@@ -222,8 +265,8 @@ namespace junction::planners
             const double bx = b.from.x + t * (b.to.x - b.from.x), by = b.from.y + t * (b.to.y - b.from.y);
             if (hypotAtLeast(ax - bx, ay - by, reach))
                 continue; // bounding circles apart
-            boxA.sample(t, ax, ay);
-            boxB.sample(t, bx, by);
+            boxA.sample(k, ax, ay);
+            boxB.sample(k, bx, by);
             const int verdict =
                 boxOverlapVerdict(boxA.centre(), boxA.heading(), boxA.halfLength(), boxA.halfWidth(), boxB.centre(),
                                   boxB.heading(), boxB.halfLength(), boxB.halfWidth(), verdictMargin);

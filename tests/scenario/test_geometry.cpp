@@ -161,7 +161,7 @@ TEST_CASE("geometry: box-box SAT matches the oracles on random pairs", "[geometr
     CHECK(sampledMisses < pairs / 50);
 }
 
-TEST_CASE("geometry: boxOverlapVerdict agrees with the SAT of the corners where it decides", "[geometry]")
+TEST_CASE("geometry: boxAxisGap agrees with the SAT of the corners away from 0", "[geometry]")
 {
     // Random pairs at the map's scale (centres up to 200 m out), and pairs placed within 1e-7 m
     // of touching along an axis, where the margin must hand the decision back.
@@ -182,11 +182,15 @@ TEST_CASE("geometry: boxOverlapVerdict agrees with the SAT of the corners where 
             b.pose.y = a.pose.y + d * std::sin(a.pose.theta);
         }
         const Heading ha = heading(a.pose.theta), hb = heading(b.pose.theta);
-        const int verdict = boxOverlapVerdict({a.pose.x, a.pose.y}, ha, 0.5 * a.length, 0.5 * a.width,
-                                              {b.pose.x, b.pose.y}, hb, 0.5 * b.length, 0.5 * b.width, margin);
+        const double gap = boxAxisGap({a.pose.x, a.pose.y}, ha, 0.5 * a.length, 0.5 * a.width, {b.pose.x, b.pose.y},
+                                      hb, 0.5 * b.length, 0.5 * b.width);
+        const int verdict = gap > margin ? 1 : gap < -margin ? -1 : 0;
         const bool sat = overlaps(corners(a, ha), corners(b, hb));
         if (verdict > 0)
+        {
             REQUIRE_FALSE(sat);
+            REQUIRE(distance(a, b) >= gap - 1e-9); // apart by at least the gap
+        }
         if (verdict < 0)
             REQUIRE(sat);
         ++decided[verdict > 0 ? 0 : verdict < 0 ? 1 : 2];

@@ -71,7 +71,7 @@ namespace junction::planners
 
         /** grownBox(m, t, grow) at the samples k = 0..steps (t = k / steps), visited in increasing
             k: its centre and heading, and its corners only when asked (the verdict of
-            boxOverlapVerdict needs none). The heading of a turning motion is the one of the
+            boxAxisGap needs none). The heading of a turning motion is the one of the
             sample before rotated by the turn per step (one sincos per motion instead of one per
             sample); a chain of at most maxRotations rotations is within about 1e-13 of the
             exact heading, far inside the verdict's margin, and corners() takes the exact one. A
@@ -255,23 +255,38 @@ namespace junction::planners
         const double boundA = displacementBound(a.from, a.to, reachA), boundB = displacementBound(b.from, b.to, reachB);
         const unsigned steps = stepsFor(std::max(std::max(0.0, boundA), boundB), maxStep);
         const double growA = 0.5 * boundA / steps, growB = 0.5 * boundB / steps;
-        const double reach = halfDiagonal(a.length + 2.0 * growA, a.width + 2.0 * growA) +
-                             halfDiagonal(b.length + 2.0 * growB, b.width + 2.0 * growB);
+        const double grownReachA = halfDiagonal(a.length + 2.0 * growA, a.width + 2.0 * growA);
+        const double grownReachB = halfDiagonal(b.length + 2.0 * growB, b.width + 2.0 * growB);
+        const double reach = grownReachA + grownReachB;
+        // How far any point of either grown box moves from one sample to the next (a point at
+        // radius r turns by at most r times the angle), rounded up: a sample apart by more than
+        // verdictMargin plus j times this leaves the next j samples apart, so they are skipped.
+        auto travel = [](const FootprintMotion &m, double grownReach)
+        {
+            const double dx = m.to.x - m.from.x, dy = m.to.y - m.from.y;
+            return std::sqrt(dx * dx + dy * dy) + std::abs(angleDifference(m.from.theta, m.to.theta)) * grownReach;
+        };
+        const double perStep = (travel(a, grownReachA) + travel(b, grownReachB)) / steps * (1.0 + 1e-9) + 1e-12;
         SampledFootprint boxA(a, growA, steps), boxB(b, growB, steps);
-        for (unsigned k = 0; k <= steps; ++k)
+        for (unsigned k = 0; k <= steps;)
         {
             const double t = static_cast<double>(k) / steps;
             const double ax = a.from.x + t * (a.to.x - a.from.x), ay = a.from.y + t * (a.to.y - a.from.y);
             const double bx = b.from.x + t * (b.to.x - b.from.x), by = b.from.y + t * (b.to.y - b.from.y);
-            if (hypotAtLeast(ax - bx, ay - by, reach))
-                continue; // bounding circles apart
-            boxA.sample(k, ax, ay);
-            boxB.sample(k, bx, by);
-            const int verdict =
-                boxOverlapVerdict(boxA.centre(), boxA.heading(), boxA.halfLength(), boxA.halfWidth(), boxB.centre(),
-                                  boxB.heading(), boxB.halfLength(), boxB.halfWidth(), verdictMargin);
-            if (verdict < 0 || (verdict == 0 && overlaps(boxA.corners(), boxB.corners())))
-                return true;
+            double apartBy; // a lower bound on the distance of the grown boxes at sample k
+            if (hypotAtLeast(ax - bx, ay - by, reach)) // bounding circles apart
+                apartBy = std::sqrt((ax - bx) * (ax - bx) + (ay - by) * (ay - by)) - reach;
+            else
+            {
+                boxA.sample(k, ax, ay);
+                boxB.sample(k, bx, by);
+                apartBy = boxAxisGap(boxA.centre(), boxA.heading(), boxA.halfLength(), boxA.halfWidth(), boxB.centre(),
+                                     boxB.heading(), boxB.halfLength(), boxB.halfWidth());
+                if (apartBy < -verdictMargin || (apartBy <= verdictMargin && overlaps(boxA.corners(), boxB.corners())))
+                    return true;
+            }
+            const double skip = apartBy > verdictMargin ? std::min((apartBy - verdictMargin) / perStep, 1.0 * (steps - k)) : 0.0;
+            k += 1 + static_cast<unsigned>(skip);
         }
         return false;
     }

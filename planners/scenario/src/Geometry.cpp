@@ -165,26 +165,17 @@ namespace junction::planners
         return convexOverlap(a, b);
     }
 
-    int boxOverlapVerdict(Vec2 centreA, Heading a, double halfLengthA, double halfWidthA, Vec2 centreB, Heading b,
-                          double halfLengthB, double halfWidthB, double margin)
+    double boxAxisGap(Vec2 centreA, Heading a, double halfLengthA, double halfWidthA, Vec2 centreB, Heading b,
+                      double halfLengthB, double halfWidthB)
     {
         const double dx = centreB.x - centreA.x, dy = centreB.y - centreA.y;
         // The cosine and sine of B's heading relative to A's: B's axes on A's.
         const double cr = std::abs(a.c * b.c + a.s * b.s), sr = std::abs(a.c * b.s - a.s * b.c);
         // Per axis (A's length and width, B's length and width): centre distance less both radii.
-        const double gaps[4] = {
-            std::abs(dx * a.c + dy * a.s) - halfLengthA - halfLengthB * cr - halfWidthB * sr,
-            std::abs(dy * a.c - dx * a.s) - halfWidthA - halfLengthB * sr - halfWidthB * cr,
-            std::abs(dx * b.c + dy * b.s) - halfLengthB - halfLengthA * cr - halfWidthA * sr,
-            std::abs(dy * b.c - dx * b.s) - halfWidthB - halfLengthA * sr - halfWidthA * cr};
-        bool deep = true;
-        for (const double g : gaps)
-        {
-            if (g > margin)
-                return 1;
-            deep = deep && g < -margin;
-        }
-        return deep ? -1 : 0;
+        return std::max({std::abs(dx * a.c + dy * a.s) - halfLengthA - halfLengthB * cr - halfWidthB * sr,
+                         std::abs(dy * a.c - dx * a.s) - halfWidthA - halfLengthB * sr - halfWidthB * cr,
+                         std::abs(dx * b.c + dy * b.s) - halfLengthB - halfLengthA * cr - halfWidthA * sr,
+                         std::abs(dy * b.c - dx * b.s) - halfWidthB - halfLengthA * sr - halfWidthA * cr});
     }
 
     double distance(const OrientedBox &a, const OrientedBox &b)

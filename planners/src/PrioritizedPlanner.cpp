@@ -518,11 +518,11 @@ namespace junction::planners
             return !reserved.anyNear(Reservation::sweptBox(m, reach), t0, t1,
                                      [&](std::size_t j) { return collidesNarrow(m, t0, t1, moving[j]); });
         };
-        auto heuristic = [&](std::size_t v, long k)
-        {
-            const auto h = static_cast<long>(std::ceil(lattice.costToGo()[v] / stepLength - roundingSlack));
-            return std::max(h, goalFreeStep - k);
-        };
+        // Steps to the goal at full speed, per vertex (once, not per push).
+        std::vector<long> stepsToGo(nv);
+        for (std::size_t v = 0; v < nv; ++v)
+            stepsToGo[v] = static_cast<long>(std::ceil(lattice.costToGo()[v] / stepLength - roundingSlack));
+        auto heuristic = [&](std::size_t v, long k) { return std::max(stepsToGo[v], goalFreeStep - k); };
 
         // Time-expanded A* over (vertex, step), minimizing the arrival step. The motion into a node
         // is checked when the node is popped, not when it is pushed (lazy): most pushed nodes are
@@ -539,7 +539,19 @@ namespace junction::planners
         std::vector<Node> nodes;
         using Entry = std::tuple<long, long, std::size_t>; // f, -k (deeper first), node
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-        std::vector<std::uint8_t> closed(nv * static_cast<std::size_t>(lastStep + 1), 0);
+        // One bit per (vertex, step): clearing it was a noticeable part of a robot's search.
+        const auto stepsPerVertex = static_cast<std::size_t>(lastStep + 1);
+        std::vector<std::uint64_t> closedBits((nv * stepsPerVertex + 63) / 64, 0);
+        auto closed = [&](std::size_t v, long k)
+        {
+            const std::size_t bit = v * stepsPerVertex + static_cast<std::size_t>(k);
+            return (closedBits[bit / 64] >> (bit % 64) & 1u) != 0;
+        };
+        auto close = [&](std::size_t v, long k)
+        {
+            const std::size_t bit = v * stepsPerVertex + static_cast<std::size_t>(k);
+            closedBits[bit / 64] |= std::uint64_t{1} << (bit % 64);
+        };
         auto push = [&](std::size_t v, long k, long parent, long edge)
         {
             nodes.push_back({v, k, parent, edge});
@@ -575,11 +587,9 @@ namespace junction::planners
             const std::size_t n = std::get<2>(open.top());
             open.pop();
             const Node node = nodes[n];
-            std::uint8_t &seen =
-                closed[node.v * static_cast<std::size_t>(lastStep + 1) + static_cast<std::size_t>(node.k)];
-            if (seen || !reachable(node))
+            if (closed(node.v, node.k) || !reachable(node))
                 continue;
-            seen = 1;
+            close(node.v, node.k);
             if (node.v == goal && node.k >= goalFreeStep)
             {
                 found = static_cast<long>(n);
@@ -590,8 +600,7 @@ namespace junction::planners
             for (std::size_t e = firstOut[node.v]; e < firstOut[node.v + 1]; ++e)
             {
                 const long k1 = node.k + steps[e];
-                if (k1 > lastStep ||
-                    closed[target[e] * static_cast<std::size_t>(lastStep + 1) + static_cast<std::size_t>(k1)])
+                if (k1 > lastStep || closed(target[e], k1))
                     continue;
                 push(target[e], k1, static_cast<long>(n), static_cast<long>(e));
             }

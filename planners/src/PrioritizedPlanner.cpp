@@ -379,7 +379,7 @@ namespace junction::planners
         auto next = std::upper_bound(w.begin(), w.end(), t0, [](double t, const Waypoint &p) { return t < p.t; });
         double a = t0;
         Pose mineA = motion.from;
-        Pose theirA = other.trajectory.poseAt(a);
+        Pose theirA = other.trajectory.poseAt(a, next);
         for (;;)
         {
             // The other robot moves linearly between its waypoints: split the window at them, so that
@@ -389,7 +389,7 @@ namespace junction::planners
             const Pose mineB = span > 0.0 ? poseOnMotion(motion.from, motion.to, (b - t0) / span) : motion.to;
             // poseAt(next->t) without its search: the waypoint itself at either end of the
             // trajectory, else its position and normalized heading (poseAt's interpolation at s = 0).
-            const Pose theirB = !atWaypoint ? other.trajectory.poseAt(b)
+            const Pose theirB = !atWaypoint ? other.trajectory.poseAt(b, next != w.end() && next->t == b ? next + 1 : next)
                                 : next == w.begin() || next + 1 == w.end()
                                     ? next->pose
                                     : Pose{next->pose.x, next->pose.y, normalizeAngle(next->pose.theta)};

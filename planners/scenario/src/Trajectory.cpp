@@ -27,14 +27,18 @@ namespace junction::planners
 
     Pose RobotTrajectory::poseAt(double t) const
     {
+        return poseAt(t, std::upper_bound(waypoints.begin(), waypoints.end(), t,
+                                          [](double v, const Waypoint &w) { return v < w.t; }));
+    }
+
+    Pose RobotTrajectory::poseAt(double t, std::vector<Waypoint>::const_iterator next) const
+    {
         if (waypoints.empty())
             throw std::logic_error("trajectory of robot " + id + " is empty");
         if (t <= waypoints.front().t)
             return waypoints.front().pose;
         if (t >= waypoints.back().t)
             return waypoints.back().pose;
-        const auto next = std::upper_bound(waypoints.begin(), waypoints.end(), t,
-                                           [](double v, const Waypoint &w) { return v < w.t; });
         const Waypoint &a = *(next - 1);
         const Waypoint &b = *next;
         const double s = (t - a.t) / (b.t - a.t);

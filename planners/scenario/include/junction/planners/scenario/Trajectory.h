@@ -30,6 +30,9 @@ namespace junction::planners
         double pathLength() const;
         /** The pose at time t by the contract above (the validator has its own implementation). */
         Pose poseAt(double t) const;
+        /** poseAt(t) given `next`, the first waypoint later than t (std::upper_bound by time), for
+            callers that walk the waypoints anyway. */
+        Pose poseAt(double t, std::vector<Waypoint>::const_iterator next) const;
         /** Time of the last waypoint (0 when empty). */
         double arrival() const
         {

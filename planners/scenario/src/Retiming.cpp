@@ -84,7 +84,8 @@ namespace junction::planners
                 {
                 } // the corners are left unset until made
                 Vec2 centre;
-                bool made = false;
+                bool made = false, headed = false;
+                Heading heading;
                 std::array<Vec2, 4> corners;
             };
             mutable std::vector<Sample> samples;
@@ -113,32 +114,54 @@ namespace junction::planners
                 return samples[k].centre;
             }
 
+            /** Sample k's heading: corners() takes the cosine and sine of this angle. */
+            Heading headingAt(std::size_t k) const
+            {
+                Sample &sample = samples[k];
+                if (!sample.headed)
+                {
+                    if (turn == 0.0)
+                    {
+                        // Every sample has the first one's heading: its cosine and sine once.
+                        if (!straight)
+                            straight = heading(normalizeAngle(motion.from.theta + 0.0 * turn));
+                        sample.heading = *straight;
+                    }
+                    else // poseOnMotion's heading, with the turn computed once
+                        sample.heading =
+                            heading(normalizeAngle(motion.from.theta + static_cast<double>(k) / steps * turn));
+                    sample.headed = true;
+                }
+                return sample.heading;
+            }
+
             const std::array<Vec2, 4> &cornersAt(std::size_t k) const
             {
                 Sample &sample = samples[k];
-                const Vec2 c = sample.centre;
-                if (!sample.made && turn == 0.0)
-                {
-                    // Every sample has the first one's heading: its cosine and sine once, then the
-                    // same corners as corners() without the trigonometry.
-                    if (!straight)
-                        straight = heading(normalizeAngle(motion.from.theta + 0.0 * turn));
-                    sample.corners = junction::planners::corners(
-                        {{c.x, c.y, 0.0}, motion.length + 2.0 * grow, motion.width + 2.0 * grow}, *straight);
-                    sample.made = true;
-                }
                 if (!sample.made)
                 {
-                    const double t = static_cast<double>(k) / steps;
-                    // poseOnMotion, with the turn computed once
-                    const Pose pose{c.x, c.y, normalizeAngle(motion.from.theta + t * turn)};
-                    sample.corners =
-                        junction::planners::corners({pose, motion.length + 2.0 * grow, motion.width + 2.0 * grow});
+                    const Vec2 c = sample.centre;
+                    sample.corners = junction::planners::corners(
+                        {{c.x, c.y, 0.0}, motion.length + 2.0 * grow, motion.width + 2.0 * grow}, headingAt(k));
                     sample.made = true;
                 }
                 return sample.corners;
             }
         };
+
+        /** Whether grown footprint k of a overlaps grown footprint l of b: boxAxisGap decides where
+            it is clear of 0 by far more than its rounding, overlaps() of the corners elsewhere
+            (the same decision either way, Geometry.h). */
+        bool samplesOverlap(const Sweep &a, std::size_t k, const Sweep &b, std::size_t l)
+        {
+            constexpr double margin = 1e-9;
+            const double gap = boxAxisGap(a.centre(k), a.headingAt(k), 0.5 * a.motion.length + a.grow,
+                                          0.5 * a.motion.width + a.grow, b.centre(l), b.headingAt(l),
+                                          0.5 * b.motion.length + b.grow, 0.5 * b.motion.width + b.grow);
+            if (gap > margin)
+                return false;
+            return gap < -margin || overlaps(a.cornersAt(k), b.cornersAt(l));
+        }
 
         Sweep sweepOf(const FootprintMotion &motion, double maxStep)
         {
@@ -289,7 +312,7 @@ namespace junction::planners
                     firstL = l;
                 }
             const bool tried = closest < INFINITY;
-            if (tried && overlaps(a.cornersAt(firstK), b.cornersAt(firstL)))
+            if (tried && samplesOverlap(a, firstK, b, firstL))
                 return true;
             nearSamples(b, a, reach, nearB);
             if (nearB.empty())
@@ -298,8 +321,7 @@ namespace junction::planners
                 return false;
             for (const std::uint32_t k : nearA)
                 for (const std::uint32_t l : nearB)
-                    if (within(k, l, d2) && !(tried && k == firstK && l == firstL) &&
-                        overlaps(a.cornersAt(k), b.cornersAt(l)))
+                    if (within(k, l, d2) && !(tried && k == firstK && l == firstL) && samplesOverlap(a, k, b, l))
                         return true;
             return false;
         }

@@ -518,10 +518,18 @@ namespace junction::planners
             return !reserved.anyNear(Reservation::sweptBox(m, reach), t0, t1,
                                      [&](std::size_t j) { return collidesNarrow(m, t0, t1, moving[j]); });
         };
-        // Steps to the goal at full speed, per vertex (once, not per push).
-        std::vector<long> stepsToGo(nv);
+        // Steps to the goal at full speed, per vertex (once, not per push); -1 where the goal
+        // cannot be reached, as no path through such a vertex arrives: it is never pushed.
+        std::vector<long> stepsToGo(nv, -1);
         for (std::size_t v = 0; v < nv; ++v)
-            stepsToGo[v] = static_cast<long>(std::ceil(lattice.costToGo()[v] / stepLength - roundingSlack));
+            if (lattice.costToGo()[v] < LatticeRoadmap::unreachable)
+                stepsToGo[v] = static_cast<long>(std::ceil(lattice.costToGo()[v] / stepLength - roundingSlack));
+        if (lastStep >= (1L << 31) || *std::max_element(stepsToGo.begin(), stepsToGo.end()) >= (1L << 31))
+        {
+            failure_ = who + ": more than 2^31 time steps to search (time_step " + formatFixed(timeStep_, 3) +
+                       " is too small for horizon " + formatFixed(horizon_, 1) + ")";
+            return false;
+        }
         auto heuristic = [&](std::size_t v, long k) { return std::max(stepsToGo[v], goalFreeStep - k); };
 
         // Time-expanded A* over (vertex, step), minimizing the arrival step. The motion into a node
@@ -537,7 +545,9 @@ namespace junction::planners
             long edge; // flat out-edge index of the motion into v, or -1 for a wait
         };
         std::vector<Node> nodes;
-        using Entry = std::tuple<long, long, std::size_t>; // f, -k (deeper first), node
+        // Ordered by f, then deeper first (-k), then push order: f and lastStep - k packed in one
+        // key (both fit 32 bits: steps up to lastStep, heuristics below it), then the node.
+        using Entry = std::pair<std::uint64_t, std::size_t>;
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
         // One bit per (vertex, step): clearing it was a noticeable part of a robot's search.
         const auto stepsPerVertex = static_cast<std::size_t>(lastStep + 1);
@@ -554,8 +564,11 @@ namespace junction::planners
         };
         auto push = [&](std::size_t v, long k, long parent, long edge)
         {
+            if (stepsToGo[v] < 0)
+                return;
             nodes.push_back({v, k, parent, edge});
-            open.emplace(k + heuristic(v, k), -k, nodes.size() - 1);
+            const auto f = static_cast<std::uint64_t>(k + heuristic(v, k));
+            open.emplace(f << 32 | static_cast<std::uint64_t>(lastStep - k), nodes.size() - 1);
         };
         // The checks the motion into `node` needs (eager A* made them before the push).
         auto reachable = [&](const Node &node)
@@ -584,7 +597,7 @@ namespace junction::planners
                 failure_ = "time limit reached while planning " + who;
                 return false;
             }
-            const std::size_t n = std::get<2>(open.top());
+            const std::size_t n = open.top().second;
             open.pop();
             const Node node = nodes[n];
             if (closed(node.v, node.k) || !reachable(node))

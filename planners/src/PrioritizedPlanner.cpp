@@ -374,6 +374,8 @@ namespace junction::planners
     bool PrioritizedPlanner::collidesNarrow(const FootprintMotion &motion, double t0, double t1,
                                             const Reservation &other) const
     {
+        // The reservations' waypoint times strictly increase (PP's own plans, steps of timeStep_,
+        // and single-waypoint starts): the walk below relies on it.
         const auto &w = other.trajectory.waypoints;
         const double span = t1 - t0;
         auto next = std::upper_bound(w.begin(), w.end(), t0, [](double t, const Waypoint &p) { return t < p.t; });
@@ -389,7 +391,8 @@ namespace junction::planners
             const Pose mineB = span > 0.0 ? poseOnMotion(motion.from, motion.to, (b - t0) / span) : motion.to;
             // poseAt(next->t) without its search: the waypoint itself at either end of the
             // trajectory, else its position and normalized heading (poseAt's interpolation at s = 0).
-            const Pose theirB = !atWaypoint ? other.trajectory.poseAt(b, next != w.end() && next->t == b ? next + 1 : next)
+            const Pose theirB = !atWaypoint
+                                    ? other.trajectory.poseAt(b, next != w.end() && next->t == b ? next + 1 : next)
                                 : next == w.begin() || next + 1 == w.end()
                                     ? next->pose
                                     : Pose{next->pose.x, next->pose.y, normalizeAngle(next->pose.theta)};
@@ -459,10 +462,21 @@ namespace junction::planners
                 if (collides(parkedHere, w[k - 1].t, w[k].t, o))
                     goalFreeFrom = std::max(goalFreeFrom, w[k].t);
         }
-        const auto goalFreeStep = static_cast<long>(std::ceil(goalFreeFrom / timeStep_ - roundingSlack));
         const double deadline =
             std::max(lastArrival, goalFreeFrom) + 2.0 * lattice.costToGo()[start] / robot.maxSpeed + horizon_;
+        // Steps and heuristics go into 32 bits of the queue's key (below): a longer search is
+        // refused by name (checked as doubles, before any cast).
+        constexpr double stepLimit = 2147483648.0; // 2^31
+        auto tooLong = [&]
+        {
+            failure_ = who + ": its search would span more than 2^31 time steps of " + formatFixed(timeStep_, 3) +
+                       " (until t = " + formatFixed(deadline, 1) + "); raise time_step or lower horizon";
+            return false;
+        };
+        if (!(std::ceil(deadline / timeStep_) < stepLimit))
+            return tooLong();
         const auto lastStep = static_cast<long>(std::ceil(deadline / timeStep_));
+        const auto goalFreeStep = static_cast<long>(std::ceil(goalFreeFrom / timeStep_ - roundingSlack));
 
         // Flat out-edges with their durations in steps (rounded up, so no edge is driven faster
         // than the robot's maximum speed), and the static checks, cached per edge and per vertex.
@@ -523,13 +537,12 @@ namespace junction::planners
         std::vector<long> stepsToGo(nv, -1);
         for (std::size_t v = 0; v < nv; ++v)
             if (lattice.costToGo()[v] < LatticeRoadmap::unreachable)
-                stepsToGo[v] = static_cast<long>(std::ceil(lattice.costToGo()[v] / stepLength - roundingSlack));
-        if (lastStep >= (1L << 31) || *std::max_element(stepsToGo.begin(), stepsToGo.end()) >= (1L << 31))
-        {
-            failure_ = who + ": more than 2^31 time steps to search (time_step " + formatFixed(timeStep_, 3) +
-                       " is too small for horizon " + formatFixed(horizon_, 1) + ")";
-            return false;
-        }
+            {
+                const double steps = std::ceil(lattice.costToGo()[v] / stepLength - roundingSlack);
+                if (!(steps < stepLimit))
+                    return tooLong();
+                stepsToGo[v] = static_cast<long>(steps);
+            }
         auto heuristic = [&](std::size_t v, long k) { return std::max(stepsToGo[v], goalFreeStep - k); };
 
         // Time-expanded A* over (vertex, step), minimizing the arrival step. The motion into a node
@@ -546,7 +559,7 @@ namespace junction::planners
         };
         std::vector<Node> nodes;
         // Ordered by f, then deeper first (-k), then push order: f and lastStep - k packed in one
-        // key (both fit 32 bits: steps up to lastStep, heuristics below it), then the node.
+        // key (f = k + heuristic < 2^32 and lastStep - k < 2^31 by the refusal above), then the node.
         using Entry = std::pair<std::uint64_t, std::size_t>;
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
         // One bit per (vertex, step): clearing it was a noticeable part of a robot's search.

@@ -120,11 +120,61 @@ TEST_CASE("footprint sweep: motionsMayCollide decides as the corners' SAT over S
         const SweepSamples samples(both, maxStep);
         const bool circlesMeet =
             closestCentreApproach(a, b) < halfDiagonal(a.length, a.width) + halfDiagonal(b.length, b.width);
-        const bool oracle = circlesMeet && samples.firstRejected([](unsigned, const std::vector<OrientedBox> &boxes)
-                                                  { return !overlaps(boxes[0], boxes[1]); }) <= samples.steps();
+        const bool oracle =
+            circlesMeet && samples.firstRejected([](unsigned, const std::vector<OrientedBox> &boxes)
+                                                 { return !overlaps(boxes[0], boxes[1]); }) <= samples.steps();
         REQUIRE(motionsMayCollide(a, b, maxStep) == oracle);
         collide += oracle;
     }
     CHECK(collide > trials / 5); // both answers are exercised
     CHECK(collide < trials * 4 / 5);
+}
+
+TEST_CASE("footprint sweep: motionsMayCollide at touching, at a late contact and over long turns", "[sweep]")
+{
+    // Constructed cases the random pairs rarely reach, each against the plain sampling.
+    auto plain = [](const FootprintMotion &a, const FootprintMotion &b, double maxStep)
+    {
+        if (closestCentreApproach(a, b) >= halfDiagonal(a.length, a.width) + halfDiagonal(b.length, b.width))
+            return false;
+        const std::vector<FootprintMotion> both{a, b};
+        const SweepSamples samples(both, maxStep);
+        return samples.firstRejected([](unsigned, const std::vector<OrientedBox> &boxes)
+                                     { return !overlaps(boxes[0], boxes[1]); }) <= samples.steps();
+    };
+    const double maxStep = 0.1;
+    int collide = 0, cases = 0;
+    // Side by side along x, the lateral gap between the grown boxes at -1e-10, 0, 1e-10 and 1e-3.
+    for (const double gap : {-1e-10, 0.0, 1e-10, 1e-3})
+        for (const double theta : {0.0, 0.7})
+        {
+            const double c = std::cos(theta), s = std::sin(theta);
+            const FootprintMotion a{{0.0, 0.0, theta}, {10.0 * c, 10.0 * s, theta}, 3.2, 0.8};
+            const SingleSweepSampling one = singleSweepSampling(a, maxStep);
+            const double d = 0.8 + 2.0 * one.inflation + gap; // widths of both grown boxes, plus the gap
+            const FootprintMotion b{{-s * d, c * d, theta}, {10.0 * c - s * d, 10.0 * s + c * d, theta}, 3.2, 0.8};
+            REQUIRE(motionsMayCollide(a, b, maxStep) == plain(a, b, maxStep));
+            collide += plain(a, b, maxStep), ++cases;
+        }
+    // Head on, apart for all samples but the last few.
+    for (const double end : {4.0, 3.3, 3.2 + 1e-10, 3.1})
+    {
+        const FootprintMotion a{{-40.0, 0.0, 0.0}, {-end / 2.0, 0.0, 0.0}, 3.2, 0.8};
+        const FootprintMotion b{{40.0, 0.0, 3.14159}, {end / 2.0, 0.0, 3.14159}, 3.2, 0.8};
+        REQUIRE(motionsMayCollide(a, b, maxStep) == plain(a, b, maxStep));
+        collide += plain(a, b, maxStep), ++cases;
+    }
+    // A long turn in place beside a parked box, at fine steps: hundreds of rotations between samples.
+    for (const double x : {2.0, 1.9, 1.7, 1.2})
+    {
+        const FootprintMotion a{{0.0, 0.0, 0.0}, {0.0, 0.0, 3.0}, 3.2, 0.8};
+        const FootprintMotion b{{x, 1.0, 1.5707963}, {x, 1.0, 1.5707963}, 3.2, 0.8};
+        for (const double fine : {0.01, 0.003})
+        {
+            REQUIRE(motionsMayCollide(a, b, fine) == plain(a, b, fine));
+            collide += plain(a, b, fine), ++cases;
+        }
+    }
+    CHECK(collide > 0);
+    CHECK(collide < cases);
 }

@@ -163,11 +163,11 @@ TEST_CASE("geometry: box-box SAT matches the oracles on random pairs", "[geometr
 
 TEST_CASE("geometry: boxAxisGap agrees with the SAT of the corners away from 0", "[geometry]")
 {
-    // Random pairs at the map's scale (centres up to 200 m out), and pairs placed within 1e-7 m
+    // Random pairs at the map's scale (centres up to 200 m out), and pairs placed within 1e-8 m
     // of touching along an axis, where the margin must hand the decision back.
     std::mt19937_64 rng(3);
-    std::uniform_real_distribution<double> offset(-200.0, 200.0), tiny(-1e-7, 1e-7);
-    constexpr double margin = 1e-9;
+    std::uniform_real_distribution<double> offset(-200.0, 200.0), tiny(-1e-8, 1e-8);
+    constexpr double margin = boxAxisGapMargin;
     int decided[3] = {0, 0, 0}; // separated, overlapping, undecided
     for (int k = 0; k < 20000; ++k)
     {
@@ -182,8 +182,8 @@ TEST_CASE("geometry: boxAxisGap agrees with the SAT of the corners away from 0",
             b.pose.y = a.pose.y + d * std::sin(a.pose.theta);
         }
         const Heading ha = heading(a.pose.theta), hb = heading(b.pose.theta);
-        const double gap = boxAxisGap({a.pose.x, a.pose.y}, ha, 0.5 * a.length, 0.5 * a.width, {b.pose.x, b.pose.y},
-                                      hb, 0.5 * b.length, 0.5 * b.width);
+        const double gap = boxAxisGap({a.pose.x, a.pose.y}, ha, 0.5 * a.length, 0.5 * a.width, {b.pose.x, b.pose.y}, hb,
+                                      0.5 * b.length, 0.5 * b.width);
         const int verdict = gap > margin ? 1 : gap < -margin ? -1 : 0;
         const bool sat = overlaps(corners(a, ha), corners(b, hb));
         if (verdict > 0)

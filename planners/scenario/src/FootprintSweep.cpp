@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace junction::planners
 {
@@ -101,6 +102,7 @@ namespace junction::planners
                     return;
                 centre_ = {x, y};
                 k_ = k;
+                cornersMade_ = false;
                 if (!ready_ || (turns_ && rotations_ + (k - at_) > maxRotations))
                 {
                     at_ = k;
@@ -133,15 +135,14 @@ namespace junction::planners
             }
             const BoxCorners &corners()
             {
-                if (cornersAt_ != static_cast<long>(k_))
+                if (!cornersMade_)
                 {
                     if (!exact_)
                         exactHeading();
                     // corners with a heading given do not read theta
-                    corners_ = planners::corners({{centre_.x, centre_.y, 0.0}, m_.length + 2.0 * grow_,
-                                                  m_.width + 2.0 * grow_},
-                                                 heading_);
-                    cornersAt_ = static_cast<long>(k_);
+                    corners_ = planners::corners(
+                        {{centre_.x, centre_.y, 0.0}, m_.length + 2.0 * grow_, m_.width + 2.0 * grow_}, heading_);
+                    cornersMade_ = true;
                 }
                 return corners_;
             }
@@ -158,9 +159,11 @@ namespace junction::planners
 
             const FootprintMotion &m_;
             double halfLength_, halfWidth_, grow_;
-            bool turns_, waits_, ready_ = false, exact_ = false;
-            unsigned steps_, k_ = 0, at_ = 0, rotations_ = 0; // the sample; the one of heading_
-            long cornersAt_ = -1;
+            bool turns_, waits_, ready_ = false, exact_ = false, cornersMade_ = false;
+            unsigned steps_;
+            unsigned k_ = 0;         // the sample
+            unsigned at_ = 0;        // the sample heading_ belongs to
+            unsigned rotations_ = 0; // since heading_ was exact
             Vec2 centre_{};
             Heading heading_{}, rotation_{};
             BoxCorners corners_{};
@@ -172,7 +175,9 @@ namespace junction::planners
         {
             struct Last
             {
-                double length = -1.0, width = -1.0, reach = 0.0;
+                double length = std::numeric_limits<double>::quiet_NaN(),
+                       width = std::numeric_limits<double>::quiet_NaN();
+                double reach = 0.0;
             };
             thread_local Last last[2];
             Last &l = last[side];
@@ -181,9 +186,6 @@ namespace junction::planners
             return l.reach;
         }
 
-        /** Far above the rounding of the separating-axis sums at the map's scale (a few 1e-13 m)
-            and far below any clearance that matters. */
-        constexpr double verdictMargin = 1e-9;
     } // namespace
 
     unsigned sampleSteps(const std::vector<FootprintMotion> &motions, double maxStep)
@@ -260,7 +262,7 @@ namespace junction::planners
         const double reach = grownReachA + grownReachB;
         // How far any point of either grown box moves from one sample to the next (a point at
         // radius r turns by at most r times the angle), rounded up: a sample apart by more than
-        // verdictMargin plus j times this leaves the next j samples apart, so they are skipped.
+        // boxAxisGapMargin plus j times this leaves the next j samples apart, so they are skipped.
         auto travel = [](const FootprintMotion &m, double grownReach)
         {
             const double dx = m.to.x - m.from.x, dy = m.to.y - m.from.y;
@@ -273,7 +275,7 @@ namespace junction::planners
             const double t = static_cast<double>(k) / steps;
             const double ax = a.from.x + t * (a.to.x - a.from.x), ay = a.from.y + t * (a.to.y - a.from.y);
             const double bx = b.from.x + t * (b.to.x - b.from.x), by = b.from.y + t * (b.to.y - b.from.y);
-            double apartBy; // a lower bound on the distance of the grown boxes at sample k
+            double apartBy;                            // a lower bound on the distance of the grown boxes at sample k
             if (hypotAtLeast(ax - bx, ay - by, reach)) // bounding circles apart
                 apartBy = std::sqrt((ax - bx) * (ax - bx) + (ay - by) * (ay - by)) - reach;
             else
@@ -282,10 +284,14 @@ namespace junction::planners
                 boxB.sample(k, bx, by);
                 apartBy = boxAxisGap(boxA.centre(), boxA.heading(), boxA.halfLength(), boxA.halfWidth(), boxB.centre(),
                                      boxB.heading(), boxB.halfLength(), boxB.halfWidth());
-                if (apartBy < -verdictMargin || (apartBy <= verdictMargin && overlaps(boxA.corners(), boxB.corners())))
+                if (apartBy < -boxAxisGapMargin ||
+                    (apartBy <= boxAxisGapMargin && overlaps(boxA.corners(), boxB.corners())))
                     return true;
             }
-            const double skip = apartBy > verdictMargin ? std::min((apartBy - verdictMargin) / perStep, 1.0 * (steps - k)) : 0.0;
+            // (No skip when perStep is not a positive number: NaN input skips nothing.)
+            const double skip = apartBy > boxAxisGapMargin && perStep > 0.0
+                                    ? std::min((apartBy - boxAxisGapMargin) / perStep, 1.0 * (steps - k))
+                                    : 0.0;
             k += 1 + static_cast<unsigned>(skip);
         }
         return false;

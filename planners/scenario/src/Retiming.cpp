@@ -154,13 +154,12 @@ namespace junction::planners
             (the same decision either way, Geometry.h). */
         bool samplesOverlap(const Sweep &a, std::size_t k, const Sweep &b, std::size_t l)
         {
-            constexpr double margin = 1e-9;
-            const double gap = boxAxisGap(a.centre(k), a.headingAt(k), 0.5 * a.motion.length + a.grow,
-                                          0.5 * a.motion.width + a.grow, b.centre(l), b.headingAt(l),
-                                          0.5 * b.motion.length + b.grow, 0.5 * b.motion.width + b.grow);
-            if (gap > margin)
+            const double gap =
+                boxAxisGap(a.centre(k), a.headingAt(k), 0.5 * a.motion.length + a.grow, 0.5 * a.motion.width + a.grow,
+                           b.centre(l), b.headingAt(l), 0.5 * b.motion.length + b.grow, 0.5 * b.motion.width + b.grow);
+            if (gap > boxAxisGapMargin)
                 return false;
-            return gap < -margin || overlaps(a.cornersAt(k), b.cornersAt(l));
+            return gap < -boxAxisGapMargin || overlaps(a.cornersAt(k), b.cornersAt(l));
         }
 
         Sweep sweepOf(const FootprintMotion &motion, double maxStep)

@@ -50,15 +50,18 @@ namespace junction::planners
     bool overlaps(const BoxCorners &box, const Polygon &convex);
     bool overlaps(const BoxCorners &a, const BoxCorners &b);
 
-    /** The separating-axis test of two boxes from their centres, headings and half extents: the
-        largest over their four axes of the gap between their projections (negative: the least
-        overlap). Above 0 the boxes are apart by at least it (a projection never exceeds the
-        distance); below 0 they overlap. Where it is farther from 0 than the rounding of its sums
-        (a few 1e-13 m at the map's scale), overlaps() of their corners decides the same (its
-        axes are these up to rounding); nearer, leave the decision to overlaps(). A quarter of
-        its arithmetic: the robot-robot checks of prioritized planning and dRRT* make millions. */
+    /** The separating-axis test of two boxes from their centres, headings and half extents (all
+        positive): the largest over their four axes of the gap between their projections
+        (negative: the least overlap). Above 0 the boxes are apart by at least it (a projection
+        never exceeds the distance); below 0 they overlap. Farther from 0 than boxAxisGapMargin,
+        overlaps() of their corners decides the same: its axes are these up to rounding, which for
+        sides of 0.1 m or more and coordinates up to 1e5 m stays near 1e-12 m. Nearer, leave the
+        decision to overlaps(). A quarter of its arithmetic: the robot-robot checks of prioritized
+        planning and dRRT* make millions. */
     double boxAxisGap(Vec2 centreA, Heading a, double halfLengthA, double halfWidthA, Vec2 centreB, Heading b,
                       double halfLengthB, double halfWidthB);
+    /** The band around 0 in which boxAxisGap leaves the decision to overlaps(). */
+    constexpr double boxAxisGapMargin = 1e-9;
 
     /** Euclidean distance between the two shapes; 0 when they overlap. */
     double distance(const OrientedBox &a, const OrientedBox &b);

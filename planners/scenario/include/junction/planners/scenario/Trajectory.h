@@ -30,8 +30,8 @@ namespace junction::planners
         double pathLength() const;
         /** The pose at time t by the contract above (the validator has its own implementation). */
         Pose poseAt(double t) const;
-        /** poseAt(t) given `next`, the first waypoint later than t (std::upper_bound by time), for
-            callers that walk the waypoints anyway. */
+        /** poseAt(t) given `next`, which must be the first waypoint later than t (std::upper_bound
+            by time), for callers that walk the waypoints anyway. */
         Pose poseAt(double t, std::vector<Waypoint>::const_iterator next) const;
         /** Time of the last waypoint (0 when empty). */
         double arrival() const

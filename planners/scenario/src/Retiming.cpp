@@ -379,6 +379,7 @@ namespace junction::planners
             std::vector<double> reach;             // half diagonal of each robot
             std::vector<Box2> boxes;               // around each robot's centres, grown by its reach
             std::vector<std::vector<Box2>> blocks; // boxes of the centres of `block` consecutive items
+            std::vector<std::vector<Box2>> rest;   // per item k: the box of the centres of items k..
         };
 
         // Each robot's items in blocks of consecutive ones, with the box of their centres: a block
@@ -449,6 +450,20 @@ namespace junction::planners
                     b = {std::min({b.xlo, it.a.x, it.b.x}), std::min({b.ylo, it.a.y, it.b.y}),
                          std::max({b.xhi, it.a.x, it.b.x}), std::max({b.yhi, it.a.y, it.b.y})};
                 }
+            l.rest.resize(n);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const std::vector<Item> &items = l.items[i];
+                l.rest[i].resize(items.size());
+                Box2 b{never, never, -never, -never};
+                for (std::size_t k = items.size(); k-- > 0;)
+                {
+                    const Item &it = items[k];
+                    b = {std::min({b.xlo, it.a.x, it.b.x}), std::min({b.ylo, it.a.y, it.b.y}),
+                         std::max({b.xhi, it.a.x, it.b.x}), std::max({b.yhi, it.a.y, it.b.y})};
+                    l.rest[i][k] = b;
+                }
+            }
             l.previous.assign(l.drives.size(), -1);
             std::vector<long> last(n, -1);
             for (std::size_t d = 0; d < l.drives.size(); ++d) // drives of one robot are in step order
@@ -489,7 +504,8 @@ namespace junction::planners
             the items of q that overlap x in step index; then after(x, y, p, q, apart) on q's later
             items y in order until it returns true. `apart` is reach(p, q), at most the two robots'
             reaches (their boxes are grown by those); blocks of items whose centres are apart from x
-            by more are skipped: `after` must return false for those. */
+            by more, and all of q's later items when their box is, are skipped: `after` must return
+            false for those. */
         template <class Reach, class Overlapping, class After>
         void scanItems(const Lives &l, Reach reach, Overlapping overlapping, After after)
         {
@@ -510,6 +526,9 @@ namespace junction::planners
                             while (later < others.size() && others[later].lo <= x.hi)
                                 ++later;
                             overlapping(x, p == i, others, later, apart);
+                            // Every later item apart, as their whole box is: `after` refuses each.
+                            if (later < others.size() && blockApart(x, l.rest[q][later], apart))
+                                continue;
                             for (std::size_t k = later; k < others.size(); ++k)
                             {
                                 if (k % block == 0 && blockApart(x, l.blocks[q][k / block], apart))

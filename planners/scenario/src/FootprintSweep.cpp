@@ -87,12 +87,11 @@ namespace junction::planners
               , halfLength_(0.5 * (m.length + 2.0 * grow))
               , halfWidth_(0.5 * (m.width + 2.0 * grow))
               , grow_(grow)
-              , turns_(angleDifference(m.from.theta, m.to.theta) != 0.0)
+              , turn_(angleDifference(m.from.theta, m.to.theta))
+              , turns_(turn_ != 0.0)
               , waits_(!turns_ && m.from.x == m.to.x && m.from.y == m.to.y)
               , steps_(steps)
             {
-                if (turns_)
-                    rotation_ = planners::heading(angleDifference(m.from.theta, m.to.theta) / steps);
             }
 
             /** Moves to sample k, with centre (x, y) (the formula of poseOnMotion). */
@@ -110,6 +109,11 @@ namespace junction::planners
                 }
                 else if (turns_)
                 {
+                    if (!rotationMade_) // the turn per step, once a rotation is needed
+                    {
+                        rotation_ = planners::heading(turn_ / steps_);
+                        rotationMade_ = true;
+                    }
                     exact_ = false;
                     for (; at_ < k; ++at_, ++rotations_)
                         heading_ = {heading_.c * rotation_.c - heading_.s * rotation_.s,
@@ -158,8 +162,8 @@ namespace junction::planners
             }
 
             const FootprintMotion &m_;
-            double halfLength_, halfWidth_, grow_;
-            bool turns_, waits_, ready_ = false, exact_ = false, cornersMade_ = false;
+            double halfLength_, halfWidth_, grow_, turn_;
+            bool turns_, waits_, ready_ = false, exact_ = false, cornersMade_ = false, rotationMade_ = false;
             unsigned steps_;
             unsigned k_ = 0;         // the sample
             unsigned at_ = 0;        // the sample heading_ belongs to

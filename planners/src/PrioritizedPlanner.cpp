@@ -546,10 +546,11 @@ namespace junction::planners
         auto heuristic = [&](std::size_t v, long k) { return std::max(stepsToGo[v], goalFreeStep - k); };
 
         // Time-expanded A* over (vertex, step), minimizing the arrival step. The motion into a node
-        // is checked when the node is popped, not when it is pushed (lazy): most pushed nodes are
-        // never popped. The plan is the one eager checks give: a node that fails its check is
-        // dropped unclosed, and the others keep their relative order in the queue (f, -k, then
-        // push order), so the same nodes are popped and closed in the same order.
+        // is checked when the node is popped, not when it is pushed (lazy): nodes never popped, or
+        // popped when their (vertex, step) is closed, need none (on cross-24 fewer than half of
+        // the pushed nodes are checked). The plan is the one eager checks give: a node that fails
+        // its check is dropped unclosed, and the others keep their relative order in the queue
+        // (f, -k, then push order), so the same nodes are popped and closed in the same order.
         struct Node
         {
             std::size_t v;

@@ -386,16 +386,11 @@ namespace junction::planners
         {
             // The other robot moves linearly between its waypoints: split the window at them, so that
             // both robots move linearly (synchronized) within every piece.
-            const bool atWaypoint = next != w.end() && next->t < t1;
-            const double b = atWaypoint ? next->t : t1;
+            const double b = next != w.end() && next->t < t1 ? next->t : t1;
             const Pose mineB = span > 0.0 ? poseOnMotion(motion.from, motion.to, (b - t0) / span) : motion.to;
-            // poseAt(next->t) without its search: the waypoint itself at either end of the
-            // trajectory, else its position and normalized heading (poseAt's interpolation at s = 0).
-            const Pose theirB = !atWaypoint
-                                    ? other.trajectory.poseAt(b, next != w.end() && next->t == b ? next + 1 : next)
-                                : next == w.begin() || next + 1 == w.end()
-                                    ? next->pose
-                                    : Pose{next->pose.x, next->pose.y, normalizeAngle(next->pose.theta)};
+            // poseAt(b) without its search: the first waypoint later than b is next, or the one
+            // after it when next is at b.
+            const Pose theirB = other.trajectory.poseAt(b, next != w.end() && next->t <= b ? next + 1 : next);
             if (motionsMayCollide({mineA, mineB, motion.length, motion.width},
                                   {theirA, theirB, other.length, other.width}, maxStep_))
                 return true;

@@ -86,7 +86,6 @@ namespace junction::planners
               : m_(m)
               , halfLength_(0.5 * (m.length + 2.0 * grow))
               , halfWidth_(0.5 * (m.width + 2.0 * grow))
-              , grow_(grow)
               , turn_(angleDifference(m.from.theta, m.to.theta))
               , turns_(turn_ != 0.0)
               , waits_(!turns_ && m.from.x == m.to.x && m.from.y == m.to.y)
@@ -143,9 +142,9 @@ namespace junction::planners
                 {
                     if (!exact_)
                         exactHeading();
-                    // corners with a heading given do not read theta
-                    corners_ = planners::corners(
-                        {{centre_.x, centre_.y, 0.0}, m_.length + 2.0 * grow_, m_.width + 2.0 * grow_}, heading_);
+                    // corners with a heading given do not read theta; twice a half extent is exact
+                    corners_ =
+                        planners::corners({{centre_.x, centre_.y, 0.0}, 2.0 * halfLength_, 2.0 * halfWidth_}, heading_);
                     cornersMade_ = true;
                 }
                 return corners_;
@@ -162,7 +161,7 @@ namespace junction::planners
             }
 
             const FootprintMotion &m_;
-            double halfLength_, halfWidth_, grow_, turn_;
+            double halfLength_, halfWidth_, turn_;
             bool turns_, waits_, ready_ = false, exact_ = false, cornersMade_ = false, rotationMade_ = false;
             unsigned steps_;
             unsigned k_ = 0;         // the sample
@@ -264,15 +263,13 @@ namespace junction::planners
         const double grownReachA = halfDiagonal(a.length + 2.0 * growA, a.width + 2.0 * growA);
         const double grownReachB = halfDiagonal(b.length + 2.0 * growB, b.width + 2.0 * growB);
         const double reach = grownReachA + grownReachB;
-        // How far any point of either grown box moves from one sample to the next (a point at
-        // radius r turns by at most r times the angle), rounded up: a sample apart by more than
+        // How far any point of either grown box moves from one sample to the next (the displacement
+        // bound at the grown reach, per step), rounded up: a sample apart by more than
         // boxAxisGapMargin plus j times this leaves the next j samples apart, so they are skipped.
-        auto travel = [](const FootprintMotion &m, double grownReach)
-        {
-            const double dx = m.to.x - m.from.x, dy = m.to.y - m.from.y;
-            return std::sqrt(dx * dx + dy * dy) + std::abs(angleDifference(m.from.theta, m.to.theta)) * grownReach;
-        };
-        const double perStep = (travel(a, grownReachA) + travel(b, grownReachB)) / steps * (1.0 + 1e-9) + 1e-12;
+        const double perStep =
+            (displacementBound(a.from, a.to, grownReachA) + displacementBound(b.from, b.to, grownReachB)) / steps *
+                (1.0 + 1e-9) +
+            1e-12;
         SampledFootprint boxA(a, growA, steps), boxB(b, growB, steps);
         for (unsigned k = 0; k <= steps;)
         {

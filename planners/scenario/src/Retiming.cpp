@@ -430,39 +430,32 @@ namespace junction::planners
                 standing.hi = std::numeric_limits<long>::max();
                 l.items[i].push_back(standing);
             }
-            for (std::size_t i = 0; i < n; ++i)
+            // b grown to hold the centres of item it
+            auto cover = [](const Box2 &b, const Item &it) -> Box2
             {
-                Box2 b{never, never, -never, -never};
-                for (const Item &it : l.items[i])
-                    for (const Vec2 &v : {it.a, it.b})
-                        b = {std::min(b.xlo, v.x - l.reach[i]), std::min(b.ylo, v.y - l.reach[i]),
-                             std::max(b.xhi, v.x + l.reach[i]), std::max(b.yhi, v.y + l.reach[i])};
-                l.boxes.push_back(b);
-            }
+                return {std::min({b.xlo, it.a.x, it.b.x}), std::min({b.ylo, it.a.y, it.b.y}),
+                        std::max({b.xhi, it.a.x, it.b.x}), std::max({b.yhi, it.a.y, it.b.y})};
+            };
             l.blocks.resize(n);
-            for (std::size_t i = 0; i < n; ++i)
-                for (std::size_t k = 0; k < l.items[i].size(); ++k)
-                {
-                    if (k % block == 0)
-                        l.blocks[i].push_back({never, never, -never, -never});
-                    Box2 &b = l.blocks[i].back();
-                    const Item &it = l.items[i][k];
-                    b = {std::min({b.xlo, it.a.x, it.b.x}), std::min({b.ylo, it.a.y, it.b.y}),
-                         std::max({b.xhi, it.a.x, it.b.x}), std::max({b.yhi, it.a.y, it.b.y})};
-                }
             l.rest.resize(n);
             for (std::size_t i = 0; i < n; ++i)
             {
                 const std::vector<Item> &items = l.items[i];
+                for (std::size_t k = 0; k < items.size(); ++k)
+                {
+                    if (k % block == 0)
+                        l.blocks[i].push_back({never, never, -never, -never});
+                    l.blocks[i].back() = cover(l.blocks[i].back(), items[k]);
+                }
                 l.rest[i].resize(items.size());
                 Box2 b{never, never, -never, -never};
                 for (std::size_t k = items.size(); k-- > 0;)
-                {
-                    const Item &it = items[k];
-                    b = {std::min({b.xlo, it.a.x, it.b.x}), std::min({b.ylo, it.a.y, it.b.y}),
-                         std::max({b.xhi, it.a.x, it.b.x}), std::max({b.yhi, it.a.y, it.b.y})};
-                    l.rest[i][k] = b;
-                }
+                    l.rest[i][k] = b = cover(b, items[k]);
+                // All of its centres grown by its reach (a robot has at least one item); rounding is
+                // monotone, so this is the box of every centre grown on its own.
+                const Box2 &all = l.rest[i].front();
+                const double r = l.reach[i];
+                l.boxes.push_back({all.xlo - r, all.ylo - r, all.xhi + r, all.yhi + r});
             }
             l.previous.assign(l.drives.size(), -1);
             std::vector<long> last(n, -1);

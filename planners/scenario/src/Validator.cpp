@@ -11,14 +11,42 @@ namespace junction::planners
 {
     namespace
     {
-        /** The exact gap between two shapes, -1 when they overlap; the smallest gap seen is kept. */
-        template <class B> double gapOrContact(const OrientedBox &a, const B &b, double &smallest)
+        struct Box2
         {
-            double g;
-            if constexpr (std::is_same_v<B, OrientedBox>)
-                g = gap(corners(a), corners(b));
-            else
-                g = gap(corners(a), b);
+            double xlo, ylo, xhi, yhi;
+        };
+
+        bool apart(const Box2 &a, const Box2 &b)
+        {
+            return a.xhi < b.xlo || b.xhi < a.xlo || a.yhi < b.ylo || b.yhi < a.ylo;
+        }
+
+        /** A lower bound on the distance between any point of a and any point of b. */
+        double boxGap(const Box2 &a, const Box2 &b)
+        {
+            const double dx = std::max({0.0, b.xlo - a.xhi, a.xlo - b.xhi});
+            const double dy = std::max({0.0, b.ylo - a.yhi, a.ylo - b.yhi});
+            return std::sqrt(dx * dx + dy * dy);
+        }
+
+        Box2 boundsOf(const BoxCorners &c)
+        {
+            Box2 b{c[0].x, c[0].y, c[0].x, c[0].y};
+            for (const Vec2 &v : c)
+                b = {std::min(b.xlo, v.x), std::min(b.ylo, v.y), std::max(b.xhi, v.x), std::max(b.yhi, v.y)};
+            return b;
+        }
+
+        /** The exact gap between two shapes, -1 when they overlap; the smallest gap seen is kept.
+            When the gap of their bounding boxes, a lower bound, already satisfies `enough` (the
+            check ends there), that bound is returned instead: the exact gap, no smaller, could not
+            have changed the smallest either. Most probes that end a check end there. */
+        template <class B, class Enough>
+        double gapOrContact(const BoxCorners &a, const B &b, const Box2 &boundsOfB, double &smallest, Enough enough)
+        {
+            if (const double bound = boxGap(boundsOf(a), boundsOfB); enough(bound))
+                return bound;
+            const double g = gap(a, b);
             if (g >= 0.0)
                 smallest = std::min(smallest, g);
             return g;
@@ -35,17 +63,18 @@ namespace junction::planners
             return out.str();
         }
 
-        /** The pose on a trajectory at time t (the contract of Trajectory.h, implemented anew). */
-        Pose poseAt(const std::vector<Waypoint> &w, double t)
+        /** The pose on a trajectory at time t (the contract of Trajectory.h, implemented anew).
+            `next` is the first waypoint after t; the times asked never fall, so it only moves on. */
+        Pose poseAt(const std::vector<Waypoint> &w, double t, std::size_t &next)
         {
             if (t <= w.front().t)
                 return w.front().pose;
             if (t >= w.back().t)
                 return w.back().pose;
-            const auto hi =
-                std::upper_bound(w.begin(), w.end(), t, [](double v, const Waypoint &p) { return v < p.t; });
-            const Waypoint &b = *hi;
-            const Waypoint &a = *(hi - 1);
+            while (w[next].t <= t)
+                ++next;
+            const Waypoint &b = w[next];
+            const Waypoint &a = w[next - 1];
             const double s = b.t > a.t ? (t - a.t) / (b.t - a.t) : 1.0;
             return {a.pose.x + s * (b.pose.x - a.pose.x), a.pose.y + s * (b.pose.y - a.pose.y),
                     a.pose.theta + s * angleDifference(a.pose.theta, b.pose.theta)};
@@ -57,6 +86,7 @@ namespace junction::planners
             Pose from;
             Pose to;
             double rate = 0.0; // largest speed of any footprint point
+            double turn = 0.0; // largest distance a footprint point moves by the turn
 
             Pose pose(double s) const
             {
@@ -79,24 +109,51 @@ namespace junction::planners
             certify the interval (a motion that grazes a shape for long). A zero rate means nothing
             moves: one probe decides. The gap falls by at most rate per time unit, so once it cannot
             fall to `smallest` (the smallest gap seen, which the probes keep) before the interval
-            ends, the rest can neither touch nor change that clearance, and is not probed. */
+            ends, the rest can neither touch nor change that clearance, and is not probed. That test
+            may take a tighter `fall` rate (two robots' relative motion) than the steps: the probes
+            are then the first ones of the steps' sequence, and the others could not have changed
+            the clearance either. When there is no violation, `floor` is left a lower bound on the
+            gap at the interval's end. */
         template <class Probe>
-        double advance(double span, double rate, double minStep, std::size_t maxSteps, std::size_t &samples,
-                       const double &smallest, Probe probe)
+        double advance(double span, double rate, double fall, bool skip, double minStep, std::size_t maxSteps,
+                       std::size_t &samples, const double &smallest, double &floor, Probe probe)
         {
             double s = 0.0;
             for (std::size_t steps = 0; steps < maxSteps; ++steps)
             {
                 ++samples;
-                const double gap = probe(s);
+                // A lower bound that passes the test below with a margin to spare passes it too.
+                auto enough = [&](double bound)
+                { return skip && (rate > 0.0 ? bound - fall * (span - s) : bound) - 2.0 * boundMargin > smallest; };
+                const double gap = probe(s, enough);
                 if (gap < 0.0)
                     return s;
-                if (s >= span || rate <= 0.0 || gap - rate * (span - s) - boundMargin > smallest)
+                floor = rate > 0.0 ? gap - fall * (span - s) : gap;
+                if (s >= span || rate <= 0.0 || floor - boundMargin > smallest)
                     return std::nan("");
                 s = std::min(span, s + std::max(gap / rate, minStep));
             }
             return -1.0;
         }
+
+        /** What one check (a robot against an obstacle or another robot) knows from the intervals
+            before: a lower bound on its gap now. The gap falls by at most the rates times the time,
+            so while the bound less that fall stays above the smallest gap seen, the check's first
+            probe would end it without changing that clearance: the interval is skipped unprobed.
+            The double margin covers the rounding of the bound and of that probe's own test. */
+        struct Floor
+        {
+            double gap = -INFINITY;
+            bool on = true;
+
+            bool skips(double fall, double smallest)
+            {
+                if (!on || !(gap - fall - 2.0 * boundMargin > smallest))
+                    return false;
+                gap -= fall;
+                return true;
+            }
+        };
 
         /** The closest approach of the centres of two legs, as the offset between them there. */
         Vec2 closestOffset(const Leg &a, const Leg &b)
@@ -110,23 +167,6 @@ namespace junction::planners
             return {dx + s * vx, dy + s * vy};
         }
 
-        struct Box2
-        {
-            double xlo, ylo, xhi, yhi;
-        };
-
-        bool apart(const Box2 &a, const Box2 &b)
-        {
-            return a.xhi < b.xlo || b.xhi < a.xlo || a.yhi < b.ylo || b.yhi < a.ylo;
-        }
-
-        /** A lower bound on the distance between any point of a and any point of b. */
-        double boxGap(const Box2 &a, const Box2 &b)
-        {
-            const double dx = std::max({0.0, b.xlo - a.xhi, a.xlo - b.xhi});
-            const double dy = std::max({0.0, b.ylo - a.yhi, a.ylo - b.yhi});
-            return std::sqrt(dx * dx + dy * dy);
-        }
     } // namespace
 
     ValidationReport validateTrajectories(const Scenario &scenario, const std::vector<RobotTrajectory> &trajectories,
@@ -231,6 +271,12 @@ namespace junction::planners
                     pairs.emplace_back(i, j);
         std::vector<Leg> legs(n);
         std::vector<Box2> centreBoxes(n); // per interval: the box of each leg's centre
+        // Each check's bound from the intervals before (Floor): most of a plan's checks keep far
+        // enough apart over many intervals of the merged timeline to need no probe there.
+        const bool skip = settings.skipBoundedProbes;
+        std::vector<Floor> borderFloors(n, {-INFINITY, skip}),
+            obstacleFloors(n * obstacleBoxes.size(), {-INFINITY, skip}), pairFloors(pairs.size(), {-INFINITY, skip});
+        std::vector<std::size_t> next(n, 0); // poseAt's place on each trajectory
         for (std::size_t k = 0; k + 1 < times.size(); ++k)
         {
             const double t0 = times[k];
@@ -240,10 +286,10 @@ namespace junction::planners
             {
                 const auto &w = robots[i].trajectory->waypoints;
                 Leg &leg = legs[i];
-                leg.from = poseAt(w, t0);
-                leg.to = poseAt(w, t1);
-                const double sweep = std::hypot(leg.to.x - leg.from.x, leg.to.y - leg.from.y) +
-                                     std::abs(angleDifference(leg.from.theta, leg.to.theta)) * robots[i].reach;
+                leg.from = k == 0 ? w.front().pose : leg.to; // poseAt(w, t0), found the interval before
+                leg.to = poseAt(w, t1, next[i]);
+                leg.turn = std::abs(angleDifference(leg.from.theta, leg.to.theta)) * robots[i].reach;
+                const double sweep = std::hypot(leg.to.x - leg.from.x, leg.to.y - leg.from.y) + leg.turn;
                 leg.rate = span > 0.0 ? sweep / span : 0.0;
             }
             auto poseAtTime = [&](std::size_t i, double s) { return legs[i].pose(span > 0.0 ? s / span : 0.0); };
@@ -263,27 +309,35 @@ namespace junction::planners
                 const double r = robots[i].reach + horizon;
                 const Box2 swept{std::min(leg.from.x, leg.to.x) - r, std::min(leg.from.y, leg.to.y) - r,
                                  std::max(leg.from.x, leg.to.x) + r, std::max(leg.from.y, leg.to.y) + r};
-                if (swept.xlo < 0.0 || swept.ylo < 0.0 || swept.xhi > width || swept.yhi > height)
+                Floor &border = borderFloors[i];
+                const bool nearBorder = swept.xlo < 0.0 || swept.ylo < 0.0 || swept.xhi > width || swept.yhi > height;
+                if (nearBorder && !border.skips(leg.rate * span, report.minMapClearance))
                 {
-                    const double bad = advance(span, leg.rate, settings.minTimeStep, settings.maxStepsPerCheck,
-                                               report.samples, report.minMapClearance,
-                                               [&](double t)
-                                               {
-                                                   double gap = INFINITY;
-                                                   for (const Vec2 &c : corners(spec.footprint(poseAtTime(i, t))))
-                                                       gap = std::min({gap, c.x, c.y, width - c.x, height - c.y});
-                                                   report.minMapClearance =
-                                                       std::min(report.minMapClearance, std::max(gap, 0.0));
-                                                   return gap < -contactTolerance ? -1.0 : std::max(gap, 0.0);
-                                               });
+                    const double bad =
+                        advance(span, leg.rate, leg.rate, skip, settings.minTimeStep, settings.maxStepsPerCheck,
+                                report.samples, report.minMapClearance, border.gap,
+                                [&](double t, auto)
+                                {
+                                    double gap = INFINITY;
+                                    for (const Vec2 &c : corners(spec.footprint(poseAtTime(i, t))))
+                                        gap = std::min({gap, c.x, c.y, width - c.x, height - c.y});
+                                    report.minMapClearance = std::min(report.minMapClearance, std::max(gap, 0.0));
+                                    return gap < -contactTolerance ? -1.0 : std::max(gap, 0.0);
+                                });
                     if (!std::isnan(bad))
                         return verdict(bad, bad < 0.0 ? "robot " + spec.id + " grazes the map border"
                                                       : "robot " + spec.id + " leaves the map");
                 }
+                else if (!nearBorder)
+                    border.gap = -INFINITY; // unmeasured, so unbounded
                 const Box2 &centres = centreBoxes[i] = {std::min(leg.from.x, leg.to.x), std::min(leg.from.y, leg.to.y),
                                                         std::max(leg.from.x, leg.to.x), std::max(leg.from.y, leg.to.y)};
                 for (std::size_t o = 0; o < obstacleBoxes.size(); ++o)
                 {
+                    Floor &floor = obstacleFloors[i * obstacleBoxes.size() + o];
+                    if (floor.skips(leg.rate * span, report.minMapClearance))
+                        continue;
+                    floor.gap = -INFINITY;
                     if (apart(swept, obstacleBoxes[o]))
                         continue;
                     // Every gap of this check is at least the bound: above the smallest gap seen, it
@@ -292,18 +346,34 @@ namespace junction::planners
                         continue;
                     const Polygon &poly = scenario.map.obstacles[o];
                     const double bad =
-                        advance(span, leg.rate, settings.minTimeStep, settings.maxStepsPerCheck, report.samples,
-                                report.minMapClearance,
-                                [&](double t) {
-                                    return gapOrContact(spec.footprint(poseAtTime(i, t)), poly, report.minMapClearance);
+                        advance(span, leg.rate, leg.rate, skip, settings.minTimeStep, settings.maxStepsPerCheck,
+                                report.samples, report.minMapClearance, floor.gap,
+                                [&](double t, auto enough)
+                                {
+                                    return gapOrContact(corners(spec.footprint(poseAtTime(i, t))), poly,
+                                                        obstacleBoxes[o], report.minMapClearance, enough);
                                 });
                     if (!std::isnan(bad))
                         return verdict(bad, "robot " + spec.id + (bad < 0.0 ? " grazes" : " overlaps") + " obstacle " +
                                                 std::to_string(o));
                 }
             }
-            for (const auto &[i, j] : pairs)
+            for (std::size_t p = 0; p < pairs.size(); ++p)
             {
+                const auto [i, j] = pairs[p];
+                // Their gap falls by at most their relative motion: a point of one moves against a
+                // point of the other by the centres' relative displacement and both turns.
+                auto relative = [&, i = i, j = j]
+                {
+                    const Leg &li = legs[i], &lj = legs[j];
+                    return std::hypot((li.to.x - li.from.x) - (lj.to.x - lj.from.x),
+                                      (li.to.y - li.from.y) - (lj.to.y - lj.from.y)) +
+                           li.turn + lj.turn;
+                };
+                Floor &floor = pairFloors[p];
+                if (floor.gap > -INFINITY && floor.skips(relative(), report.minClearance))
+                    continue;
+                floor.gap = -INFINITY;
                 const double reaches = robots[i].reach + robots[j].reach;
                 // Centre boxes farther apart on an axis than the reaches and horizon, by a relative
                 // margin far above the rounding of closestOffset: its square below would be above
@@ -327,12 +397,15 @@ namespace junction::planners
                     continue;
                 const RobotSpec &a = *robots[i].spec;
                 const RobotSpec &b = *robots[j].spec;
-                const double bad = advance(span, legs[i].rate + legs[j].rate, settings.minTimeStep,
-                                           settings.maxStepsPerCheck, report.samples, report.minClearance,
-                                           [&, i = i, j = j](double t) { // clang < 16: no binding captures
-                                               return gapOrContact(a.footprint(poseAtTime(i, t)),
-                                                                   b.footprint(poseAtTime(j, t)), report.minClearance);
-                                           });
+                const double rate = legs[i].rate + legs[j].rate;
+                const double bad =
+                    advance(span, rate, skip ? (span > 0.0 ? relative() / span : 0.0) : rate, skip,
+                            settings.minTimeStep, settings.maxStepsPerCheck, report.samples, report.minClearance,
+                            floor.gap, [&, i = i, j = j](double t, auto enough) { // clang < 16: no binding captures
+                                const BoxCorners other = corners(b.footprint(poseAtTime(j, t)));
+                                return gapOrContact(corners(a.footprint(poseAtTime(i, t))), other, boundsOf(other),
+                                                    report.minClearance, enough);
+                            });
                 if (!std::isnan(bad))
                     return verdict(bad, "robots " + a.id + " and " + b.id + (bad < 0.0 ? " graze" : " overlap"));
             }

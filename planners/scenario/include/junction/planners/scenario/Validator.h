@@ -26,6 +26,10 @@ namespace junction::planners
         std::size_t maxStepsPerCheck = 2000000;
         /** Pairs of robots within this distance of each other are measured for min clearance. */
         double clearanceHorizon = 1.0;
+        /** Skips the probes that bounds carried between intervals and bounding boxes show could
+            neither touch nor change a clearance (validateTrajectories); false probes them all, for
+            the tests that show the reports are the same either way. */
+        bool skipBoundedProbes = true;
     };
 
     struct ValidationReport
@@ -53,7 +57,10 @@ namespace junction::planners
         of their points) later, so no contact can hide in between; steps never go below
         minTimeStep and the probes of one check never exceed maxStepsPerCheck. A check, or the rest
         of one, whose gaps are bounded below by more than the smallest gap already measured is not
-        probed: it can neither touch nor change the clearances reported. */
+        probed: it can neither touch nor change the clearances reported. So is a probe whose
+        shapes' bounding boxes are that far apart, and a check over an interval whose gap at its
+        start the intervals before bound that far above its fall (the largest motion of the robot,
+        or of the two robots against each other, over the interval). */
     ValidationReport validateTrajectories(const Scenario &scenario, const std::vector<RobotTrajectory> &trajectories,
                                           const ValidationSettings &settings = {});
 } // namespace junction::planners

@@ -130,7 +130,8 @@ TEST_CASE("footprint sweep: motionsMayCollide decides as the corners' SAT over S
     CHECK(collide < trials * 4 / 5);
 }
 
-TEST_CASE("footprint sweep: motionsMayCollide at touching, at a late contact and over long turns", "[sweep]")
+TEST_CASE("footprint sweep: motionsMayCollide at touching, at a late contact, over long turns and in a queue",
+          "[sweep]")
 {
     // Constructed cases the random pairs rarely reach, each against the plain sampling.
     auto plain = [](const FootprintMotion &a, const FootprintMotion &b, double maxStep)
@@ -175,6 +176,20 @@ TEST_CASE("footprint sweep: motionsMayCollide at touching, at a late contact and
             collide += plain(a, b, fine), ++cases;
         }
     }
+    // In a queue along x (the samples skipped by the small relative motion): a follower closing on
+    // its leader to end-to-end gaps between the grown boxes of 0.05, 1e-10 and -1e-10 at the very
+    // end, and one at a constant such gap, the leader 5 m ahead with a slight turn.
+    for (const double gap : {0.05, 1e-10, -1e-10})
+        for (const bool closing : {true, false})
+        {
+            const FootprintMotion lead{{5.0, 0.0, 0.0}, {15.0, 0.0, closing ? 0.0 : 1e-3}, 3.2, 0.8};
+            const SingleSweepSampling one = singleSweepSampling(lead, maxStep);
+            const double d = 3.2 + 2.0 * one.inflation + gap; // the lengths of both grown boxes, plus the gap
+            const FootprintMotion follow{{closing ? 5.0 - d - 0.5 : 5.0 - d, 0.0, 0.0}, {15.0 - d, 0.0, 0.0}, 3.2, 0.8};
+            REQUIRE(motionsMayCollide(lead, follow, maxStep) == plain(lead, follow, maxStep));
+            REQUIRE(motionsMayCollide(follow, lead, maxStep) == plain(follow, lead, maxStep));
+            collide += plain(lead, follow, maxStep), ++cases;
+        }
     CHECK(collide > 0);
     CHECK(collide < cases);
 }

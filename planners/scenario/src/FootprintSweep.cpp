@@ -263,12 +263,16 @@ namespace junction::planners
         const double grownReachA = halfDiagonal(a.length + 2.0 * growA, a.width + 2.0 * growA);
         const double grownReachB = halfDiagonal(b.length + 2.0 * growB, b.width + 2.0 * growB);
         const double reach = grownReachA + grownReachB;
-        // How far any point of either grown box moves from one sample to the next (the displacement
-        // bound at the grown reach, per step), rounded up: a sample apart by more than
-        // boxAxisGapMargin plus j times this leaves the next j samples apart, so they are skipped.
+        // How far any point of one grown box moves against any point of the other from one sample
+        // to the next (the centres' relative displacement and both turns at the grown reaches, per
+        // step), rounded up: a sample apart by more than boxAxisGapMargin plus j times this leaves
+        // the next j samples apart, so they are skipped. Relative, so that robots driving one way
+        // side by side or in a queue need few samples.
         const double perStep =
-            (displacementBound(a.from, a.to, grownReachA) + displacementBound(b.from, b.to, grownReachB)) / steps *
-                (1.0 + 1e-9) +
+            (std::hypot((a.to.x - a.from.x) - (b.to.x - b.from.x), (a.to.y - a.from.y) - (b.to.y - b.from.y)) +
+             std::abs(angleDifference(a.from.theta, a.to.theta)) * grownReachA +
+             std::abs(angleDifference(b.from.theta, b.to.theta)) * grownReachB) /
+                steps * (1.0 + 1e-9) +
             1e-12;
         SampledFootprint boxA(a, growA, steps), boxB(b, growB, steps);
         for (unsigned k = 0; k <= steps;)

@@ -41,6 +41,13 @@ namespace junction::planners
         };
         std::vector<Box> buckets;
         double bucket = 1.0;
+        /** For the moving robots, per step k (time k timeStep, from 0 to the first step at or after
+            the arrival): the pose there, as poseAt gives it, and the first waypoint after it. The
+            narrow phase's windows start and end on steps. */
+        std::vector<Pose> stepPoses;
+        std::vector<std::uint32_t> stepNext;
+
+        void tableSteps(double timeStep);
 
         Reservation(RobotTrajectory t, double l, double w, std::size_t r, double bucketWidth);
         /** The box of the centre of `motion` grown by `reach`, its half diagonal. */
@@ -197,6 +204,22 @@ namespace junction::planners
             return layer(parkedHeads.data(), true);
         }
     };
+
+    void PrioritizedPlanner::Reservation::tableSteps(double timeStep)
+    {
+        const auto &w = trajectory.waypoints;
+        auto next = w.begin(); // upper_bound of t: the times rise
+        for (std::size_t k = 0;; ++k)
+        {
+            const double t = static_cast<double>(k) * timeStep; // as planRobot's windows
+            while (next != w.end() && next->t <= t)
+                ++next;
+            stepPoses.push_back(trajectory.poseAt(t, next));
+            stepNext.push_back(static_cast<std::uint32_t>(next - w.begin()));
+            if (t >= w.back().t)
+                return;
+        }
+    }
 
     PrioritizedPlanner::Reservation::Reservation(RobotTrajectory t, double l, double w, std::size_t r,
                                                  double bucketWidth)
@@ -372,25 +395,33 @@ namespace junction::planners
     }
 
     bool PrioritizedPlanner::collidesNarrow(const FootprintMotion &motion, double t0, double t1,
-                                            const Reservation &other) const
+                                            const Reservation &other, long k0, long k1) const
     {
         // The reservations' waypoint times strictly increase (PP's own plans, steps of timeStep_,
         // and single-waypoint starts): the walk below relies on it.
         const auto &w = other.trajectory.waypoints;
         const double span = t1 - t0;
-        auto next = std::upper_bound(w.begin(), w.end(), t0, [](double t, const Waypoint &p) { return t < p.t; });
+        // Steps past the table are at or after the arrival, as its last one: the same pose.
+        const bool stepped = k0 >= 0 && !other.stepPoses.empty();
+        auto step = [&](long k) { return std::min(static_cast<std::size_t>(k), other.stepPoses.size() - 1); };
+        auto next = stepped
+                        ? w.begin() + other.stepNext[step(k0)]
+                        : std::upper_bound(w.begin(), w.end(), t0, [](double t, const Waypoint &p) { return t < p.t; });
         double a = t0;
         Pose mineA = motion.from;
-        Pose theirA = other.trajectory.poseAt(a, next);
+        Pose theirA = stepped ? other.stepPoses[step(k0)] : other.trajectory.poseAt(a, next);
         for (;;)
         {
             // The other robot moves linearly between its waypoints: split the window at them, so that
             // both robots move linearly (synchronized) within every piece.
-            const double b = next != w.end() && next->t < t1 ? next->t : t1;
+            const bool last = !(next != w.end() && next->t < t1);
+            const double b = last ? t1 : next->t;
             const Pose mineB = span > 0.0 ? poseOnMotion(motion.from, motion.to, (b - t0) / span) : motion.to;
             // poseAt(b) without its search: the first waypoint later than b is next, or the one
             // after it when next is at b.
-            const Pose theirB = other.trajectory.poseAt(b, next != w.end() && next->t <= b ? next + 1 : next);
+            const Pose theirB = last && stepped
+                                    ? other.stepPoses[step(k1)]
+                                    : other.trajectory.poseAt(b, next != w.end() && next->t <= b ? next + 1 : next);
             if (motionsMayCollide({mineA, mineB, motion.length, motion.width},
                                   {theirA, theirB, other.length, other.width}, maxStep_))
                 return true;
@@ -525,7 +556,7 @@ namespace junction::planners
         {
             const double t0 = static_cast<double>(k0) * timeStep_, t1 = static_cast<double>(k1) * timeStep_;
             return !reserved.anyNear(Reservation::sweptBox(m, reach), t0, t1,
-                                     [&](std::size_t j) { return collidesNarrow(m, t0, t1, moving[j]); });
+                                     [&](std::size_t j) { return collidesNarrow(m, t0, t1, moving[j], k0, k1); });
         };
         // Steps to the goal at full speed, per vertex (once, not per push); -1 where the goal
         // cannot be reached, as no path through such a vertex arrives: it is never pushed.
@@ -686,8 +717,10 @@ namespace junction::planners
             }
             ++planned_;
             const std::size_t j = priorities_[rank];
-            reserved.addMoving(
-                {trajectories_[j], scenario_.robots[j].length, scenario_.robots[j].width, j, bucketWidth});
+            Reservation planned(trajectories_[j], scenario_.robots[j].length, scenario_.robots[j].width, j,
+                                bucketWidth);
+            planned.tableSteps(timeStep_);
+            reserved.addMoving(std::move(planned));
         }
         return ob::PlannerStatus::EXACT_SOLUTION;
     }

@@ -110,8 +110,10 @@ namespace junction::planners
         bool planRobot(std::size_t rank, Reserved &reserved, const ompl::base::PlannerTerminationCondition &ptc);
         /** True when the motion over [t0, t1] may touch the reserved robot. */
         bool collides(const FootprintMotion &motion, double t0, double t1, const Reservation &other) const;
-        /** collides() past its broad phase (the boxes over [t0, t1] are not apart). */
-        bool collidesNarrow(const FootprintMotion &motion, double t0, double t1, const Reservation &other) const;
+        /** collides() past its broad phase (the boxes over [t0, t1] are not apart); k0 and k1 are the
+            steps of t0 and t1 when they are steps (-1 otherwise), which other's table then serves. */
+        bool collidesNarrow(const FootprintMotion &motion, double t0, double t1, const Reservation &other, long k0 = -1,
+                            long k1 = -1) const;
 
         Scenario scenario_;
         Lattices lattices_;

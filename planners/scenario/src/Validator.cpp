@@ -85,8 +85,9 @@ namespace junction::planners
         {
             Pose from;
             Pose to;
-            double rate = 0.0; // largest speed of any footprint point
-            double turn = 0.0; // largest distance a footprint point moves by the turn
+            double rate = 0.0;  // largest speed of any footprint point
+            double turn = 0.0;  // largest distance a footprint point moves by the turn
+            double sweep = 0.0; // largest distance any footprint point moves
 
             Pose pose(double s) const
             {
@@ -289,8 +290,8 @@ namespace junction::planners
                 leg.from = k == 0 ? w.front().pose : leg.to; // poseAt(w, t0), found the interval before
                 leg.to = poseAt(w, t1, next[i]);
                 leg.turn = std::abs(angleDifference(leg.from.theta, leg.to.theta)) * robots[i].reach;
-                const double sweep = std::hypot(leg.to.x - leg.from.x, leg.to.y - leg.from.y) + leg.turn;
-                leg.rate = span > 0.0 ? sweep / span : 0.0;
+                leg.sweep = std::hypot(leg.to.x - leg.from.x, leg.to.y - leg.from.y) + leg.turn;
+                leg.rate = span > 0.0 ? leg.sweep / span : 0.0;
             }
             auto poseAtTime = [&](std::size_t i, double s) { return legs[i].pose(span > 0.0 ? s / span : 0.0); };
             // A violation at local time s, or the cap reached (s < 0): the first one ends validation.
@@ -335,14 +336,22 @@ namespace junction::planners
                 for (std::size_t o = 0; o < obstacleBoxes.size(); ++o)
                 {
                     Floor &floor = obstacleFloors[i * obstacleBoxes.size() + o];
-                    if (floor.skips(leg.rate * span, report.minMapClearance))
+                    if (floor.skips(leg.sweep, report.minMapClearance))
                         continue;
-                    floor.gap = -INFINITY;
-                    if (apart(swept, obstacleBoxes[o]))
+                    const Box2 &obstacle = obstacleBoxes[o];
+                    // The footprint is within its reach of the centres' box: a gap bound for this
+                    // interval, so for its end.
+                    if (apart(swept, obstacle))
+                    {
+                        floor.gap = std::max({obstacle.xlo - centres.xhi, centres.xlo - obstacle.xhi,
+                                              obstacle.ylo - centres.yhi, centres.ylo - obstacle.yhi}) -
+                                    robots[i].reach;
                         continue;
+                    }
                     // Every gap of this check is at least the bound: above the smallest gap seen, it
                     // can neither be a contact nor change the clearance, so it is not measured.
-                    if (boxGap(centres, obstacleBoxes[o]) - robots[i].reach - boundMargin > report.minMapClearance)
+                    floor.gap = boxGap(centres, obstacle) - robots[i].reach;
+                    if (floor.gap - boundMargin > report.minMapClearance)
                         continue;
                     const Polygon &poly = scenario.map.obstacles[o];
                     const double bad =
@@ -370,29 +379,37 @@ namespace junction::planners
                                       (li.to.y - li.from.y) - (lj.to.y - lj.from.y)) +
                            li.turn + lj.turn;
                 };
+                // Most pairs stay far apart: their own motions' sum, cheaper than the relative one,
+                // keeps their bound above the smallest gap.
                 Floor &floor = pairFloors[p];
-                if (floor.gap > -INFINITY && floor.skips(relative(), report.minClearance))
+                if (floor.gap > -INFINITY && (floor.skips(legs[i].sweep + legs[j].sweep, report.minClearance) ||
+                                              floor.skips(relative(), report.minClearance)))
                     continue;
-                floor.gap = -INFINITY;
+                // Each test below that skips the pair bounds its gap over the interval, so at its end.
                 const double reaches = robots[i].reach + robots[j].reach;
                 // Centre boxes farther apart on an axis than the reaches and horizon, by a relative
                 // margin far above the rounding of closestOffset: its square below would be above
                 // `far` too, so the pair is skipped without it.
                 const double clear = (reaches + horizon) * (1.0 + 1e-6) + boundMargin;
                 const Box2 &ci = centreBoxes[i], &cj = centreBoxes[j];
-                if (cj.xlo - ci.xhi > clear || ci.xlo - cj.xhi > clear || cj.ylo - ci.yhi > clear ||
-                    ci.ylo - cj.yhi > clear)
+                const double axisGap = std::max({cj.xlo - ci.xhi, ci.xlo - cj.xhi, cj.ylo - ci.yhi, ci.ylo - cj.yhi});
+                floor.gap = axisGap - reaches;
+                if (axisGap > clear)
                     continue;
                 const Vec2 offset = closestOffset(legs[i], legs[j]);
                 // Most pairs are far apart: their square alone (rounded by a few 1e-16) tells it.
                 const double far = (reaches + horizon) * (reaches + horizon) * (1.0 + 1e-9);
                 if (offset.x * offset.x + offset.y * offset.y > far)
+                {
+                    floor.gap = std::sqrt(offset.x * offset.x + offset.y * offset.y) - reaches;
                     continue;
+                }
                 const double approach = std::hypot(offset.x, offset.y);
-                if (approach >= reaches + horizon)
-                    continue;
                 // The footprints lie within their reaches of their centres: every gap of this
                 // check is at least approach - reaches (as for the obstacles above).
+                floor.gap = approach - reaches;
+                if (approach >= reaches + horizon)
+                    continue;
                 if (approach - reaches - boundMargin > report.minClearance)
                     continue;
                 const RobotSpec &a = *robots[i].spec;

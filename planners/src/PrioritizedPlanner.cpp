@@ -11,6 +11,7 @@
 #include <numeric>
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <optional>
 #include <queue>
 #include <span>
 #include <sstream>
@@ -41,6 +42,7 @@ namespace junction::planners
         };
         std::vector<Box> buckets;
         double bucket = 1.0;
+        double reach = 0.0; // halfDiagonal of the footprint
         /** For the moving robots, per step k (time k timeStep, from 0 to the first step at or after
             the arrival): the pose there, as poseAt gives it, and the first waypoint after it. The
             narrow phase's windows start and end on steps. */
@@ -228,9 +230,9 @@ namespace junction::planners
       , width(w)
       , robot(r)
       , bucket(bucketWidth)
+      , reach(halfDiagonal(l, w))
     {
         const auto &p = trajectory.waypoints;
-        const double reach = halfDiagonal(length, width);
         buckets.assign(bucketOf(p.back().t) + 1,
                        {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                         -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
@@ -390,13 +392,24 @@ namespace junction::planners
     bool PrioritizedPlanner::collides(const FootprintMotion &motion, double t0, double t1,
                                       const Reservation &other) const
     {
-        return !other.apartOver(Reservation::sweptBox(motion, halfDiagonal(motion.length, motion.width)), t0, t1) &&
-               collidesNarrow(motion, t0, t1, other);
+        const Window window(motion, halfDiagonal(motion.length, motion.width), t0, t1);
+        return !other.apartOver(Reservation::sweptBox(motion, window.reach), t0, t1) && collidesNarrow(window, other);
     }
 
-    bool PrioritizedPlanner::collidesNarrow(const FootprintMotion &motion, double t0, double t1,
-                                            const Reservation &other, long k0, long k1) const
+    PrioritizedPlanner::Window::Window(const FootprintMotion &m, double r, double t0, double t1, long k0, long k1)
+      : motion(m)
+      , reach(r)
+      , end(t1 - t0 > 0.0 ? poseOnMotion(m.from, m.to, (t1 - t0) / (t1 - t0)) : m.to) // collidesNarrow's last piece
+      , t0(t0)
+      , t1(t1)
+      , k0(k0)
+      , k1(k1)
     {
+    }
+
+    bool PrioritizedPlanner::collidesNarrow(const Window &window, const Reservation &other) const
+    {
+        const auto &[motion, reach, end, t0, t1, k0, k1] = window;
         // The reservations' waypoint times strictly increase (PP's own plans, steps of timeStep_,
         // and single-waypoint starts): the walk below relies on it.
         const auto &w = other.trajectory.waypoints;
@@ -416,14 +429,16 @@ namespace junction::planners
             // both robots move linearly (synchronized) within every piece.
             const bool last = !(next != w.end() && next->t < t1);
             const double b = last ? t1 : next->t;
-            const Pose mineB = span > 0.0 ? poseOnMotion(motion.from, motion.to, (b - t0) / span) : motion.to;
+            const Pose mineB = last         ? end
+                               : span > 0.0 ? poseOnMotion(motion.from, motion.to, (b - t0) / span)
+                                            : motion.to;
             // poseAt(b) without its search: the first waypoint later than b is next, or the one
             // after it when next is at b.
             const Pose theirB = last && stepped
                                     ? other.stepPoses[step(k1)]
                                     : other.trajectory.poseAt(b, next != w.end() && next->t <= b ? next + 1 : next);
-            if (motionsMayCollide({mineA, mineB, motion.length, motion.width},
-                                  {theirA, theirB, other.length, other.width}, maxStep_))
+            if (motionsMayCollide({mineA, mineB, motion.length, motion.width}, reach,
+                                  {theirA, theirB, other.length, other.width}, other.reach, maxStep_))
                 return true;
             if (b >= t1)
                 return false;
@@ -541,8 +556,10 @@ namespace junction::planners
             {
                 cached = 1;
                 const Reservation::Box swept = Reservation::sweptBox(m, reach);
+                std::optional<Window> window; // made for the first start near enough
                 for (const Reservation *o : nearStarts)
-                    if (!o->apartOver(swept, 0.0, 1.0) && collidesNarrow(m, 0.0, 1.0, *o))
+                    if (!o->apartOver(swept, 0.0, 1.0) &&
+                        collidesNarrow(window ? *window : window.emplace(m, reach, 0.0, 1.0), *o))
                     {
                         cached = 0;
                         break;
@@ -555,8 +572,11 @@ namespace junction::planners
         auto dynamicFree = [&](const FootprintMotion &m, long k0, long k1)
         {
             const double t0 = static_cast<double>(k0) * timeStep_, t1 = static_cast<double>(k1) * timeStep_;
-            return !reserved.anyNear(Reservation::sweptBox(m, reach), t0, t1,
-                                     [&](std::size_t j) { return collidesNarrow(m, t0, t1, moving[j], k0, k1); });
+            std::optional<Window> window; // made for the first robot near enough: most motions meet none
+            return !reserved.anyNear(
+                Reservation::sweptBox(m, reach), t0, t1,
+                [&](std::size_t j)
+                { return collidesNarrow(window ? *window : window.emplace(m, reach, t0, t1, k0, k1), moving[j]); });
         };
         // Steps to the goal at full speed, per vertex (once, not per push); -1 where the goal
         // cannot be reached, as no path through such a vertex arrives: it is never pushed.

@@ -251,7 +251,12 @@ namespace junction::planners
 
     bool motionsMayCollide(const FootprintMotion &a, const FootprintMotion &b, double maxStep)
     {
-        const double reachA = footprintReach(a, 0), reachB = footprintReach(b, 1);
+        return motionsMayCollide(a, footprintReach(a, 0), b, footprintReach(b, 1), maxStep);
+    }
+
+    bool motionsMayCollide(const FootprintMotion &a, double reachA, const FootprintMotion &b, double reachB,
+                           double maxStep)
+    {
         const Vec2 e = closestCentreOffset(a, b);
         if (hypotAtLeast(e.x, e.y, reachA + reachB))
             return false; // the bounding circles never meet

@@ -110,10 +110,21 @@ namespace junction::planners
         bool planRobot(std::size_t rank, Reserved &reserved, const ompl::base::PlannerTerminationCondition &ptc);
         /** True when the motion over [t0, t1] may touch the reserved robot. */
         bool collides(const FootprintMotion &motion, double t0, double t1, const Reservation &other) const;
-        /** collides() past its broad phase (the boxes over [t0, t1] are not apart); k0 and k1 are the
-            steps of t0 and t1 when they are steps (-1 otherwise), which other's table then serves. */
-        bool collidesNarrow(const FootprintMotion &motion, double t0, double t1, const Reservation &other, long k0 = -1,
-                            long k1 = -1) const;
+        /** The motion of collidesNarrow over [t0, t1]: the footprint's halfDiagonal, its pose at t1
+            (the same for every robot it is checked against) and the steps of t0 and t1 when they
+            are steps (-1 otherwise), which the reservations' tables then serve. */
+        struct Window
+        {
+            const FootprintMotion &motion;
+            double reach;
+            Pose end;
+            double t0, t1;
+            long k0 = -1, k1 = -1;
+
+            Window(const FootprintMotion &m, double reach, double t0, double t1, long k0 = -1, long k1 = -1);
+        };
+        /** collides() past its broad phase (the boxes over the window are not apart). */
+        bool collidesNarrow(const Window &window, const Reservation &other) const;
 
         Scenario scenario_;
         Lattices lattices_;

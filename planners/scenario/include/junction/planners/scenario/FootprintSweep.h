@@ -115,4 +115,8 @@ namespace junction::planners
         instant. Broad phase: the exact closest approach of the bounding circles over the whole
         motion, then per sample (circles grown by the sampling inflation). */
     bool motionsMayCollide(const FootprintMotion &a, const FootprintMotion &b, double maxStep);
+    /** The same, given reachA and reachB, halfDiagonal of each footprint (callers that check one
+        robot against many keep them; the overload above remembers the last ones per thread). */
+    bool motionsMayCollide(const FootprintMotion &a, double reachA, const FootprintMotion &b, double reachB,
+                           double maxStep);
 } // namespace junction::planners

@@ -44,12 +44,20 @@ namespace junction::planners
         double bucket = 1.0;
         double reach = 0.0; // halfDiagonal of the footprint
         /** For the moving robots, per step k (time k timeStep, from 0 to the first step at or after
-            the arrival): the pose there, as poseAt gives it, and the first waypoint after it. The
-            narrow phase's windows start and end on steps. */
-        std::vector<Pose> stepPoses;
+            the arrival): the first waypoint after it, and the pose there as poseAt gives it, made
+            when first asked (most never are). The narrow phase's windows start and end on steps. */
         std::vector<std::uint32_t> stepNext;
+        mutable std::vector<Pose> stepPoses; // x is NaN until made
+        double timeStep = 0.0;
 
-        void tableSteps(double timeStep);
+        void tableSteps(double step);
+        const Pose &stepPose(std::size_t k) const
+        {
+            Pose &p = stepPoses[k];
+            if (std::isnan(p.x))
+                p = trajectory.poseAt(static_cast<double>(k) * timeStep, trajectory.waypoints.begin() + stepNext[k]);
+            return p;
+        }
 
         Reservation(RobotTrajectory t, double l, double w, std::size_t r, double bucketWidth);
         /** The box of the centre of `motion` grown by `reach`, its half diagonal. */
@@ -207,8 +215,9 @@ namespace junction::planners
         }
     };
 
-    void PrioritizedPlanner::Reservation::tableSteps(double timeStep)
+    void PrioritizedPlanner::Reservation::tableSteps(double step)
     {
+        timeStep = step;
         const auto &w = trajectory.waypoints;
         auto next = w.begin(); // upper_bound of t: the times rise
         for (std::size_t k = 0;; ++k)
@@ -216,10 +225,12 @@ namespace junction::planners
             const double t = static_cast<double>(k) * timeStep; // as planRobot's windows
             while (next != w.end() && next->t <= t)
                 ++next;
-            stepPoses.push_back(trajectory.poseAt(t, next));
             stepNext.push_back(static_cast<std::uint32_t>(next - w.begin()));
             if (t >= w.back().t)
+            {
+                stepPoses.assign(stepNext.size(), {std::nan(""), 0.0, 0.0});
                 return;
+            }
         }
     }
 
@@ -422,7 +433,7 @@ namespace junction::planners
                         : std::upper_bound(w.begin(), w.end(), t0, [](double t, const Waypoint &p) { return t < p.t; });
         double a = t0;
         Pose mineA = motion.from;
-        Pose theirA = stepped ? other.stepPoses[step(k0)] : other.trajectory.poseAt(a, next);
+        Pose theirA = stepped ? other.stepPose(step(k0)) : other.trajectory.poseAt(a, next);
         for (;;)
         {
             // The other robot moves linearly between its waypoints: split the window at them, so that
@@ -435,7 +446,7 @@ namespace junction::planners
             // poseAt(b) without its search: the first waypoint later than b is next, or the one
             // after it when next is at b.
             const Pose theirB = last && stepped
-                                    ? other.stepPoses[step(k1)]
+                                    ? other.stepPose(step(k1))
                                     : other.trajectory.poseAt(b, next != w.end() && next->t <= b ? next + 1 : next);
             if (motionsMayCollide({mineA, mineB, motion.length, motion.width}, reach,
                                   {theirA, theirB, other.length, other.width}, other.reach, maxStep_))

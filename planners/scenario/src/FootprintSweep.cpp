@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace junction::planners
 {
@@ -265,8 +266,10 @@ namespace junction::planners
         const double boundA = displacementBound(a.from, a.to, reachA), boundB = displacementBound(b.from, b.to, reachB);
         const unsigned steps = stepsFor(std::max(std::max(0.0, boundA), boundB), maxStep);
         const double growA = 0.5 * boundA / steps, growB = 0.5 * boundB / steps;
-        const double grownReachA = halfDiagonal(a.length + 2.0 * growA, a.width + 2.0 * growA);
-        const double grownReachB = halfDiagonal(b.length + 2.0 * growB, b.width + 2.0 * growB);
+        // Radii of circles holding the grown boxes: growing each side by g moves a corner by g sqrt 2
+        // (no hypot; a little above the rounding, so still holding them).
+        const double grownReachA = (reachA + growA * std::numbers::sqrt2) * (1.0 + 1e-12);
+        const double grownReachB = (reachB + growB * std::numbers::sqrt2) * (1.0 + 1e-12);
         const double reach = grownReachA + grownReachB;
         // How far any point of one grown box moves against any point of the other from one sample
         // to the next (the centres' relative displacement and both turns at the grown reaches, per

@@ -102,12 +102,23 @@ namespace junction::planners
                 times.push_back(w.t);
         std::sort(times.begin(), times.end());
         times.erase(std::unique(times.begin(), times.end()), times.end());
+        // poseAt(t) of each trajectory, its search replaced by a walk: the times rise.
+        std::vector<std::vector<Waypoint>::const_iterator> next;
+        for (const RobotTrajectory &tr : trajectories)
+            next.push_back(tr.waypoints.begin());
         CompositePoses steps;
+        steps.reserve(times.size());
         for (double t : times)
         {
             std::vector<Pose> poses;
-            for (const RobotTrajectory &tr : trajectories)
-                poses.push_back(tr.poseAt(t));
+            poses.reserve(trajectories.size());
+            for (std::size_t i = 0; i < trajectories.size(); ++i)
+            {
+                const auto &w = trajectories[i].waypoints;
+                while (next[i] != w.end() && next[i]->t <= t)
+                    ++next[i];
+                poses.push_back(trajectories[i].poseAt(t, next[i]));
+            }
             steps.push_back(std::move(poses));
         }
         return steps;

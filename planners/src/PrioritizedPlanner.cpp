@@ -12,7 +12,6 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <optional>
-#include <queue>
 #include <span>
 #include <sstream>
 #include <stdexcept>
@@ -104,7 +103,18 @@ namespace junction::planners
             std::int32_t next; // the next node of the chain, or -1
         };
         std::vector<Node> nodes;
-        std::vector<std::int32_t> heads;       // layer (bucket) x (slots + 1): the last is the wide list
+        std::vector<std::int32_t> heads; // layer (bucket) x (slots + 1): the last is the wide list
+        /** planRobot's search nodes and queue, kept from one robot to the next: their memory is
+            reused instead of grown (copied) again for each. */
+        struct SearchNode
+        {
+            std::size_t v;
+            long k;
+            long parent;
+            long edge; // flat out-edge index of the motion into v, or -1 for a wait
+        };
+        std::vector<SearchNode> searchNodes;
+        std::vector<std::pair<std::uint64_t, std::size_t>> searchQueue;
         std::vector<std::int32_t> parkedHeads; // the same, one layer
         std::vector<std::size_t> parkedFrom;   // per moving robot: its last bucket
         std::vector<std::size_t> seenAt;       // per moving robot: the query that visited it last
@@ -403,14 +413,20 @@ namespace junction::planners
     bool PrioritizedPlanner::collides(const FootprintMotion &motion, double t0, double t1,
                                       const Reservation &other) const
     {
-        const Window window(motion, halfDiagonal(motion.length, motion.width), t0, t1);
+        const Window window(motion, halfDiagonal(motion.length, motion.width), Window::endOf(motion, t0, t1), t0, t1);
         return !other.apartOver(Reservation::sweptBox(motion, window.reach), t0, t1) && collidesNarrow(window, other);
     }
 
-    PrioritizedPlanner::Window::Window(const FootprintMotion &m, double r, double t0, double t1, long k0, long k1)
+    Pose PrioritizedPlanner::Window::endOf(const FootprintMotion &m, double t0, double t1)
+    {
+        return t1 - t0 > 0.0 ? poseOnMotion(m.from, m.to, (t1 - t0) / (t1 - t0)) : m.to; // collidesNarrow's last piece
+    }
+
+    PrioritizedPlanner::Window::Window(const FootprintMotion &m, double r, const Pose &e, double t0, double t1, long k0,
+                                       long k1)
       : motion(m)
       , reach(r)
-      , end(t1 - t0 > 0.0 ? poseOnMotion(m.from, m.to, (t1 - t0) / (t1 - t0)) : m.to) // collidesNarrow's last piece
+      , end(e)
       , t0(t0)
       , t1(t1)
       , k0(k0)
@@ -535,6 +551,8 @@ namespace junction::planners
         std::vector<std::size_t> firstOut(nv + 1, 0);
         std::vector<std::size_t> target;
         std::vector<long> steps;
+        target.reserve(boost::num_edges(g));
+        steps.reserve(boost::num_edges(g));
         for (std::size_t v = 0; v < nv; ++v)
         {
             firstOut[v] = target.size();
@@ -546,6 +564,9 @@ namespace junction::planners
         }
         firstOut[nv] = target.size();
         std::vector<std::int8_t> edgeStatic(target.size(), -1), waitStatic(nv, -1);
+        // Each motion's end pose in the narrow phase, per edge and per vertex (waits), made on first
+        // use (x NaN until then): every window of positive length ends there.
+        std::vector<Pose> edgeEnd(target.size(), {std::nan(""), 0.0, 0.0}), waitEnd(nv, {std::nan(""), 0.0, 0.0});
         // The waiting starts that may be near some motion of this lattice: every motion's swept box
         // lies inside the box around the vertices grown by the reach, so a start apart from that
         // box is apart from each of them (apartOver true: collides() would answer false).
@@ -561,7 +582,7 @@ namespace junction::planners
         for (const Reservation &o : standing)
             if (!o.apartOver(around, 0.0, 1.0))
                 nearStarts.push_back(&o);
-        auto staticFree = [&](const FootprintMotion &m, std::int8_t &cached)
+        auto staticFree = [&](const FootprintMotion &m, const Pose &end, std::int8_t &cached)
         {
             if (cached < 0)
             {
@@ -570,7 +591,7 @@ namespace junction::planners
                 std::optional<Window> window; // made for the first start near enough
                 for (const Reservation *o : nearStarts)
                     if (!o->apartOver(swept, 0.0, 1.0) &&
-                        collidesNarrow(window ? *window : window.emplace(m, reach, 0.0, 1.0), *o))
+                        collidesNarrow(window ? *window : window.emplace(m, reach, end, 0.0, 1.0), *o))
                     {
                         cached = 0;
                         break;
@@ -580,14 +601,15 @@ namespace junction::planners
         };
         // Only the robots the broad phase lists near the motion (the others are apart: collides()
         // would answer false for them).
-        auto dynamicFree = [&](const FootprintMotion &m, long k0, long k1)
+        auto dynamicFree = [&](const FootprintMotion &m, const Pose &end, long k0, long k1)
         {
             const double t0 = static_cast<double>(k0) * timeStep_, t1 = static_cast<double>(k1) * timeStep_;
             std::optional<Window> window; // made for the first robot near enough: most motions meet none
             return !reserved.anyNear(
                 Reservation::sweptBox(m, reach), t0, t1,
-                [&](std::size_t j)
-                { return collidesNarrow(window ? *window : window.emplace(m, reach, t0, t1, k0, k1), moving[j]); });
+                [&](std::size_t j) {
+                    return collidesNarrow(window ? *window : window.emplace(m, reach, end, t0, t1, k0, k1), moving[j]);
+                });
         };
         // Steps to the goal at full speed, per vertex (once, not per push); -1 where the goal
         // cannot be reached, as no path through such a vertex arrives: it is never pushed.
@@ -608,18 +630,14 @@ namespace junction::planners
         // the pushed nodes are checked). The plan is the one eager checks give: a node that fails
         // its check is dropped unclosed, and the others keep their relative order in the queue
         // (f, -k, then push order), so the same nodes are popped and closed in the same order.
-        struct Node
-        {
-            std::size_t v;
-            long k;
-            long parent;
-            long edge; // flat out-edge index of the motion into v, or -1 for a wait
-        };
-        std::vector<Node> nodes;
+        using Node = Reserved::SearchNode;
+        std::vector<Node> &nodes = reserved.searchNodes;
+        nodes.clear();
         // Ordered by f, then deeper first (-k), then push order: f and lastStep - k packed in one
         // key (f = k + heuristic < 2^32 and lastStep - k < 2^31 by the refusal above), then the node.
-        using Entry = std::pair<std::uint64_t, std::size_t>;
-        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+        // A binary heap made as priority_queue makes its own (push_heap, pop_heap).
+        auto &open = reserved.searchQueue;
+        open.clear();
         // One bit per (vertex, step): clearing it was a noticeable part of a robot's search.
         const auto stepsPerVertex = static_cast<std::size_t>(lastStep + 1);
         std::vector<std::uint64_t> closedBits((nv * stepsPerVertex + 63) / 64, 0);
@@ -639,7 +657,8 @@ namespace junction::planners
                 return;
             nodes.push_back({v, k, parent, edge});
             const auto f = static_cast<std::uint64_t>(k + heuristic(v, k));
-            open.emplace(f << 32 | static_cast<std::uint64_t>(lastStep - k), nodes.size() - 1);
+            open.emplace_back(f << 32 | static_cast<std::uint64_t>(lastStep - k), nodes.size() - 1);
+            std::push_heap(open.begin(), open.end(), std::greater<>{});
         };
         // The checks the motion into `node` needs (eager A* made them before the push).
         auto reachable = [&](const Node &node)
@@ -649,11 +668,16 @@ namespace junction::planners
             const Node &from = nodes[static_cast<std::size_t>(node.parent)];
             const Pose here = g[from.v].pose;
             const FootprintMotion m{here, g[node.v].pose, robot.length, robot.width};
-            std::int8_t &cached = node.edge < 0 ? waitStatic[from.v] : edgeStatic[static_cast<std::size_t>(node.edge)];
-            return staticFree(m, cached) && dynamicFree(m, from.k, node.k);
+            const bool waits = node.edge < 0;
+            std::int8_t &cached = waits ? waitStatic[from.v] : edgeStatic[static_cast<std::size_t>(node.edge)];
+            Pose &end = waits ? waitEnd[from.v] : edgeEnd[static_cast<std::size_t>(node.edge)];
+            if (std::isnan(end.x))
+                end = Window::endOf(m, 0.0, 1.0);
+            return staticFree(m, end, cached) && dynamicFree(m, end, from.k, node.k);
         };
         const Pose startPose = g[start].pose;
-        if (!staticFree({startPose, startPose, robot.length, robot.width}, waitStatic[start]))
+        const FootprintMotion startWait{startPose, startPose, robot.length, robot.width};
+        if (!staticFree(startWait, Window::endOf(startWait, 0.0, 1.0), waitStatic[start]))
         {
             failure_ = who + ": its start overlaps the start of a robot planned after it";
             return false;
@@ -668,8 +692,9 @@ namespace junction::planners
                 failure_ = "time limit reached while planning " + who;
                 return false;
             }
-            const std::size_t n = open.top().second;
-            open.pop();
+            std::pop_heap(open.begin(), open.end(), std::greater<>{});
+            const std::size_t n = open.back().second;
+            open.pop_back();
             const Node node = nodes[n];
             if (closed(node.v, node.k) || !reachable(node))
                 continue;

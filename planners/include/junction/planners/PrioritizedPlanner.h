@@ -121,7 +121,10 @@ namespace junction::planners
             double t0, t1;
             long k0 = -1, k1 = -1;
 
-            Window(const FootprintMotion &m, double reach, double t0, double t1, long k0 = -1, long k1 = -1);
+            Window(const FootprintMotion &m, double reach, const Pose &end, double t0, double t1, long k0 = -1,
+                   long k1 = -1);
+            /** The pose at t1 of a motion over [t0, t1] (the same for every window of positive length). */
+            static Pose endOf(const FootprintMotion &m, double t0, double t1);
         };
         /** collides() past its broad phase (the boxes over the window are not apart). */
         bool collidesNarrow(const Window &window, const Reservation &other) const;

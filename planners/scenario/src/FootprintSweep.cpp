@@ -276,9 +276,10 @@ namespace junction::planners
         // step), rounded up: a sample apart by more than boxAxisGapMargin plus j times this leaves
         // the next j samples apart, so they are skipped. Relative, so that robots driving one way
         // side by side or in a queue need few samples.
+        // (A square root, not hypot: its rounding is far below the 1e-9 added.)
+        const double rx = (a.to.x - a.from.x) - (b.to.x - b.from.x), ry = (a.to.y - a.from.y) - (b.to.y - b.from.y);
         const double perStep =
-            (std::hypot((a.to.x - a.from.x) - (b.to.x - b.from.x), (a.to.y - a.from.y) - (b.to.y - b.from.y)) +
-             std::abs(angleDifference(a.from.theta, a.to.theta)) * grownReachA +
+            (std::sqrt(rx * rx + ry * ry) + std::abs(angleDifference(a.from.theta, a.to.theta)) * grownReachA +
              std::abs(angleDifference(b.from.theta, b.to.theta)) * grownReachB) /
                 steps * (1.0 + 1e-9) +
             1e-12;

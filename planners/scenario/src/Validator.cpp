@@ -375,9 +375,10 @@ namespace junction::planners
                 auto relative = [&, i = i, j = j]
                 {
                     const Leg &li = legs[i], &lj = legs[j];
-                    return std::hypot((li.to.x - li.from.x) - (lj.to.x - lj.from.x),
-                                      (li.to.y - li.from.y) - (lj.to.y - lj.from.y)) +
-                           li.turn + lj.turn;
+                    // (A square root, not hypot: a bound, its rounding far below the margins.)
+                    const double dx = (li.to.x - li.from.x) - (lj.to.x - lj.from.x);
+                    const double dy = (li.to.y - li.from.y) - (lj.to.y - lj.from.y);
+                    return std::sqrt(dx * dx + dy * dy) + li.turn + lj.turn;
                 };
                 // Most pairs stay far apart: their own motions' sum, cheaper than the relative one,
                 // keeps their bound above the smallest gap.

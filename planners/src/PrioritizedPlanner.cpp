@@ -114,7 +114,55 @@ namespace junction::planners
             long edge; // flat out-edge index of the motion into v, or -1 for a wait
         };
         std::vector<SearchNode> searchNodes;
-        std::vector<std::pair<std::uint64_t, std::size_t>> searchQueue;
+        /** The search's queue: by f, then deeper first, then push order, as a heap of those three
+            would give. A bucket per f, each a heap of (lastStep - k, push order) packed in one
+            word: a sift step compares one integer, over the few nodes of one f. */
+        class SearchQueue
+        {
+        public:
+            void clear()
+            {
+                for (std::size_t f = lo_; f < hi_; ++f)
+                    buckets_[f].clear();
+                lo_ = std::numeric_limits<std::size_t>::max();
+                hi_ = 0;
+                size_ = 0;
+            }
+            bool empty() const
+            {
+                return size_ == 0;
+            }
+            void push(std::size_t f, std::uint64_t key)
+            {
+                if (f >= buckets_.size())
+                    buckets_.resize(f + 1);
+                std::vector<std::uint64_t> &b = buckets_[f];
+                b.push_back(key);
+                std::push_heap(b.begin(), b.end(), std::greater<>{});
+                lo_ = std::min(lo_, f);
+                hi_ = std::max(hi_, f + 1);
+                ++size_;
+            }
+            /** The first key of the lowest f; not empty(). */
+            std::uint64_t pop()
+            {
+                while (buckets_[lo_].empty())
+                    ++lo_;
+                std::vector<std::uint64_t> &b = buckets_[lo_];
+                std::pop_heap(b.begin(), b.end(), std::greater<>{});
+                const std::uint64_t key = b.back();
+                b.pop_back();
+                --size_;
+                return key;
+            }
+
+        private:
+            std::vector<std::vector<std::uint64_t>> buckets_;
+            std::size_t lo_ = std::numeric_limits<std::size_t>::max(); // no bucket below holds a key
+            std::size_t hi_ = 0;                                       // nor any from here on
+            std::size_t size_ = 0;
+        };
+        SearchQueue searchQueue;
         std::vector<std::int32_t> parkedHeads; // the same, one layer
         std::vector<std::size_t> parkedFrom;   // per moving robot: its last bucket
         std::vector<std::size_t> seenAt;       // per moving robot: the query that visited it last
@@ -633,9 +681,8 @@ namespace junction::planners
         using Node = Reserved::SearchNode;
         std::vector<Node> &nodes = reserved.searchNodes;
         nodes.clear();
-        // Ordered by f, then deeper first (-k), then push order: f and lastStep - k packed in one
-        // key (f = k + heuristic < 2^32 and lastStep - k < 2^31 by the refusal above), then the node.
-        // A binary heap made as priority_queue makes its own (push_heap, pop_heap).
+        // Ordered by f, then deeper first (-k), then push order (the node's index): lastStep - k
+        // (< 2^31 by the refusal above) and the index (< 2^32, refused beyond) packed in one key.
         auto &open = reserved.searchQueue;
         open.clear();
         // One bit per (vertex, step): clearing it was a noticeable part of a robot's search.
@@ -655,10 +702,11 @@ namespace junction::planners
         {
             if (stepsToGo[v] < 0)
                 return;
+            if (nodes.size() > std::numeric_limits<std::uint32_t>::max())
+                throw PlanningError("PP: more than 2^32 search nodes for " + who);
             nodes.push_back({v, k, parent, edge});
-            const auto f = static_cast<std::uint64_t>(k + heuristic(v, k));
-            open.emplace_back(f << 32 | static_cast<std::uint64_t>(lastStep - k), nodes.size() - 1);
-            std::push_heap(open.begin(), open.end(), std::greater<>{});
+            open.push(static_cast<std::size_t>(k + heuristic(v, k)),
+                      static_cast<std::uint64_t>(lastStep - k) << 32 | static_cast<std::uint64_t>(nodes.size() - 1));
         };
         // The checks the motion into `node` needs (eager A* made them before the push).
         auto reachable = [&](const Node &node)
@@ -692,9 +740,7 @@ namespace junction::planners
                 failure_ = "time limit reached while planning " + who;
                 return false;
             }
-            std::pop_heap(open.begin(), open.end(), std::greater<>{});
-            const std::size_t n = open.back().second;
-            open.pop_back();
+            const std::size_t n = open.pop() & 0xffffffffu;
             const Node node = nodes[n];
             if (closed(node.v, node.k) || !reachable(node))
                 continue;

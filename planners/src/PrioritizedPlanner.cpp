@@ -103,7 +103,12 @@ namespace junction::planners
             std::int32_t next; // the next node of the chain, or -1
         };
         std::vector<Node> nodes;
-        std::vector<std::int32_t> heads; // layer (bucket) x (slots + 1): the last is the wide list
+        std::vector<std::int32_t> heads;       // layer (bucket) x (slots + 1): the last is the wide list
+        std::vector<std::int32_t> parkedHeads; // the same, one layer
+        std::vector<std::size_t> parkedFrom;   // per moving robot: its last bucket
+        std::vector<std::size_t> seenAt;       // per moving robot: the query that visited it last
+        std::size_t query = 0;
+
         /** planRobot's search nodes and queue, kept from one robot to the next: their memory is
             reused instead of grown (copied) again for each. */
         struct SearchNode
@@ -163,10 +168,6 @@ namespace junction::planners
             std::size_t size_ = 0;
         };
         SearchQueue searchQueue;
-        std::vector<std::int32_t> parkedHeads; // the same, one layer
-        std::vector<std::size_t> parkedFrom;   // per moving robot: its last bucket
-        std::vector<std::size_t> seenAt;       // per moving robot: the query that visited it last
-        std::size_t query = 0;
 
         Reserved()
           : parkedHeads(slots + 1, -1)
@@ -277,12 +278,11 @@ namespace junction::planners
     {
         timeStep = step;
         const auto &w = trajectory.waypoints;
-        auto next = w.begin(); // upper_bound of t: the times rise
+        auto next = w.begin();
         for (std::size_t k = 0;; ++k)
         {
             const double t = static_cast<double>(k) * timeStep; // as planRobot's windows
-            while (next != w.end() && next->t <= t)
-                ++next;
+            next = trajectory.firstAfter(t, next);
             stepNext.push_back(static_cast<std::uint32_t>(next - w.begin()));
             if (t >= w.back().t)
             {

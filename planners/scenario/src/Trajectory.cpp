@@ -102,7 +102,7 @@ namespace junction::planners
                 times.push_back(w.t);
         std::sort(times.begin(), times.end());
         times.erase(std::unique(times.begin(), times.end()), times.end());
-        // poseAt(t) of each trajectory, its search replaced by a walk: the times rise.
+        // poseAt(t) of each trajectory, its search replaced by a walk (firstAfter): the times rise.
         std::vector<std::vector<Waypoint>::const_iterator> next;
         for (const RobotTrajectory &tr : trajectories)
             next.push_back(tr.waypoints.begin());
@@ -114,9 +114,7 @@ namespace junction::planners
             poses.reserve(trajectories.size());
             for (std::size_t i = 0; i < trajectories.size(); ++i)
             {
-                const auto &w = trajectories[i].waypoints;
-                while (next[i] != w.end() && next[i]->t <= t)
-                    ++next[i];
+                next[i] = trajectories[i].firstAfter(t, next[i]);
                 poses.push_back(trajectories[i].poseAt(t, next[i]));
             }
             steps.push_back(std::move(poses));

@@ -21,6 +21,13 @@ namespace junction::planners
             return a.xhi < b.xlo || b.xhi < a.xlo || a.yhi < b.ylo || b.yhi < a.ylo;
         }
 
+        /** How far apart the boxes are on the axis that parts them most (negative when they meet):
+            a lower bound on the distance between any point of a and any point of b. */
+        double axisGap(const Box2 &a, const Box2 &b)
+        {
+            return std::max({b.xlo - a.xhi, a.xlo - b.xhi, b.ylo - a.yhi, a.ylo - b.yhi});
+        }
+
         /** A lower bound on the distance between any point of a and any point of b. */
         double boxGap(const Box2 &a, const Box2 &b)
         {
@@ -312,7 +319,7 @@ namespace junction::planners
                                  std::max(leg.from.x, leg.to.x) + r, std::max(leg.from.y, leg.to.y) + r};
                 Floor &border = borderFloors[i];
                 const bool nearBorder = swept.xlo < 0.0 || swept.ylo < 0.0 || swept.xhi > width || swept.yhi > height;
-                if (nearBorder && !border.skips(leg.rate * span, report.minMapClearance))
+                if (nearBorder && !border.skips(leg.sweep, report.minMapClearance))
                 {
                     const double bad =
                         advance(span, leg.rate, leg.rate, skip, settings.minTimeStep, settings.maxStepsPerCheck,
@@ -343,9 +350,7 @@ namespace junction::planners
                     // interval, so for its end.
                     if (apart(swept, obstacle))
                     {
-                        floor.gap = std::max({obstacle.xlo - centres.xhi, centres.xlo - obstacle.xhi,
-                                              obstacle.ylo - centres.yhi, centres.ylo - obstacle.yhi}) -
-                                    robots[i].reach;
+                        floor.gap = axisGap(centres, obstacle) - robots[i].reach;
                         continue;
                     }
                     // Every gap of this check is at least the bound: above the smallest gap seen, it
@@ -393,9 +398,9 @@ namespace junction::planners
                 // `far` too, so the pair is skipped without it.
                 const double clear = (reaches + horizon) * (1.0 + 1e-6) + boundMargin;
                 const Box2 &ci = centreBoxes[i], &cj = centreBoxes[j];
-                const double axisGap = std::max({cj.xlo - ci.xhi, ci.xlo - cj.xhi, cj.ylo - ci.yhi, ci.ylo - cj.yhi});
-                floor.gap = axisGap - reaches;
-                if (axisGap > clear)
+                const double centresApart = axisGap(ci, cj);
+                floor.gap = centresApart - reaches;
+                if (centresApart > clear)
                     continue;
                 const Vec2 offset = closestOffset(legs[i], legs[j]);
                 // Most pairs are far apart: their square alone (rounded by a few 1e-16) tells it.

@@ -33,6 +33,14 @@ namespace junction::planners
         /** poseAt(t) given `next`, which must be the first waypoint later than t (std::upper_bound
             by time), for callers that walk the waypoints anyway. */
         Pose poseAt(double t, std::vector<Waypoint>::const_iterator next) const;
+        /** That `next` for t, walking on from `from` (a waypoint at or before it, as for times that
+            never fall): std::upper_bound's answer without its search. */
+        std::vector<Waypoint>::const_iterator firstAfter(double t, std::vector<Waypoint>::const_iterator from) const
+        {
+            while (from != waypoints.end() && from->t <= t)
+                ++from;
+            return from;
+        }
         /** Time of the last waypoint (0 when empty). */
         double arrival() const
         {

@@ -2,6 +2,7 @@
 
 #include "Commands.h"
 #include "junction/framework/CrashReport.h"
+#include "junction/framework/HeapPad.h"
 
 #include <iostream>
 
@@ -9,6 +10,7 @@ int main(int argc, char **argv)
 {
     using namespace junction::cli;
     junction::installCrashHandler(); // a dying plugin is named (docs/reliability.md)
+    junction::padHeap(16u << 20);    // evaluations free and allocate again; HeapPad.h
     Context context;
     CLI::App app{"Junction " JUNCTION_VERSION ": multi-robot coordinated planning at intersections", "junction"};
     app.set_version_flag("--version", JUNCTION_VERSION);

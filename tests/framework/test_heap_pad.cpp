@@ -18,7 +18,7 @@ TEST_CASE("padHeap keeps the pages of a freed block at the heap's top", "[heap]"
     const std::size_t mappedBefore = mallinfo2().hblkhd;
     char *block = static_cast<char *>(std::malloc(bytes));
     REQUIRE(block != nullptr);
-    std::memset(block, 1, bytes); // touched: resident
+    std::memset(block, 1, bytes);              // touched: resident
     CHECK(mallinfo2().hblkhd == mappedBefore); // not a separate mapping
     std::free(block);
     // Trimmed to the pad at most: the block's pages are still the heap's, where the next evaluation

@@ -654,6 +654,15 @@ namespace junction::planners
             seedWithPrioritized(ptc);
         // The executed value of the incumbent in the terms of lowerBound_ (delay: flowtime).
         const double boundOffset = objective_.kind == ObjectiveKind::Delay ? freeFlow_ : 0.0;
+        // The lower bound reached, by the tree's goal path or the executed incumbent: optimal on
+        // these roadmaps. Asked after every node added and after the seed: a seed at the bound
+        // admits no node that improves on it, so the search would never ask again (on paper-1
+        // every seeded search ran its whole budget, 500 iterations, for the 12 unseeded).
+        auto atBound = [&]
+        {
+            return bestCost_.load() <= lowerBound_ + costTolerance ||
+                   executedCost_ + boundOffset <= lowerBound_ + costTolerance;
+        };
 
         std::vector<std::uint32_t> to(robotCount_);
         std::vector<Vec2> sample(robotCount_);
@@ -661,7 +670,8 @@ namespace junction::planners
         unsigned int it = 0;
         const std::size_t nodeBound =
             nodeBound_ > 0 ? std::min(nodeBound_, maxNodes(robotCount_)) : maxNodes(robotCount_);
-        for (; it < iterations_ && !ptc && parent_.size() < nodeBound; ++it)
+        for (const bool seedAtBound = atBound(); !seedAtBound && it < iterations_ && !ptc && parent_.size() < nodeBound;
+             ++it)
         {
             iterationsDone_ = it + 1;
             // Expansion: greedy along the cost-to-go after a step that lowered H (informed
@@ -722,11 +732,10 @@ namespace junction::planners
                 offerCandidate(pathTo(goalNode_));
             if (heuristic_[added] < heuristic_[source] - costTolerance)
                 continueFrom = added;
-            if (bestCost_.load() <= lowerBound_ + costTolerance ||
-                executedCost_ + boundOffset <= lowerBound_ + costTolerance)
+            if (atBound())
             {
                 ++it;
-                break; // the lower bound is reached: optimal on these roadmaps
+                break;
             }
         }
         iterationsDone_ = it;

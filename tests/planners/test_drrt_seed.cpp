@@ -174,3 +174,33 @@ TEST_CASE("seed is declared once with auto as the default, unknown seeds are ref
     registerPlanningProblems(registry);
     CHECK_THROWS_AS(registry.create("lattice:scenario=paper-1,seed=cbs"), ParamError);
 }
+
+TEST_CASE("a seed already at the lower bound ends the search before its first iteration", "[drrt][seed]")
+{
+    // paper-1: two robots whose shortest paths never meet, so PP's plan is at the bound of length and
+    // of delay (each robot at free flow). Before the test also came before the loop, the search ran
+    // its whole budget: no node improves on the seed, and the test came only after an added node.
+    const Scenario s = resolveScenario("paper-1");
+    const std::vector<double> x{3.0, 1.5, 3.0, 1.5};
+    for (const std::string &name : {std::string("length"), std::string("delay")})
+    {
+        INFO(name);
+        LatticePipelineSettings settings;
+        settings.objective = Objective::parse(name, 0.0);
+        settings.seed = "pp";
+        const LatticePipeline pipeline(s, settings);
+        const LatticePlan seeded = pipeline.plan(x, 1);
+        REQUIRE(seeded.solved);
+        REQUIRE(seeded.seed.converted);
+        CHECK(seeded.iterations == 0);
+        CHECK(seeded.cost <= seeded.lowerBound + 1e-9);
+        // The unseeded search reaches the same bound on its own, after some iterations.
+        settings.seed = "none";
+        const LatticePlan unseeded = LatticePipeline(s, settings).plan(x, 1);
+        REQUIRE(unseeded.solved);
+        CHECK(unseeded.iterations > 0);
+        CHECK(seeded.lowerBound == unseeded.lowerBound);
+        if (name == "length")
+            CHECK(seeded.cost == Approx(unseeded.cost));
+    }
+}

@@ -78,6 +78,7 @@ namespace junction::planners
       , roadmaps_(std::move(roadmaps))
       , robots_(std::move(robots))
       , robotCount_(roadmaps_.size())
+      , positions_(robotCount_)
       , bestCost_(std::numeric_limits<double>::infinity())
     {
         if (robots_.size() != robotCount_ || robotCount_ == 0)
@@ -410,26 +411,7 @@ namespace junction::planners
 
     std::size_t DrrtStar::nearest(const std::vector<Vec2> &sample) const
     {
-        // Squared composite distance over the nodes' positions, stored contiguously for this scan.
-        std::size_t best = 0;
-        double bestD = std::numeric_limits<double>::infinity();
-        const std::size_t count = parent_.size();
-        for (std::size_t n = 0; n < count; ++n)
-        {
-            const Vec2 *p = &positions_[n * robotCount_];
-            double d = 0.0;
-            for (std::size_t i = 0; i < robotCount_ && d < bestD; ++i)
-            {
-                const double dx = p[i].x - sample[i].x, dy = p[i].y - sample[i].y;
-                d += dx * dx + dy * dy;
-            }
-            if (d < bestD)
-            {
-                bestD = d;
-                best = n;
-            }
-        }
-        return best;
+        return positions_.nearest(sample.data()); // squared composite distance (CompositeNearest.h)
     }
 
     double DrrtStar::heuristic(const std::uint32_t *v) const
@@ -457,13 +439,15 @@ namespace junction::planners
         const std::size_t n = parent_.size();
         vertices_.insert(vertices_.end(), v, v + robotCount_);
         double toGoal = 0.0; // squared composite distance to the goal, as nearest() measures it
+        position_.resize(robotCount_);
         for (std::size_t i = 0; i < robotCount_; ++i)
         {
             const Vec2 p = graph(i).position[v[i]];
             const Vec2 g = graph(i).position[graph(i).goal];
-            positions_.push_back(p);
+            position_[i] = p;
             toGoal += (p.x - g.x) * (p.x - g.x) + (p.y - g.y) * (p.y - g.y);
         }
+        positions_.add(position_.data());
         if (n == 0 || toGoal < nearestToGoalDistance_)
         {
             nearestToGoal_ = n;

@@ -9,6 +9,7 @@
 #include "junction/planners/PlannerFailure.h"
 #include "junction/planners/SeededPlanner.h"
 #include "junction/planners/lattice/CompositeConflicts.h"
+#include "junction/planners/lattice/CompositeNearest.h"
 #include "junction/planners/lattice/CompositeRoadmap.h"
 #include "junction/planners/lattice/LatticeRoadmap.h"
 #include "junction/planners/scenario/Retiming.h"
@@ -289,7 +290,8 @@ namespace junction::planners
 
         // The tree: node n's composite vertex is vertices_[n * N, (n + 1) * N).
         std::vector<std::uint32_t> vertices_;
-        std::vector<Vec2> positions_;   // the vertices' positions, same layout
+        CompositeNearest positions_;    // the vertices' positions, for nearest()
+        std::vector<Vec2> position_;    // scratch: one node's positions
         std::size_t nearestToGoal_ = 0; // node nearest to the composite goal, kept as nodes are added
         double nearestToGoalDistance_ = 0.0;
         std::vector<int> parent_;

@@ -262,39 +262,37 @@ namespace junction::planners
                     }
             }
         }
+        blockedBy_.assign(robotCount_, 0);
+        for (std::size_t j = 0; j < robotCount_; ++j)
+            for (std::uint32_t i : mustPrecede_[j])
+                ++blockedBy_[i];
     }
 
     void DrrtStar::drawPriority()
     {
         // A random order that ranks every robot above the robots whose goals it must pass
         // (Kahn's algorithm with random choices; robots on a cycle of the digraph are ranked at random).
+        // Ranking j frees the robots of mustPrecede_[j]; the scratch vectors are members, as this runs
+        // at every expansion that is not greedy.
         priority_.assign(robotCount_, 0);
-        std::vector<std::uint32_t> blocking(robotCount_, 0); // robots j still to rank below i
-        std::vector<std::vector<std::uint32_t>> below(robotCount_);
-        for (std::size_t j = 0; j < robotCount_; ++j)
-            for (std::uint32_t i : mustPrecede_[j])
-            {
-                below[j].push_back(i); // ranking j frees i
-                ++blocking[i];
-            }
-        std::vector<bool> ranked(robotCount_, false);
-        std::vector<std::uint32_t> ready;
+        blocking_ = blockedBy_; // robots j still to rank below i
+        ranked_.assign(robotCount_, 0);
         for (std::uint32_t rank = 0; rank < robotCount_; ++rank)
         {
-            ready.clear();
+            ready_.clear();
             for (std::uint32_t r = 0; r < robotCount_; ++r)
-                if (!ranked[r] && blocking[r] == 0)
-                    ready.push_back(r);
-            if (ready.empty()) // a cycle: take any unranked robot
+                if (!ranked_[r] && blocking_[r] == 0)
+                    ready_.push_back(r);
+            if (ready_.empty()) // a cycle: take any unranked robot
                 for (std::uint32_t r = 0; r < robotCount_; ++r)
-                    if (!ranked[r])
-                        ready.push_back(r);
-            const std::uint32_t r = ready[rng_->index(ready.size())];
-            ranked[r] = true;
+                    if (!ranked_[r])
+                        ready_.push_back(r);
+            const std::uint32_t r = ready_[rng_->index(ready_.size())];
+            ranked_[r] = 1;
             priority_[r] = rank; // low ranks lose conflicts
-            for (std::uint32_t i : below[r])
-                if (blocking[i] > 0)
-                    --blocking[i];
+            for (std::uint32_t i : mustPrecede_[r])
+                if (blocking_[i] > 0)
+                    --blocking_[i];
         }
     }
 

@@ -302,6 +302,9 @@ namespace junction::planners
         std::vector<std::vector<std::vector<std::uint32_t>>> byVertex_; // [robot][vertex] -> nodes
         std::vector<std::uint32_t> priority_;                           // robot ranks of the current expansion
         std::vector<std::vector<std::uint32_t>> mustPrecede_;           // [j]: robots that must pass j's goal first
+        std::vector<std::uint32_t> blockedBy_;                          // [i]: the j whose mustPrecede_ holds i
+        std::vector<std::uint32_t> blocking_, ready_;                   // scratch of drawPriority
+        std::vector<char> ranked_;                                      // scratch of drawPriority
         std::vector<std::uint32_t> motions_;                            // scratch
         std::vector<std::pair<double, std::uint32_t>> candidates_;      // scratch
         std::vector<CompositeConflicts::RobotPair> pairs_;              // scratch of resolveConflicts

@@ -83,11 +83,12 @@ namespace junction::planners
         class SampledFootprint
         {
         public:
-            SampledFootprint(const FootprintMotion &m, double grow, unsigned steps)
+            /** `turn` is angleDifference(m.from.theta, m.to.theta), which the caller has made. */
+            SampledFootprint(const FootprintMotion &m, double grow, unsigned steps, double turn)
               : m_(m)
               , halfLength_(0.5 * (m.length + 2.0 * grow))
               , halfWidth_(0.5 * (m.width + 2.0 * grow))
-              , turn_(angleDifference(m.from.theta, m.to.theta))
+              , turn_(turn)
               , turns_(turn_ != 0.0)
               , waits_(!turns_ && m.from.x == m.to.x && m.from.y == m.to.y)
               , steps_(steps)
@@ -263,7 +264,11 @@ namespace junction::planners
             return false; // the bounding circles never meet
         // SweepSamples of {a, b}, the same arithmetic without its allocations (this runs in every
         // robot-robot check of prioritized planning and dRRT*).
-        const double boundA = displacementBound(a.from, a.to, reachA), boundB = displacementBound(b.from, b.to, reachB);
+        // Each turn once (displacementBound's, the sampling's and the skip's).
+        const double turnA = angleDifference(a.from.theta, a.to.theta),
+                     turnB = angleDifference(b.from.theta, b.to.theta);
+        const double boundA = std::hypot(a.to.x - a.from.x, a.to.y - a.from.y) + std::abs(turnA) * reachA;
+        const double boundB = std::hypot(b.to.x - b.from.x, b.to.y - b.from.y) + std::abs(turnB) * reachB;
         const unsigned steps = stepsFor(std::max(std::max(0.0, boundA), boundB), maxStep);
         const double growA = 0.5 * boundA / steps, growB = 0.5 * boundB / steps;
         // Radii of circles holding the grown boxes: growing each side by g moves a corner by g sqrt 2
@@ -279,11 +284,10 @@ namespace junction::planners
         // (A square root, not hypot: its rounding is far below the 1e-9 added.)
         const double rx = (a.to.x - a.from.x) - (b.to.x - b.from.x), ry = (a.to.y - a.from.y) - (b.to.y - b.from.y);
         const double perStep =
-            (std::sqrt(rx * rx + ry * ry) + std::abs(angleDifference(a.from.theta, a.to.theta)) * grownReachA +
-             std::abs(angleDifference(b.from.theta, b.to.theta)) * grownReachB) /
-                steps * (1.0 + 1e-9) +
+            (std::sqrt(rx * rx + ry * ry) + std::abs(turnA) * grownReachA + std::abs(turnB) * grownReachB) / steps *
+                (1.0 + 1e-9) +
             1e-12;
-        SampledFootprint boxA(a, growA, steps), boxB(b, growB, steps);
+        SampledFootprint boxA(a, growA, steps, turnA), boxB(b, growB, steps, turnB);
         for (unsigned k = 0; k <= steps;)
         {
             const double t = static_cast<double>(k) / steps;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <span>
 
 namespace junction::planners
@@ -201,20 +200,5 @@ namespace junction::planners
     double gap(const BoxCorners &box, const Polygon &convex)
     {
         return convexGap(box, convex);
-    }
-
-    double normalizeAngle(double a)
-    {
-        // Already in range: remainder would give a itself (its quotient rounds to 0, the ties at
-        // +-pi to even), and it is slow; most angles here are differences of nearby headings.
-        if (a > -std::numbers::pi && a <= std::numbers::pi)
-            return a;
-        a = std::remainder(a, 2.0 * std::numbers::pi); // in [-pi, pi]
-        return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-    }
-
-    double angleDifference(double a, double b)
-    {
-        return normalizeAngle(b - a);
     }
 } // namespace junction::planners

@@ -2,6 +2,8 @@
 // Plane geometry for robot footprints and obstacles: exact separating-axis tests.
 
 #include <array>
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace junction::planners
@@ -71,8 +73,20 @@ namespace junction::planners
     double gap(const BoxCorners &a, const BoxCorners &b);
     double gap(const BoxCorners &box, const Polygon &convex);
 
+    /** Normalizes an angle to (-pi, pi]. Inline: the sweeps and the validator call it millions of
+        times per solve. */
+    inline double normalizeAngle(double a)
+    {
+        // Already in range: remainder would give a itself (its quotient rounds to 0, the ties at
+        // +-pi to even), and it is slow; most angles here are differences of nearby headings.
+        if (a > -std::numbers::pi && a <= std::numbers::pi)
+            return a;
+        a = std::remainder(a, 2.0 * std::numbers::pi); // in [-pi, pi]
+        return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
+    }
     /** Shortest signed angle from a to b, in (-pi, pi]. */
-    double angleDifference(double a, double b);
-    /** Normalizes an angle to (-pi, pi]. */
-    double normalizeAngle(double a);
+    inline double angleDifference(double a, double b)
+    {
+        return normalizeAngle(b - a);
+    }
 } // namespace junction::planners

@@ -1,8 +1,11 @@
-// junction bench-eval: wall time of one f(x) evaluation of the lattice problem (lattices, dRRT*,
-// trajectories and validator included) on each scenario, on one core.
+// junction bench-eval: CPU time of one f(x) evaluation of the lattice problem (lattices, dRRT*,
+// trajectories and validator included) on each scenario, on one core. With --problem given more
+// than once the problems take turns evaluation by evaluation, so that they share the machine's
+// drifts, and each row gives its ratio to the first problem's on the scenario.
 
 #include "Commands.h"
 #include "EvaluationTiming.h"
+#include "Progress.h"
 #include "junction/framework/AtomicFile.h"
 
 #include <iomanip>
@@ -23,7 +26,7 @@ namespace junction::cli
             double base = 3.0;
             double height = 1.5;
             std::uint64_t seed = 1;
-            std::string problem; // extra lattice parameters, e.g. "iterations=500"
+            std::vector<std::string> problems; // extra lattice parameters, e.g. "iterations=500"; none: {""}
             std::string json;
         };
 
@@ -31,57 +34,87 @@ namespace junction::cli
         {
             if (o.points != "fixed" && o.points != "random")
                 throw UsageError("bench-eval: --points must be fixed or random");
-            rejectTwice(o.problem, "scenario", "--scenario", true);
+            const std::vector<std::string> problems = o.problems.empty() ? std::vector<std::string>{""} : o.problems;
+            for (const std::string &p : problems)
+                rejectTwice(p, "scenario", "--scenario", true);
+            const bool several = problems.size() > 1;
+            EvaluationPoints points;
+            points.points = o.points;
+            points.base = o.base;
+            points.height = o.height;
+            points.seed = o.seed;
+            // Every scenario and problem made before the table starts: a bad one prints nothing.
+            std::vector<std::vector<EvaluationRun>> scenarioRuns(o.scenarios.size());
+            for (std::size_t s = 0; s < o.scenarios.size(); ++s)
+                for (const std::string &p : problems)
+                    scenarioRuns[s].emplace_back(context, o.scenarios[s], p, points);
             nlohmann::json rows = nlohmann::json::array();
             std::cout << "CPU milliseconds of one evaluation (thread time); lattice, search and validation are the\n"
-                      << "medians of their wall times\n";
-            std::cout << std::left << std::setw(14) << "scenario" << std::right << std::setw(7) << "robots"
-                      << std::setw(11) << "median ms" << std::setw(9) << "p90 ms" << std::setw(9) << "wall ms"
-                      << std::setw(10) << "lattice" << std::setw(9) << "search" << std::setw(9) << "valid."
-                      << std::setw(10) << "feasible" << std::setw(7) << "iters" << std::setw(9) << "rejected"
-                      << "\n";
-            for (const std::string &name : o.scenarios)
+                      << "medians of their wall times"
+                      << (several ? "; the problems take turns, ratio: median to the first problem's" : "") << "\n";
+            std::cout << std::left << std::setw(14) << "scenario";
+            if (several)
+                std::cout << std::setw(34) << "problem";
+            std::cout << std::right << std::setw(7) << "robots" << std::setw(11) << "median ms" << std::setw(9)
+                      << "p90 ms" << std::setw(9) << "wall ms" << std::setw(10) << "lattice" << std::setw(9) << "search"
+                      << std::setw(9) << "valid." << std::setw(10) << "feasible" << std::setw(7) << "iters"
+                      << std::setw(9) << "rejected" << (several ? "    ratio" : "") << "\n";
+            for (std::size_t s = 0; s < o.scenarios.size(); ++s)
             {
-                EvaluationPoints points;
-                points.points = o.points;
-                points.base = o.base;
-                points.height = o.height;
-                points.seed = o.seed;
-                const EvaluationTimes t =
-                    timeEvaluations(context, name, o.problem, o.evaluations, points, "bench " + name);
-                const auto quantile = [](const std::vector<double> &v, double q) { return quantileOf(v, q); };
-                const std::vector<double> &cpu = t.cpu, &total = t.wall, &lattice = t.lattice, &search = t.search,
-                                          &validation = t.validation, &iterations = t.iterations;
-                const std::size_t feasible = t.feasible, rejected = t.rejected;
-                const std::size_t robots = t.robots;
+                const std::string &name = o.scenarios[s];
+                std::vector<EvaluationRun> &runs = scenarioRuns[s];
+                Progress progress("bench " + name, o.evaluations * runs.size());
+                for (std::size_t k = 0, done = 0; k < o.evaluations; ++k)
+                    for (EvaluationRun &run : runs)
+                    {
+                        run.timeNext();
+                        progress.update(++done);
+                    }
+                progress.finish();
                 auto ms = [](double s) { return 1e3 * s; };
-                std::cout << std::left << std::setw(14) << name << std::right << std::setw(7) << robots << std::fixed
-                          << std::setprecision(2) << std::setw(11) << ms(quantile(cpu, 0.5)) << std::setw(9)
-                          << ms(quantile(cpu, 0.9)) << std::setw(9) << ms(quantile(total, 0.5)) << std::setw(10)
-                          << ms(quantile(lattice, 0.5)) << std::setw(9) << ms(quantile(search, 0.5)) << std::setw(9)
-                          << ms(quantile(validation, 0.5)) << std::setw(6) << feasible << "/" << std::left
-                          << std::setw(3) << o.evaluations << std::right << std::setprecision(0) << std::setw(7)
-                          << quantile(iterations, 0.5) << std::setw(9) << rejected << "\n"
-                          << std::defaultfloat;
-                rows.push_back({{"scenario", name},
-                                {"robots", robots},
-                                {"evaluations", o.evaluations},
-                                {"median_cpu_ms", ms(quantile(cpu, 0.5))},
-                                {"p90_cpu_ms", ms(quantile(cpu, 0.9))},
-                                {"median_wall_ms", ms(quantile(total, 0.5))},
-                                {"median_lattice_ms", ms(quantile(lattice, 0.5))},
-                                {"median_search_ms", ms(quantile(search, 0.5))},
-                                {"median_validation_ms", ms(quantile(validation, 0.5))},
-                                {"feasible", feasible},
-                                {"validator_rejected", rejected},
-                                {"median_iterations", quantile(iterations, 0.5)}});
+                const double first = quantileOf(runs.front().times().cpu, 0.5);
+                for (std::size_t r = 0; r < runs.size(); ++r)
+                {
+                    const EvaluationTimes &t = runs[r].times();
+                    const auto quantile = [](const std::vector<double> &v, double q) { return quantileOf(v, q); };
+                    const double cpu = quantile(t.cpu, 0.5);
+                    std::cout << std::left << std::setw(14) << name;
+                    if (several)
+                        std::cout << std::setw(34) << (problems[r].empty() ? "(defaults)" : problems[r]);
+                    std::cout << std::right << std::setw(7) << t.robots << std::fixed << std::setprecision(2)
+                              << std::setw(11) << ms(cpu) << std::setw(9) << ms(quantile(t.cpu, 0.9)) << std::setw(9)
+                              << ms(quantile(t.wall, 0.5)) << std::setw(10) << ms(quantile(t.lattice, 0.5))
+                              << std::setw(9) << ms(quantile(t.search, 0.5)) << std::setw(9)
+                              << ms(quantile(t.validation, 0.5)) << std::setw(6) << t.feasible << "/" << std::left
+                              << std::setw(3) << o.evaluations << std::right << std::setprecision(0) << std::setw(7)
+                              << quantile(t.iterations, 0.5) << std::setw(9) << t.rejected;
+                    if (several)
+                        std::cout << std::setprecision(2) << std::setw(9) << cpu / first;
+                    std::cout << "\n" << std::defaultfloat;
+                    nlohmann::json row = {{"scenario", name},
+                                          {"problem", problems[r]},
+                                          {"robots", t.robots},
+                                          {"evaluations", o.evaluations},
+                                          {"median_cpu_ms", ms(cpu)},
+                                          {"p90_cpu_ms", ms(quantile(t.cpu, 0.9))},
+                                          {"median_wall_ms", ms(quantile(t.wall, 0.5))},
+                                          {"median_lattice_ms", ms(quantile(t.lattice, 0.5))},
+                                          {"median_search_ms", ms(quantile(t.search, 0.5))},
+                                          {"median_validation_ms", ms(quantile(t.validation, 0.5))},
+                                          {"feasible", t.feasible},
+                                          {"validator_rejected", t.rejected},
+                                          {"median_iterations", quantile(t.iterations, 0.5)}};
+                    if (several)
+                        row["cpu_ratio_to_first"] = cpu / first;
+                    rows.push_back(std::move(row));
+                }
             }
             if (!o.json.empty())
                 writeFileAtomically(o.json, nlohmann::json{{"points", o.points},
                                                            {"base", o.base},
                                                            {"height", o.height},
                                                            {"seed", o.seed},
-                                                           {"problem", o.problem},
+                                                           {"problems", problems},
                                                            {"rows", rows}}
                                                     .dump(2) +
                                                 "\n");
@@ -102,7 +135,9 @@ namespace junction::cli
         cmd->add_option("--base", o->base, "b_i of the fixed point")->capture_default_str();
         cmd->add_option("--height", o->height, "h_i of the fixed point")->capture_default_str();
         cmd->add_option("--seed", o->seed, "run seed of the problem and of the random points")->capture_default_str();
-        cmd->add_option("--problem", o->problem, "further lattice problem parameters, e.g. iterations=500");
+        cmd->add_option("--problem", o->problems,
+                        "further lattice problem parameters, e.g. iterations=500; repeatable: the problems take turns "
+                        "and each row gives its CPU ratio to the first");
         cmd->add_option("--json", o->json, "also write the table to this JSON file")->check(outputFile());
         return [cmd, o, &context]
         {

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,33 @@ namespace junction::cli
         std::size_t rejected = 0; // plans the validator refused
     };
 
-    /** Runs `evaluations` evaluations of lattice:scenario="<scenario>"[,<problemParams>] at the
-        points given; `progressLabel` names the progress line on stderr (none when empty). Throws
-        UsageError for a spec that is not a lattice problem. */
+    /** The evaluations of lattice:scenario="<scenario>"[,<problemParams>] at the points given, one
+        at a time: runs of several problems on one scenario can take turns (bench-eval's --problem
+        given more than once), each seeing the same points in the same order. Throws UsageError for a
+        spec that is not a lattice problem. */
+    class EvaluationRun
+    {
+    public:
+        EvaluationRun(Context &context, const std::string &scenario, const std::string &problemParams,
+                      const EvaluationPoints &points);
+        ~EvaluationRun();
+        EvaluationRun(EvaluationRun &&) noexcept;
+
+        /** Times the next evaluation, appending its samples. */
+        void timeNext();
+        const EvaluationTimes &times() const
+        {
+            return times_;
+        }
+
+    private:
+        struct State;
+        std::unique_ptr<State> state_;
+        EvaluationTimes times_;
+    };
+
+    /** `evaluations` evaluations of one EvaluationRun; `progressLabel` names the progress line on
+        stderr (none when empty). */
     EvaluationTimes timeEvaluations(Context &context, const std::string &scenario, const std::string &problemParams,
                                     std::size_t evaluations, const EvaluationPoints &points,
                                     const std::string &progressLabel);

@@ -266,33 +266,44 @@ namespace junction::planners
         for (std::size_t j = 0; j < robotCount_; ++j)
             for (std::uint32_t i : mustPrecede_[j])
                 ++blockedBy_[i];
+        initiallyReady_.clear();
+        for (std::uint32_t i = 0; i < robotCount_; ++i)
+            if (blockedBy_[i] == 0)
+                initiallyReady_.push_back(i);
     }
 
     void DrrtStar::drawPriority()
     {
         // A random order that ranks every robot above the robots whose goals it must pass
         // (Kahn's algorithm with random choices; robots on a cycle of the digraph are ranked at random).
-        // Ranking j frees the robots of mustPrecede_[j]; the scratch vectors are members, as this runs
-        // at every expansion that is not greedy.
+        // Ranking j frees the robots of mustPrecede_[j]. The robots ready to rank (unranked, none
+        // left to rank below) are kept in index order as ranks are drawn, instead of found again by a
+        // scan per rank: the same lists, so the same draws. This runs at every expansion that is not
+        // greedy; its scans were a twentieth of a makespan evaluation on cross-24.
         priority_.assign(robotCount_, 0);
         blocking_ = blockedBy_; // robots j still to rank below i
         ranked_.assign(robotCount_, 0);
+        ready_ = initiallyReady_;
         for (std::uint32_t rank = 0; rank < robotCount_; ++rank)
         {
-            ready_.clear();
-            for (std::uint32_t r = 0; r < robotCount_; ++r)
-                if (!ranked_[r] && blocking_[r] == 0)
-                    ready_.push_back(r);
+            std::vector<std::uint32_t> *from = &ready_;
             if (ready_.empty()) // a cycle: take any unranked robot
+            {
+                unranked_.clear();
                 for (std::uint32_t r = 0; r < robotCount_; ++r)
                     if (!ranked_[r])
-                        ready_.push_back(r);
-            const std::uint32_t r = ready_[rng_->index(ready_.size())];
+                        unranked_.push_back(r);
+                from = &unranked_;
+            }
+            const auto at = static_cast<std::ptrdiff_t>(rng_->index(from->size()));
+            const std::uint32_t r = (*from)[static_cast<std::size_t>(at)];
+            if (from == &ready_)
+                ready_.erase(ready_.begin() + at);
             ranked_[r] = 1;
             priority_[r] = rank; // low ranks lose conflicts
             for (std::uint32_t i : mustPrecede_[r])
-                if (blocking_[i] > 0)
-                    --blocking_[i];
+                if (blocking_[i] > 0 && --blocking_[i] == 0 && !ranked_[i])
+                    ready_.insert(std::upper_bound(ready_.begin(), ready_.end(), i), i);
         }
     }
 

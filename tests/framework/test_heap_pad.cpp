@@ -4,7 +4,16 @@
 #include <cstdlib>
 #include <cstring>
 
-#if defined(__GLIBC__)
+// AddressSanitizer brings its own allocator, which has no such settings (its mallopt does nothing).
+#if defined(__SANITIZE_ADDRESS__)
+#define JUNCTION_OWN_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define JUNCTION_OWN_ALLOCATOR 1
+#endif
+#endif
+
+#if defined(__GLIBC__) && !defined(JUNCTION_OWN_ALLOCATOR)
 #include <malloc.h>
 #include <unistd.h>
 

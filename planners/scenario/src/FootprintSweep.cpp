@@ -20,9 +20,18 @@ namespace junction::planners
         return 0.5 * std::hypot(length, width);
     }
 
+    namespace
+    {
+        /** displacementBound given the motion's turn, angleDifference(from.theta, to.theta). */
+        double displacementBound(const Pose &from, const Pose &to, double reach, double turn)
+        {
+            return std::hypot(to.x - from.x, to.y - from.y) + std::abs(turn) * reach;
+        }
+    } // namespace
+
     double displacementBound(const Pose &from, const Pose &to, double reach)
     {
-        return std::hypot(to.x - from.x, to.y - from.y) + std::abs(angleDifference(from.theta, to.theta)) * reach;
+        return displacementBound(from, to, reach, angleDifference(from.theta, to.theta));
     }
 
     namespace
@@ -267,8 +276,8 @@ namespace junction::planners
         // Each turn once (displacementBound's, the sampling's and the skip's).
         const double turnA = angleDifference(a.from.theta, a.to.theta),
                      turnB = angleDifference(b.from.theta, b.to.theta);
-        const double boundA = std::hypot(a.to.x - a.from.x, a.to.y - a.from.y) + std::abs(turnA) * reachA;
-        const double boundB = std::hypot(b.to.x - b.from.x, b.to.y - b.from.y) + std::abs(turnB) * reachB;
+        const double boundA = displacementBound(a.from, a.to, reachA, turnA),
+                     boundB = displacementBound(b.from, b.to, reachB, turnB);
         const unsigned steps = stepsFor(std::max(std::max(0.0, boundA), boundB), maxStep);
         const double growA = 0.5 * boundA / steps, growB = 0.5 * boundB / steps;
         // Radii of circles holding the grown boxes: growing each side by g moves a corner by g sqrt 2

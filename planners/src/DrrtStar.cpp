@@ -266,10 +266,6 @@ namespace junction::planners
         for (std::size_t j = 0; j < robotCount_; ++j)
             for (std::uint32_t i : mustPrecede_[j])
                 ++blockedBy_[i];
-        initiallyReady_.clear();
-        for (std::uint32_t i = 0; i < robotCount_; ++i)
-            if (blockedBy_[i] == 0)
-                initiallyReady_.push_back(i);
     }
 
     void DrrtStar::drawPriority()
@@ -283,7 +279,10 @@ namespace junction::planners
         priority_.assign(robotCount_, 0);
         blocking_ = blockedBy_; // robots j still to rank below i
         ranked_.assign(robotCount_, 0);
-        ready_ = initiallyReady_;
+        ready_.clear();
+        for (std::uint32_t r = 0; r < robotCount_; ++r)
+            if (blockedBy_[r] == 0)
+                ready_.push_back(r);
         for (std::uint32_t rank = 0; rank < robotCount_; ++rank)
         {
             std::vector<std::uint32_t> *from = &ready_;

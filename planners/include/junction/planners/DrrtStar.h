@@ -303,7 +303,6 @@ namespace junction::planners
         std::vector<std::uint32_t> priority_;                           // robot ranks of the current expansion
         std::vector<std::vector<std::uint32_t>> mustPrecede_;           // [j]: robots that must pass j's goal first
         std::vector<std::uint32_t> blockedBy_;                          // [i]: the j whose mustPrecede_ holds i
-        std::vector<std::uint32_t> initiallyReady_;                     // the i with no j, by index
         std::vector<std::uint32_t> blocking_, ready_, unranked_;        // scratch of drawPriority
         std::vector<char> ranked_;                                      // scratch of drawPriority
         std::vector<std::uint32_t> motions_;                            // scratch

@@ -75,37 +75,38 @@ namespace junction::cli
                 const double first = quantileOf(runs.front().times().cpu, 0.5);
                 for (std::size_t r = 0; r < runs.size(); ++r)
                 {
+                    // The row once, printed from its fields.
                     const EvaluationTimes &t = runs[r].times();
-                    const auto quantile = [](const std::vector<double> &v, double q) { return quantileOf(v, q); };
-                    const double cpu = quantile(t.cpu, 0.5);
-                    std::cout << std::left << std::setw(14) << name;
-                    if (several)
-                        std::cout << std::setw(34) << (problems[r].empty() ? "(defaults)" : problems[r]);
-                    std::cout << std::right << std::setw(7) << t.robots << std::fixed << std::setprecision(2)
-                              << std::setw(11) << ms(cpu) << std::setw(9) << ms(quantile(t.cpu, 0.9)) << std::setw(9)
-                              << ms(quantile(t.wall, 0.5)) << std::setw(10) << ms(quantile(t.lattice, 0.5))
-                              << std::setw(9) << ms(quantile(t.search, 0.5)) << std::setw(9)
-                              << ms(quantile(t.validation, 0.5)) << std::setw(6) << t.feasible << "/" << std::left
-                              << std::setw(3) << o.evaluations << std::right << std::setprecision(0) << std::setw(7)
-                              << quantile(t.iterations, 0.5) << std::setw(9) << t.rejected;
-                    if (several)
-                        std::cout << std::setprecision(2) << std::setw(9) << cpu / first;
-                    std::cout << "\n" << std::defaultfloat;
+                    const double cpu = quantileOf(t.cpu, 0.5);
                     nlohmann::json row = {{"scenario", name},
                                           {"problem", problems[r]},
                                           {"robots", t.robots},
                                           {"evaluations", o.evaluations},
                                           {"median_cpu_ms", ms(cpu)},
-                                          {"p90_cpu_ms", ms(quantile(t.cpu, 0.9))},
-                                          {"median_wall_ms", ms(quantile(t.wall, 0.5))},
-                                          {"median_lattice_ms", ms(quantile(t.lattice, 0.5))},
-                                          {"median_search_ms", ms(quantile(t.search, 0.5))},
-                                          {"median_validation_ms", ms(quantile(t.validation, 0.5))},
+                                          {"p90_cpu_ms", ms(quantileOf(t.cpu, 0.9))},
+                                          {"median_wall_ms", ms(quantileOf(t.wall, 0.5))},
+                                          {"median_lattice_ms", ms(quantileOf(t.lattice, 0.5))},
+                                          {"median_search_ms", ms(quantileOf(t.search, 0.5))},
+                                          {"median_validation_ms", ms(quantileOf(t.validation, 0.5))},
                                           {"feasible", t.feasible},
                                           {"validator_rejected", t.rejected},
-                                          {"median_iterations", quantile(t.iterations, 0.5)}};
+                                          {"median_iterations", quantileOf(t.iterations, 0.5)}};
                     if (several)
                         row["cpu_ratio_to_first"] = cpu / first;
+                    auto field = [&](const char *key) { return row[key].get<double>(); };
+                    std::cout << std::left << std::setw(14) << name;
+                    if (several)
+                        std::cout << std::setw(34) << (problems[r].empty() ? "(defaults)" : problems[r]);
+                    std::cout << std::right << std::setw(7) << t.robots << std::fixed << std::setprecision(2)
+                              << std::setw(11) << field("median_cpu_ms") << std::setw(9) << field("p90_cpu_ms")
+                              << std::setw(9) << field("median_wall_ms") << std::setw(10) << field("median_lattice_ms")
+                              << std::setw(9) << field("median_search_ms") << std::setw(9)
+                              << field("median_validation_ms") << std::setw(6) << t.feasible << "/" << std::left
+                              << std::setw(3) << o.evaluations << std::right << std::setprecision(0) << std::setw(7)
+                              << field("median_iterations") << std::setw(9) << t.rejected;
+                    if (several)
+                        std::cout << std::setprecision(2) << std::setw(9) << field("cpu_ratio_to_first");
+                    std::cout << "\n" << std::defaultfloat;
                     rows.push_back(std::move(row));
                 }
             }
